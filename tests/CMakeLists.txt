@@ -1,0 +1,8 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(fclass_catch_main STATIC catch_main.cpp)
+target_link_libraries(fclass_catch_main PUBLIC Catch2::Catch2)
+
+# One suite per engine module, mirroring engine/ (tests/<module>/<file>.cpp).
+fclass_add_test_suite(core SOURCES core/error.cpp core/registry.cpp core/units.cpp DEPS fclass::core)

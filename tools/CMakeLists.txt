@@ -1,0 +1,1 @@
+# thin command-line front ends over the engine
