@@ -1,11 +1,11 @@
 # One static library per module, dependencies one way (DESIGN.md):
 # core <- model <- recognizers/relations; core <- io <- lowlevel <- parts; ...
 add_subdirectory(core)
-# add_subdirectory(model)
+add_subdirectory(model)
 
 # fclass::engine: everything, for consumers of find_package(fclass).
 add_library(fclass_engine INTERFACE)
 add_library(fclass::engine ALIAS fclass_engine)
 set_target_properties(fclass_engine PROPERTIES EXPORT_NAME engine)
-target_link_libraries(fclass_engine INTERFACE fclass_core)
+target_link_libraries(fclass_engine INTERFACE fclass_core fclass_model)
 install(TARGETS fclass_engine EXPORT fclassTargets)

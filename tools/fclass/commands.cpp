@@ -1,0 +1,12 @@
+#include "tools/fclass/commands.h"
+
+namespace fclass::cli {
+
+const std::vector<AddCommand>& commandManifest() {
+  static const std::vector<AddCommand> manifest = {
+      addCheckCommand,
+  };
+  return manifest;
+}
+
+}  // namespace fclass::cli
