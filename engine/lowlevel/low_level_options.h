@@ -1,0 +1,79 @@
+// Parameters of the low level (support plane, isolation, normals, edges, regions,
+// region graph), with their defaults and a validity check.
+//
+// Lengths in metres, angles in degrees (as in the YAML files), "range" = distance of a
+// point from the scan's sensor origin. Depth-relative thresholds follow the noise of
+// triangulating sensors (σ ∝ range²): threshold(r) = base + factor · r².
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+namespace fclass {
+
+struct LowLevelOptions {
+  // --- Up vector / support plane -------------------------------------------------
+  /// `--up X,Y,Z` in the sensor frame (need not be unit). When set, only planes whose
+  /// normal is within `given_up_tolerance_deg` of it can be the support plane; when
+  /// none is found the ground is synthetic (see SupportPlane::found).
+  std::optional<Eigen::Vector3d> up;
+  double given_up_tolerance_deg = 15;
+  /// Without `up`: the support plane's normal must be within this angle of
+  /// `expected_up` (sensor frame). The default accepts any sensor that is not looking
+  /// at the floor from below or along it: -y is "up" for a level camera.
+  Eigen::Vector3d expected_up = -Eigen::Vector3d::UnitY();
+  double max_tilt_from_expected_deg = 75;
+  double plane_threshold_base = 0.006;    ///< m, inlier band half-width at range 0
+  double plane_threshold_factor = 0.006;  ///< 1/m, · range² added to the band
+  int ransac_iterations = 300;            ///< per extracted plane
+  int ransac_sample_points = 6000;        ///< points subsampled for hypothesis scoring
+  int max_planes = 5;                     ///< planes extracted and compared
+  unsigned ransac_seed = 12345;           ///< fixed: the output is deterministic
+  /// A candidate's oriented normal must leave at most this fraction of the
+  /// non-inlier points below it (the support plane hides what is under it).
+  double max_below_fraction = 0.08;
+  /// Minimum inliers of a support plane, as a fraction of the valid points.
+  double min_plane_fraction = 0.05;
+  /// Percentile (0..100) of point heights along a given up that places a synthetic
+  /// ground when no plane is found.
+  double synthetic_ground_percentile = 0.5;
+
+  // --- Object isolation -------------------------------------------------------------
+  /// Points less than this above the plane (plus the inlier band) are removed with it.
+  double min_height_above_plane = 0.004;  ///< m
+  double cluster_tolerance_base = 0.006;  ///< m, max gap between cluster neighbours
+  double cluster_tolerance_factor = 0.01; ///< 1/m, · range²
+  int cluster_window = 2;                 ///< px, neighbour window radius on grids
+  int min_cluster_points = 50;            ///< smaller clusters are dropped as noise
+
+  // --- Normals ----------------------------------------------------------------------
+  /// m, half-size of the neighbourhood on the surface; converted per pixel to a grid
+  /// window radius using the scan's angular pixel pitch.
+  double normal_radius = 0.01;
+  int normal_min_window = 2;   ///< px, window radius bounds on organized scans
+  int normal_max_window = 10;  ///< px
+  int normal_k = 16;           ///< neighbours on unorganized scans
+
+  // --- Edges ------------------------------------------------------------------------
+  double jump_threshold_base = 0.004;    ///< m, depth jump between neighbours at range 0
+  double jump_threshold_factor = 0.02;   ///< 1/m, · range²
+  double crease_curvature = 0.035;       ///< surface variation above which a point is a crease
+  double crease_angle_deg = 25;          ///< normal angle across 2 px marking a crease
+
+  // --- Region growing ---------------------------------------------------------------
+  double smooth_angle_deg = 10;  ///< max normal angle between neighbours in one region
+  int min_region_points = 30;    ///< smaller regions are merged into a neighbour or dropped
+  int unorganized_k = 8;         ///< neighbours per point in the unorganized graph
+
+  // --- Region graph -----------------------------------------------------------------
+  int graph_window = 2;            ///< px, links across up to this many pixels (and holes)
+  int min_boundary_links = 3;      ///< fewer links: not adjacent
+  double connected_fraction = 0.5; ///< continuous link fraction making a pair connected
+  double occlusion_consistency = 0.75;  ///< fraction of jump links with the same nearer side
+
+  /// False with a one-line reason naming the field, its value and the bound.
+  bool IsValid(std::string* why) const;
+};
+
+}  // namespace fclass
