@@ -2,10 +2,12 @@
 # core <- model <- recognizers/relations; core <- io <- lowlevel <- parts; ...
 add_subdirectory(core)
 add_subdirectory(model)
+add_subdirectory(report)
 
 # fclass::engine: everything, for consumers of find_package(fclass).
 add_library(fclass_engine INTERFACE)
 add_library(fclass::engine ALIAS fclass_engine)
 set_target_properties(fclass_engine PROPERTIES EXPORT_NAME engine)
 target_link_libraries(fclass_engine INTERFACE fclass_core fclass_model)
+target_link_libraries(fclass_engine INTERFACE fclass_report)
 install(TARGETS fclass_engine EXPORT fclassTargets)
