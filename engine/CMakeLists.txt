@@ -2,6 +2,7 @@
 # core <- model <- recognizers/relations; core <- io <- lowlevel <- parts; ...
 add_subdirectory(core)
 add_subdirectory(model)
+add_subdirectory(io)
 add_subdirectory(report)
 
 # fclass::engine: everything, for consumers of find_package(fclass).
@@ -10,4 +11,5 @@ add_library(fclass::engine ALIAS fclass_engine)
 set_target_properties(fclass_engine PROPERTIES EXPORT_NAME engine)
 target_link_libraries(fclass_engine INTERFACE fclass_core fclass_model)
 target_link_libraries(fclass_engine INTERFACE fclass_report)
+target_link_libraries(fclass_engine INTERFACE fclass_io)
 install(TARGETS fclass_engine EXPORT fclassTargets)
