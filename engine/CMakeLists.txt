@@ -4,6 +4,7 @@ add_subdirectory(core)
 add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(report)
+add_subdirectory(scanner)
 
 # fclass::engine: everything, for consumers of find_package(fclass).
 add_library(fclass_engine INTERFACE)
@@ -12,4 +13,5 @@ set_target_properties(fclass_engine PROPERTIES EXPORT_NAME engine)
 target_link_libraries(fclass_engine INTERFACE fclass_core fclass_model)
 target_link_libraries(fclass_engine INTERFACE fclass_report)
 target_link_libraries(fclass_engine INTERFACE fclass_io)
+target_link_libraries(fclass_engine INTERFACE fclass_scanner)
 install(TARGETS fclass_engine EXPORT fclassTargets)

@@ -4,6 +4,7 @@ fclass_add_module(io
     pcd_reader.cpp
     ply_reader.cpp
     xyz_reader.cpp
+    pcd_writer.cpp
   PUBLIC_DEPS fclass::core Eigen3::Eigen
   PRIVATE_DEPS ${PCL_LIBRARIES})
 # PCL stays private: its headers are only included by .cpp files.
