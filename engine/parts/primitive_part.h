@@ -11,8 +11,30 @@ namespace fclass {
 
 enum class PartKind { kStick, kPlate };
 
+/// "stick" or "plate".
+inline const char* partKindName(PartKind k) { return k == PartKind::kStick ? "stick" : "plate"; }
+
 /// Which quadric describes a part's points best (paper: cylinders, ellipsoids, cones).
 enum class QuadricType { kNone, kPlane, kCylinder, kCone, kSphere, kEllipsoid };
+
+/// "none", "plane", "cylinder", "cone", "sphere" or "ellipsoid".
+inline const char* quadricTypeName(QuadricType t) {
+  switch (t) {
+    case QuadricType::kPlane:
+      return "plane";
+    case QuadricType::kCylinder:
+      return "cylinder";
+    case QuadricType::kCone:
+      return "cone";
+    case QuadricType::kSphere:
+      return "sphere";
+    case QuadricType::kEllipsoid:
+      return "ellipsoid";
+    case QuadricType::kNone:
+      break;
+  }
+  return "none";
+}
 
 struct QuadricFit {
   QuadricType type = QuadricType::kNone;
@@ -21,6 +43,12 @@ struct QuadricFit {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< unit; cylinder/cone axis, plane normal
   double radius = 0;      ///< m; cylinder/sphere radius (cone: at center)
   double half_angle = 0;  ///< rad; cone only
+  /// Ellipsoid only: semi-axis lengths (m) along the columns of `rotation` (unit).
+  Eigen::Vector3d semi_axes = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  /// Selection score: max(residual_rms, noise floor) × (1 + penalty × extra parameters);
+  /// the smallest wins (see quadric_fit.h).
+  double score = 0;
 };
 
 /// A stick (one dimension much larger than the others) or a plate (two similar, one
@@ -52,6 +80,14 @@ struct PrimitivePart {
   /// Deformed plate: 9 points — 4 corners, 4 edge midpoints, centre of mass (paper fig. 6).
   std::vector<Eigen::Vector3d> representative_points;
   double min_z = 0, max_z = 0;  ///< m, height range above the support plane
+  /// Centre of the oriented bounding box spanned by `axes` and `extents` (m).
+  Eigen::Vector3d box_center = Eigen::Vector3d::Zero();
+  /// Elongation used for the stick/plate decision: max(extents(0)/extents(1), L²/area)
+  /// with L the geodesic length over the surface (dimensionless, ≥ 1).
+  double elongation = 1;
+  /// m; local surface roughness (median rms of small patches to their planes): the
+  /// sensor noise level seen on this part.
+  double roughness = 0;
 };
 
 /// How two parts meet in the range image (paper section 4.1).
@@ -60,6 +96,13 @@ enum class Connection {
   kOccluded,      ///< a depth jump: one passes behind the other; may touch, unseen
   kDisconnected,  ///< not adjacent, or adjacent across a real gap
 };
+
+/// "connected", "occluded" or "disconnected".
+inline const char* connectionName(Connection c) {
+  return c == Connection::kConnected  ? "connected"
+         : c == Connection::kOccluded ? "occluded"
+                                      : "disconnected";
+}
 
 struct PartRelation {
   int a = -1, b = -1;  ///< part ids, a < b

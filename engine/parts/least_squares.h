@@ -1,0 +1,61 @@
+// A small, deterministic Levenberg–Marquardt solver with a forward-difference Jacobian,
+// for the geometric refinement of quadric and circle fits (a few parameters, up to a
+// few thousand residuals).
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <cmath>
+
+namespace fclass {
+
+/// Minimises Σ r_i(x)² from the start `x`. `residuals(x, r)` fills `r` (size m) and may
+/// return false for an invalid parameter vector (the step is then rejected).
+/// Returns the final parameters; `final_rms` (optional) receives sqrt(mean r²).
+template <class F>
+Eigen::VectorXd levenbergMarquardt(F residuals, Eigen::VectorXd x, int m, int max_iterations = 30,
+                                   double* final_rms = nullptr) {
+  const int n = static_cast<int>(x.size());
+  Eigen::VectorXd r(m), r_try(m), r_h(m);
+  if (!residuals(x, r)) {
+    if (final_rms) *final_rms = INFINITY;
+    return x;
+  }
+  double cost = r.squaredNorm();
+  double lambda = 1e-3;
+  Eigen::MatrixXd J(m, n);
+  for (int it = 0; it < max_iterations; ++it) {
+    for (int j = 0; j < n; ++j) {
+      const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
+      Eigen::VectorXd xh = x;
+      xh[j] += h;
+      if (!residuals(xh, r_h)) r_h = r;
+      J.col(j) = (r_h - r) / h;
+    }
+    const Eigen::MatrixXd JtJ = J.transpose() * J;
+    const Eigen::VectorXd g = J.transpose() * r;
+    bool improved = false;
+    for (int tries = 0; tries < 10 && !improved; ++tries) {
+      Eigen::MatrixXd A = JtJ;
+      A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-12).matrix();
+      const Eigen::VectorXd dx = A.ldlt().solve(-g);
+      const Eigen::VectorXd x_try = x + dx;
+      if (dx.allFinite() && residuals(x_try, r_try) && r_try.squaredNorm() < cost) {
+        const double gain = cost - r_try.squaredNorm();
+        x = x_try;
+        r = r_try;
+        cost = r.squaredNorm();
+        lambda = std::max(lambda / 3, 1e-9);
+        improved = true;
+        if (gain < 1e-12 * (cost + 1e-30)) it = max_iterations;
+      } else {
+        lambda *= 4;
+      }
+    }
+    if (!improved) break;
+  }
+  if (final_rms) *final_rms = std::sqrt(cost / std::max(1, m));
+  return x;
+}
+
+}  // namespace fclass

@@ -1,0 +1,46 @@
+// Fitting one primitive part (paper section 4.1) to a point set: principal axes,
+// extents, stick/plate decision, proper/deformed, convexity toward the sensor, quadric,
+// representative points, area and height range.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "engine/parts/primitive_part.h"
+#include "engine/parts/quadric_fit.h"
+
+namespace fclass {
+
+struct PartFitOptions {
+  /// A part is a stick when its elongation (max(e0/e1, L²/area), L = geodesic length
+  /// along the surface) is at least this: one dimension "considerably larger" (paper
+  /// 3.2). A rectangle of aspect a has elongation ≈ a + 1/a; 4 → aspect ≥ ~3.7.
+  double stick_elongation = 4.0;
+  /// Plates are deformed when sqrt(rms_plane² − roughness²) / extents(0) exceeds this
+  /// (≈ a 2 mm sag over 10 cm).
+  double plate_deformation = 0.02;
+  /// Sticks are deformed when the rms distance of their skeleton (geodesic path) to its
+  /// straight line, divided by the length, exceeds this.
+  double stick_deformation = 0.05;
+  /// Fraction of points trimmed at each end of every axis for extents and heights, so
+  /// that a few stray returns do not inflate dimensions.
+  double trim_fraction = 0.002;
+  /// Voxel side for area, geodesic length and roughness: max(voxel_spacing_factor ·
+  /// point spacing, extents(0) / max_voxels_per_length) (m).
+  double voxel_spacing_factor = 2.5;
+  double max_voxels_per_length = 120;
+  QuadricFitOptions quadric;
+};
+
+/// Fits a part to `points[i]` for i in `indices` (object frame, metres). `sensor_origin`
+/// (same frame) orients normals and decides convexity. `normals` (optional, one unit
+/// vector per entry of `points`, NaN allowed) feeds the cylinder axis estimate; when
+/// empty, normals are estimated from the points. `point_area` (optional, m² per entry of
+/// `points`, e.g. the pixel footprint) gives the area; when empty the area is estimated
+/// from voxel occupancy. The part's `id` is left at -1.
+PrimitivePart fitPart(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& indices,
+                      const Eigen::Vector3d& sensor_origin, const PartFitOptions& options = {},
+                      const std::vector<Eigen::Vector3d>& normals = {},
+                      const std::vector<double>& point_area = {});
+
+}  // namespace fclass

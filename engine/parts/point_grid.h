@@ -1,0 +1,58 @@
+// A hashed voxel grid over a point set: neighbourhood queries and voxel occupancy for
+// part measurements (area, geodesic length, local roughness, normals).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace fclass {
+
+/// Buckets points (any frame, metres) into cubic voxels of side `cell` (m). Voxels are
+/// kept in first-seen order so that every traversal is deterministic.
+class PointGrid {
+ public:
+  using Key = std::array<int, 3>;
+
+  /// `points`: the point set (not copied; must outlive the grid). `indices`: the subset
+  /// to bucket (all points when empty). `cell` > 0.
+  PointGrid(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& indices,
+            double cell);
+
+  double cell() const { return cell_; }
+  int voxelCount() const { return static_cast<int>(voxels_.size()); }
+  /// Point indices (into the point set) of voxel `v`, in input order.
+  const std::vector<int>& voxelPoints(int v) const { return voxels_[v].points; }
+  const Key& voxelKey(int v) const { return voxels_[v].key; }
+  /// Mean of the voxel's points.
+  const Eigen::Vector3d& voxelCentroid(int v) const { return voxels_[v].centroid; }
+  /// Index of the voxel with `key`, or -1.
+  int find(const Key& key) const;
+  Key keyOf(const Eigen::Vector3d& p) const;
+  /// Voxels in the 3×3×3 block around voxel v (excluding v itself), ascending index.
+  std::vector<int> neighbourVoxels(int v) const;
+  /// Point indices within `radius` (m) of p; radius ≤ cell·r_cells searches r_cells
+  /// voxels around p's voxel. Ascending index order.
+  std::vector<int> pointsWithin(const Eigen::Vector3d& p, double radius) const;
+
+ private:
+  struct Voxel {
+    Key key;
+    std::vector<int> points;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const {
+      return (static_cast<size_t>(k[0]) * 73856093u) ^ (static_cast<size_t>(k[1]) * 19349663u) ^
+             (static_cast<size_t>(k[2]) * 83492791u);
+    }
+  };
+  const std::vector<Eigen::Vector3d>& pts_;
+  double cell_;
+  std::vector<Voxel> voxels_;
+  std::unordered_map<Key, int, KeyHash> index_;
+};
+
+}  // namespace fclass

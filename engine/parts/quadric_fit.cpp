@@ -1,0 +1,391 @@
+#include "engine/parts/quadric_fit.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "engine/parts/least_squares.h"
+
+namespace fclass {
+namespace {
+
+std::vector<Eigen::Vector3d> subsample(const std::vector<Eigen::Vector3d>& pts, int max_points) {
+  if (static_cast<int>(pts.size()) <= max_points) return pts;
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(max_points);
+  const double stride = static_cast<double>(pts.size()) / max_points;
+  for (int i = 0; i < max_points; ++i) out.push_back(pts[static_cast<size_t>(i * stride)]);
+  return out;
+}
+
+std::vector<Eigen::Vector3d> subsampleLike(const std::vector<Eigen::Vector3d>& v, size_t n_pts,
+                                           int max_points) {
+  if (v.size() != n_pts) return {};
+  return subsample(v, max_points);
+}
+
+struct Pca {
+  Eigen::Vector3d mean;
+  Eigen::Matrix3d axes;      // columns, largest variance first
+  Eigen::Vector3d variance;  // descending
+};
+
+Pca pca(const std::vector<Eigen::Vector3d>& pts) {
+  Pca r;
+  r.mean.setZero();
+  for (const auto& p : pts) r.mean += p;
+  r.mean /= static_cast<double>(std::max<size_t>(1, pts.size()));
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+  for (const auto& p : pts) c += (p - r.mean) * (p - r.mean).transpose();
+  c /= static_cast<double>(std::max<size_t>(1, pts.size()));
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c);
+  for (int i = 0; i < 3; ++i) {
+    r.axes.col(i) = es.eigenvectors().col(2 - i);
+    r.variance[i] = std::max(0.0, es.eigenvalues()[2 - i]);
+  }
+  return r;
+}
+
+double largestExtent(const std::vector<Eigen::Vector3d>& pts) {
+  if (pts.empty()) return 0;
+  Eigen::Vector3d lo = pts[0], hi = pts[0];
+  for (const auto& p : pts) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return (hi - lo).norm();
+}
+
+double rmsOver(const QuadricFit& q, const std::vector<Eigen::Vector3d>& pts) {
+  double s = 0;
+  for (const auto& p : pts) {
+    const double d = quadricDistance(q, p);
+    s += d * d;
+  }
+  return std::sqrt(s / std::max<size_t>(1, pts.size()));
+}
+
+/// Two unit vectors completing `a` to a right-handed orthonormal frame.
+void basisAround(const Eigen::Vector3d& a, Eigen::Vector3d& u, Eigen::Vector3d& v) {
+  const Eigen::Vector3d t =
+      std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  u = a.cross(t).normalized();
+  v = a.cross(u).normalized();
+}
+
+/// Kasa algebraic circle fit of 2D points; returns false when degenerate.
+bool circle2d(const std::vector<Eigen::Vector2d>& q, Eigen::Vector2d& c, double& r) {
+  if (q.size() < 3) return false;
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (const auto& p : q) {
+    const Eigen::Vector3d row(p.x(), p.y(), 1.0);
+    A += row * row.transpose();
+    b -= row * p.squaredNorm();
+  }
+  const Eigen::Vector3d s = A.ldlt().solve(b);
+  if (!s.allFinite()) return false;
+  c = Eigen::Vector2d(-s[0] / 2, -s[1] / 2);
+  const double r2 = c.squaredNorm() - s[2];
+  if (!(r2 > 0)) return false;
+  r = std::sqrt(r2);
+  return true;
+}
+
+bool sane(const QuadricFit& q, double extent, const QuadricFitOptions& o) {
+  if (!q.center.allFinite() || !q.axis.allFinite() || !std::isfinite(q.residual_rms)) return false;
+  const double lim = o.max_radius_factor * std::max(extent, 1e-6);
+  switch (q.type) {
+    case QuadricType::kCylinder:
+    case QuadricType::kSphere:
+      return q.radius > 0 && q.radius < lim;
+    case QuadricType::kCone:
+      return std::isfinite(q.radius) && std::abs(q.radius) < lim &&
+             std::abs(q.half_angle) < 1.4;  // < ~80°: steeper is a plane
+    case QuadricType::kEllipsoid:
+      return q.semi_axes.allFinite() && q.semi_axes.minCoeff() > 0 && q.semi_axes.maxCoeff() < lim;
+    case QuadricType::kPlane:
+      return true;
+    case QuadricType::kNone:
+      break;
+  }
+  return false;
+}
+
+struct CylinderParams {
+  Eigen::Vector3d a0, u0, v0, m;
+  Eigen::Vector3d axis(const Eigen::VectorXd& x) const {
+    return (a0 + x[0] * u0 + x[1] * v0).normalized();
+  }
+  Eigen::Vector3d point(const Eigen::VectorXd& x) const { return m + x[2] * u0 + x[3] * v0; }
+};
+
+QuadricFit cylinderFrom(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& axis0,
+                        const Eigen::Vector3d& mean) {
+  QuadricFit q;
+  CylinderParams cp;
+  cp.a0 = axis0.normalized();
+  basisAround(cp.a0, cp.u0, cp.v0);
+  cp.m = mean;
+  std::vector<Eigen::Vector2d> proj;
+  proj.reserve(pts.size());
+  for (const auto& p : pts) proj.emplace_back((p - mean).dot(cp.u0), (p - mean).dot(cp.v0));
+  Eigen::Vector2d c2;
+  double r0;
+  if (!circle2d(proj, c2, r0)) return q;
+  Eigen::VectorXd x(5);
+  x << 0, 0, c2.x(), c2.y(), r0;
+  const int m = static_cast<int>(pts.size());
+  auto res = [&](const Eigen::VectorXd& xx, Eigen::VectorXd& r) {
+    if (!(xx[4] > 0)) return false;
+    const Eigen::Vector3d a = cp.axis(xx), c = cp.point(xx);
+    for (int i = 0; i < m; ++i) {
+      const Eigen::Vector3d d = pts[i] - c;
+      r[i] = (d - d.dot(a) * a).norm() - xx[4];
+    }
+    return true;
+  };
+  double rms;
+  x = levenbergMarquardt(res, x, m, 40, &rms);
+  q.type = QuadricType::kCylinder;
+  q.axis = cp.axis(x);
+  // Report the axis point at the points' mean height.
+  const Eigen::Vector3d c = cp.point(x);
+  q.center = c + (mean - c).dot(q.axis) * q.axis;
+  q.radius = x[4];
+  q.residual_rms = rms;
+  return q;
+}
+
+}  // namespace
+
+int quadricDof(QuadricType t) {
+  switch (t) {
+    case QuadricType::kPlane:
+      return 3;
+    case QuadricType::kSphere:
+      return 4;
+    case QuadricType::kCylinder:
+      return 5;
+    case QuadricType::kCone:
+      return 6;
+    case QuadricType::kEllipsoid:
+      return 9;
+    case QuadricType::kNone:
+      break;
+  }
+  return 0;
+}
+
+double quadricDistance(const QuadricFit& q, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d d = p - q.center;
+  switch (q.type) {
+    case QuadricType::kPlane:
+      return std::abs(d.dot(q.axis));
+    case QuadricType::kSphere:
+      return std::abs(d.norm() - q.radius);
+    case QuadricType::kCylinder:
+      return std::abs((d - d.dot(q.axis) * q.axis).norm() - q.radius);
+    case QuadricType::kCone: {
+      const double h = d.dot(q.axis);
+      const double rho = (d - h * q.axis).norm();
+      const double t = std::tan(q.half_angle);
+      return std::abs(rho - (q.radius + h * t)) / std::sqrt(1 + t * t);
+    }
+    case QuadricType::kEllipsoid: {
+      const Eigen::Vector3d l = q.rotation.transpose() * d;
+      const double s = l.cwiseQuotient(q.semi_axes).norm();
+      if (s < 1e-12) return q.semi_axes.minCoeff();
+      return std::abs(l.norm() * (1 - 1 / s));
+    }
+    case QuadricType::kNone:
+      break;
+  }
+  return INFINITY;
+}
+
+QuadricFit fitPlane(const std::vector<Eigen::Vector3d>& pts) {
+  QuadricFit q;
+  if (pts.size() < 3) return q;
+  const Pca p = pca(pts);
+  q.type = QuadricType::kPlane;
+  q.center = p.mean;
+  q.axis = p.axes.col(2);
+  q.residual_rms = std::sqrt(p.variance[2]);
+  return q;
+}
+
+QuadricFit fitSphere(const std::vector<Eigen::Vector3d>& all, const QuadricFitOptions& o) {
+  QuadricFit q;
+  if (all.size() < 4) return q;
+  const std::vector<Eigen::Vector3d> pts = subsample(all, o.max_fit_points);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : pts) mean += p;
+  mean /= static_cast<double>(pts.size());
+  // Algebraic: |p|² + D·p + E = 0 (centred for conditioning).
+  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d b = Eigen::Vector4d::Zero();
+  for (const auto& p0 : pts) {
+    const Eigen::Vector3d p = p0 - mean;
+    const Eigen::Vector4d row(p.x(), p.y(), p.z(), 1.0);
+    A += row * row.transpose();
+    b -= row * p.squaredNorm();
+  }
+  const Eigen::Vector4d s = A.ldlt().solve(b);
+  if (!s.allFinite()) return q;
+  Eigen::Vector3d c = -s.head<3>() / 2;
+  const double r2 = c.squaredNorm() - s[3];
+  if (!(r2 > 0)) return q;
+  Eigen::VectorXd x(4);
+  x << c.x(), c.y(), c.z(), std::sqrt(r2);
+  const int m = static_cast<int>(pts.size());
+  auto res = [&](const Eigen::VectorXd& xx, Eigen::VectorXd& r) {
+    if (!(xx[3] > 0)) return false;
+    for (int i = 0; i < m; ++i) r[i] = (pts[i] - mean - xx.head<3>()).norm() - xx[3];
+    return true;
+  };
+  x = levenbergMarquardt(res, x, m, 30);
+  q.type = QuadricType::kSphere;
+  q.center = mean + x.head<3>();
+  q.radius = x[3];
+  q.axis = Eigen::Vector3d::UnitZ();
+  q.residual_rms = rmsOver(q, all);
+  return q;
+}
+
+QuadricFit fitCylinder(const std::vector<Eigen::Vector3d>& all,
+                       const std::vector<Eigen::Vector3d>& all_normals,
+                       const QuadricFitOptions& o) {
+  QuadricFit best;
+  if (all.size() < 6) return best;
+  const std::vector<Eigen::Vector3d> pts = subsample(all, o.max_fit_points);
+  const std::vector<Eigen::Vector3d> normals =
+      subsampleLike(all_normals, all.size(), o.max_fit_points);
+  const Pca p = pca(pts);
+  std::vector<Eigen::Vector3d> candidates = {p.axes.col(0), p.axes.col(1), p.axes.col(2)};
+  if (!normals.empty()) {
+    Eigen::Matrix3d nn = Eigen::Matrix3d::Zero();
+    for (const auto& n : normals)
+      if (n.allFinite()) nn += n * n.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(nn);
+    candidates.insert(candidates.begin(), es.eigenvectors().col(0));
+  }
+  const double extent = largestExtent(pts);
+  for (const Eigen::Vector3d& a : candidates) {
+    QuadricFit q = cylinderFrom(pts, a, p.mean);
+    if (q.type == QuadricType::kNone || !sane(q, extent, o)) continue;
+    if (best.type == QuadricType::kNone || q.residual_rms < best.residual_rms) best = q;
+  }
+  if (best.type != QuadricType::kNone) best.residual_rms = rmsOver(best, all);
+  return best;
+}
+
+QuadricFit fitCone(const std::vector<Eigen::Vector3d>& all,
+                   const std::vector<Eigen::Vector3d>& normals, const QuadricFitOptions& o) {
+  QuadricFit q;
+  if (all.size() < 7) return q;
+  const QuadricFit cyl = fitCylinder(all, normals, o);
+  if (cyl.type != QuadricType::kCylinder) return q;
+  const std::vector<Eigen::Vector3d> pts = subsample(all, o.max_fit_points);
+  CylinderParams cp;
+  cp.a0 = cyl.axis;
+  basisAround(cp.a0, cp.u0, cp.v0);
+  cp.m = cyl.center;
+  Eigen::VectorXd x(6);
+  x << 0, 0, 0, 0, cyl.radius, 0;
+  const int m = static_cast<int>(pts.size());
+  auto res = [&](const Eigen::VectorXd& xx, Eigen::VectorXd& r) {
+    const Eigen::Vector3d a = cp.axis(xx), c = cp.point(xx);
+    const double norm = std::sqrt(1 + xx[5] * xx[5]);
+    for (int i = 0; i < m; ++i) {
+      const Eigen::Vector3d d = pts[i] - c;
+      const double h = d.dot(a);
+      r[i] = ((d - h * a).norm() - (xx[4] + h * xx[5])) / norm;
+    }
+    return true;
+  };
+  x = levenbergMarquardt(res, x, m, 40);
+  q.type = QuadricType::kCone;
+  q.axis = cp.axis(x);
+  q.center = cp.point(x);
+  q.radius = x[4];
+  q.half_angle = std::atan(x[5]);
+  q.residual_rms = rmsOver(q, all);
+  if (!sane(q, largestExtent(pts), o) || q.radius <= 0) q.type = QuadricType::kNone;
+  return q;
+}
+
+QuadricFit fitEllipsoid(const std::vector<Eigen::Vector3d>& all, const QuadricFitOptions& o) {
+  QuadricFit q;
+  if (all.size() < 10) return q;
+  const std::vector<Eigen::Vector3d> pts = subsample(all, o.max_fit_points);
+  const Pca p = pca(pts);
+  const QuadricFit sph = fitSphere(pts, o);
+  const double extent = largestExtent(pts);
+  const Eigen::Vector3d c0 =
+      sph.type == QuadricType::kSphere && sane(sph, extent, o) ? sph.center : p.mean;
+  const double r0 =
+      sph.type == QuadricType::kSphere && sane(sph, extent, o) ? sph.radius : extent / 2;
+  const Eigen::Matrix3d R0 = p.axes;
+  Eigen::VectorXd x(9);
+  x << 0, 0, 0, 0, 0, 0, std::log(r0), std::log(r0), std::log(r0);
+  const int m = static_cast<int>(pts.size());
+  auto rotation = [&](const Eigen::VectorXd& xx) {
+    const Eigen::Vector3d w = xx.head<3>();
+    const double ang = w.norm();
+    const Eigen::Matrix3d dR = ang < 1e-12 ? Eigen::Matrix3d::Identity()
+                                           : Eigen::AngleAxisd(ang, w / ang).toRotationMatrix();
+    return Eigen::Matrix3d(R0 * dR);
+  };
+  auto res = [&](const Eigen::VectorXd& xx, Eigen::VectorXd& r) {
+    if (xx.tail<3>().maxCoeff() > 5 || xx.tail<3>().minCoeff() < -12) return false;
+    const Eigen::Matrix3d R = rotation(xx);
+    const Eigen::Vector3d ax = xx.tail<3>().array().exp();
+    const Eigen::Vector3d c = c0 + xx.segment<3>(3);
+    for (int i = 0; i < m; ++i) {
+      const Eigen::Vector3d l = R.transpose() * (pts[i] - c);
+      const double s = l.cwiseQuotient(ax).norm();
+      r[i] = s < 1e-12 ? ax.minCoeff() : l.norm() * (1 - 1 / s);
+    }
+    return true;
+  };
+  x = levenbergMarquardt(res, x, m, 40);
+  q.type = QuadricType::kEllipsoid;
+  q.rotation = rotation(x);
+  q.semi_axes = x.tail<3>().array().exp();
+  q.center = c0 + x.segment<3>(3);
+  Eigen::Index imax;
+  q.semi_axes.maxCoeff(&imax);
+  q.axis = q.rotation.col(imax);
+  q.radius = q.semi_axes.maxCoeff();
+  q.residual_rms = rmsOver(q, all);
+  if (!sane(q, extent, o)) q.type = QuadricType::kNone;
+  return q;
+}
+
+std::vector<QuadricFit> fitQuadrics(const std::vector<Eigen::Vector3d>& pts,
+                                    const std::vector<Eigen::Vector3d>& normals,
+                                    const QuadricFitOptions& o) {
+  std::vector<QuadricFit> fits = {fitPlane(pts), fitSphere(pts, o), fitCylinder(pts, normals, o),
+                                  fitCone(pts, normals, o), fitEllipsoid(pts, o)};
+  const double extent = largestExtent(pts);
+  std::vector<QuadricFit> out;
+  for (QuadricFit& q : fits) {
+    if (q.type == QuadricType::kNone || !sane(q, extent, o)) continue;
+    q.score = std::max(q.residual_rms, o.noise_floor) *
+              (1 + o.complexity_penalty * (quadricDof(q.type) - 3));
+    out.push_back(q);
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const QuadricFit& a, const QuadricFit& b) { return a.score < b.score; });
+  return out;
+}
+
+QuadricFit fitBestQuadric(const std::vector<Eigen::Vector3d>& pts,
+                          const std::vector<Eigen::Vector3d>& normals, const QuadricFitOptions& o) {
+  std::vector<QuadricFit> fits = fitQuadrics(pts, normals, o);
+  return fits.empty() ? QuadricFit{} : fits.front();
+}
+
+}  // namespace fclass

@@ -1,0 +1,78 @@
+#include "engine/parts/quadric_fit.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "tests/parts/synthetic_shapes.h"
+
+using Catch::Detail::Approx;
+using namespace fclass;
+using namespace fclass::test;
+
+TEST_CASE("a plane is fitted as a plane") {
+  const auto pts = rectangle(0.3, 0.2, 0.005, oblique(), {0, 0, 0.2}, 0.0005);
+  const QuadricFit q = fitBestQuadric(pts);
+  CHECK(q.type == QuadricType::kPlane);
+  CHECK(std::abs(q.axis.dot(oblique().col(2))) == Approx(1).margin(1e-4));
+  CHECK(q.residual_rms == Approx(0.0005).epsilon(0.2));
+}
+
+TEST_CASE("a noisy cylinder patch gives its radius within 3%") {
+  const auto pts = cylinderPatch(0.04, M_PI / 3, 0.1, 0.002, 0.0005);
+  const QuadricFit c = fitCylinder(pts);
+  REQUIRE(c.type == QuadricType::kCylinder);
+  CHECK(c.radius == Approx(0.04).epsilon(0.03));
+  CHECK(c.center.head<2>().norm() < 0.002);
+  CHECK(fitBestQuadric(pts).type == QuadricType::kCylinder);
+}
+
+TEST_CASE("a sphere cap gives its radius") {
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i <= 40; ++i)
+    for (int j = 0; j <= 40; ++j) {
+      const double th = 0.8 * i / 40, ph = 2 * M_PI * j / 40;
+      pts.push_back(Eigen::Vector3d(0.1, 0.2, 0.3) +
+                    0.1 * Eigen::Vector3d(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph),
+                                          std::cos(th)));
+    }
+  const QuadricFit s = fitSphere(pts);
+  REQUIRE(s.type == QuadricType::kSphere);
+  CHECK(s.radius == Approx(0.1).epsilon(0.01));
+  CHECK((s.center - Eigen::Vector3d(0.1, 0.2, 0.3)).norm() < 0.001);
+  CHECK(fitBestQuadric(pts).type == QuadricType::kSphere);
+}
+
+TEST_CASE("a cone patch gives its half angle") {
+  // Radius 4 cm at z = 0 growing with tan(20°), 15 cm tall.
+  std::vector<Eigen::Vector3d> pts;
+  const double t = std::tan(20 * M_PI / 180);
+  for (int i = 0; i <= 60; ++i)
+    for (int k = 0; k <= 75; ++k) {
+      const double a = -1.2 + 2.4 * i / 60, z = -0.075 + 0.15 * k / 75;
+      const double r = 0.04 + z * t;
+      pts.emplace_back(r * std::cos(a), r * std::sin(a), z);
+    }
+  const QuadricFit c = fitCone(pts);
+  REQUIRE(c.type == QuadricType::kCone);
+  CHECK(std::abs(c.half_angle) == Approx(20 * M_PI / 180).epsilon(0.05));
+  CHECK(c.residual_rms < 1e-4);
+  CHECK(fitBestQuadric(pts).type == QuadricType::kCone);
+}
+
+TEST_CASE("quadric distances are exact on the surfaces") {
+  QuadricFit cyl;
+  cyl.type = QuadricType::kCylinder;
+  cyl.radius = 0.05;
+  cyl.axis = Eigen::Vector3d::UnitZ();
+  CHECK(quadricDistance(cyl, {0.08, 0, 3}) == Approx(0.03));
+  QuadricFit e;
+  e.type = QuadricType::kEllipsoid;
+  e.semi_axes = {0.3, 0.2, 0.1};
+  CHECK(quadricDistance(e, {0, 0.2, 0}) == Approx(0).margin(1e-12));
+  CHECK(quadricDistance(e, {0, 0, 0.15}) == Approx(0.05));
+  CHECK(quadricDof(QuadricType::kCone) == 6);
+}
+
+TEST_CASE("too few points give no quadric") {
+  CHECK(fitBestQuadric({{0, 0, 0}, {1, 0, 0}}).type == QuadricType::kNone);
+}
