@@ -8,7 +8,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 const std::vector<Unit>& unitTable() {
-  static const std::vector<Unit> table = {
+  static const std::vector<Unit> units = {
       {"m", Dimension::kLength, 1.0},   {"cm", Dimension::kLength, 1e-2},
       {"mm", Dimension::kLength, 1e-3}, {"m2", Dimension::kArea, 1.0},
       {"cm2", Dimension::kArea, 1e-4},  {"mm2", Dimension::kArea, 1e-6},
@@ -17,7 +17,7 @@ const std::vector<Unit>& unitTable() {
       {"rad", Dimension::kAngle, 1.0},  {"deg", Dimension::kAngle, kPi / 180.0},
       {"1", Dimension::kNone, 1.0},
   };
-  return table;
+  return units;
 }
 }  // namespace
 

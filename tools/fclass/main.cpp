@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   for (fclass::cli::AddCommand add : fclass::cli::commandManifest()) add(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command that reported its own problems on stderr
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::cerr << "fclass: " << e.what() << "\n";

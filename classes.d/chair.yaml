@@ -1,0 +1,53 @@
+# yaml-language-server: $schema=../schemas/class.schema.json
+# A chair (paper 3.1, 4.3.2, fig. 11): a seat at sitting height, supported stably by a
+# support to ground, with an optional back support perpendicular to and connected to
+# the seat, leaving room for the sitter. A stool is a chair without a back.
+format_version: 1
+class: chair
+primary_function: sittability
+description: something a person sits on
+prior: 0.1
+parts:
+  seat:
+    recognizer: placeable
+    p_given_not_class: 0.3
+    params:
+      area: {trapezoid: [0.05, 0.09, 0.35, 0.6], units: m2}
+      length: {trapezoid: [0.25, 0.33, 0.75, 1.0], units: m}
+      width: {trapezoid: [0.2, 0.28, 0.65, 0.9], units: m}
+      height_above_ground: {trapezoid: [0.25, 0.35, 0.62, 0.85], units: m}
+      tilt: {gaussian: {mean: 0, sigma: 12}, units: deg}
+      max_deformation: 0.12
+      clearance_above: {value: 0.25, units: m}
+  back_support:
+    recognizer: placeable
+    optional: true
+    p_given_not_class: 0.3
+    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks]
+    params:
+      area: {trapezoid: [0.02, 0.05, 0.4, 0.7], units: m2}
+      width: {trapezoid: [0.15, 0.25, 0.7, 1.0], units: m}
+      height_above_ground: {trapezoid: [0.45, 0.6, 1.2, 1.5], units: m}
+      tilt: {gaussian: {mean: 90, sigma: 20}, units: deg}
+      max_deformation: 0.2
+      max_attachment_gap: {value: 5, units: cm}
+  support_to_ground:
+    recognizer: support_to_ground
+    p_given_not_class: 0.25
+    design_patterns: [four_legs, three_legs, one_leg_with_base, blob]
+    params:
+      height: {trapezoid: [0.25, 0.35, 0.62, 0.85], units: m}
+      leg_thickness: {uniform: [0.008, 0.12], units: m}
+      min_support_fraction: 0.6
+relations:
+  - {relation: perpendicular, parts: [seat, back_support], params: {tolerance: {value: 25, units: deg}},
+     p_given_class: 0.95, p_given_not_class: 0.3}
+  - {relation: connected, parts: [seat, back_support], p_given_class: 0.9, p_given_not_class: 0.4}
+  - {relation: connected, parts: [support_to_ground, seat], p_given_class: 0.95, p_given_not_class: 0.5}
+  - {relation: supports_stably, parts: [support_to_ground, seat], p_given_class: 0.95, p_given_not_class: 0.3}
+cues:
+  - {from: seat, give: supported_surface, to: [support_to_ground]}
+  - {from: seat, give: attachment, to: [back_support]}
+  - {from: support_to_ground, give: support_top, to: [seat]}
+whole_object_tests:
+  - {test: room_for_sitter, parts: [seat, back_support, support_to_ground]}

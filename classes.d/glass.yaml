@@ -1,0 +1,15 @@
+# yaml-language-server: $schema=../schemas/class.schema.json
+# A glass: a container with an open top to drink from, nothing to grasp it by.
+format_version: 1
+class: glass
+primary_function: drinking from a held container
+prior: 0.1
+parts:
+  container:
+    recognizer: container
+    p_given_not_class: 0.3
+    params:
+      height: {trapezoid: [0.05, 0.07, 0.22, 0.28], units: m}
+      diameter: {trapezoid: [0.035, 0.05, 0.1, 0.13], units: m}
+      capacity: {trapezoid: [50, 100, 600, 900], units: ml}
+      aperture_tilt: {gaussian: {mean: 0, sigma: 15}, units: deg}

@@ -1,0 +1,33 @@
+# yaml-language-server: $schema=../schemas/class.schema.json
+# A table (paper 4.3.2): a flat, undeformed top at table height held stably by a
+# support to ground.
+format_version: 1
+class: table
+primary_function: placing things at working height
+prior: 0.1
+parts:
+  top:
+    recognizer: placeable
+    p_given_not_class: 0.3
+    design_patterns: [single_plate, side_by_side_plates]
+    params:
+      area: {trapezoid: [0.15, 0.25, 3.0, 5.0], units: m2}
+      length: {trapezoid: [0.4, 0.55, 2.5, 3.5], units: m}
+      width: {trapezoid: [0.3, 0.4, 1.5, 2.0], units: m}
+      height_above_ground: {trapezoid: [0.35, 0.45, 0.85, 1.1], units: m}
+      tilt: {gaussian: {mean: 0, sigma: 6}, units: deg}
+      max_deformation: 0.04
+      clearance_above: {value: 0.1, units: m}
+  support_to_ground:
+    recognizer: support_to_ground
+    p_given_not_class: 0.25
+    params:
+      height: {trapezoid: [0.35, 0.45, 0.85, 1.1], units: m}
+      leg_thickness: {uniform: [0.01, 0.6], units: m}
+      min_support_fraction: 0.5
+relations:
+  - {relation: connected, parts: [support_to_ground, top], p_given_class: 0.95, p_given_not_class: 0.5}
+  - {relation: supports_stably, parts: [support_to_ground, top], p_given_class: 0.95, p_given_not_class: 0.3}
+cues:
+  - {from: top, give: supported_surface, to: [support_to_ground]}
+  - {from: support_to_ground, give: support_top, to: [top]}

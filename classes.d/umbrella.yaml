@@ -1,0 +1,31 @@
+# yaml-language-server: $schema=../schemas/class.schema.json
+# An umbrella: a shaft (a central axis) holding a canopy over the person or the place
+# it shelters, with a handle or a base. A closed umbrella shows only the shaft with the
+# furled canopy around it, so the canopy is optional.
+format_version: 1
+class: umbrella
+primary_function: sheltering from rain or sun
+prior: 0.03
+parts:
+  shaft:
+    recognizer: central_axis
+    p_given_not_class: 0.4
+    params:
+      length: {trapezoid: [0.4, 0.6, 2.4, 3.0], units: m}
+      thickness: {trapezoid: [0.01, 0.015, 0.12, 0.2], units: m}
+      tilt: {gaussian: {mean: 0, sigma: 20}, units: deg}
+      max_deformation: 0.1
+  canopy:
+    recognizer: placeable
+    optional: true
+    design_patterns: [single_plate]
+    params:
+      area: {trapezoid: [0.3, 0.5, 8.0, 12.0], units: m2}
+      height_above_ground: {trapezoid: [0.5, 0.8, 2.5, 3.0], units: m}
+      tilt: {gaussian: {mean: 0, sigma: 20}, units: deg}
+      max_deformation: 0.5
+relations:
+  - {relation: above, parts: [canopy, shaft], p_given_class: 0.95, p_given_not_class: 0.5}
+  - {relation: connected, parts: [shaft, canopy], p_given_class: 0.9, p_given_not_class: 0.4}
+cues:
+  - {from: shaft, give: attachment, to: [canopy]}

@@ -1,0 +1,22 @@
+# yaml-language-server: $schema=../schemas/design_pattern.schema.json
+# Popular realizations of a placeable (paper 3.2, fig. 9): one plate, or plates or
+# sticks side by side in one surface (slats of a bench, boards of a table).
+format_version: 1
+generic_part: placeable
+patterns:
+  single_plate:
+    realization: single_plate
+    prior: 0.8
+  side_by_side_plates:
+    realization: side_by_side
+    prior: 0.15
+    params:
+      members: plates
+      max_gap: {value: 3, units: cm}
+  side_by_side_sticks:
+    realization: side_by_side
+    prior: 0.05
+    params:
+      members: sticks
+      min_members: 3
+      max_gap: {value: 2, units: cm}

@@ -1,0 +1,24 @@
+# yaml-language-server: $schema=../schemas/design_pattern.schema.json
+# Popular realizations of a support to ground (paper 3.3, fig. 10): four legs are
+# more common than three, and ten legs are not a chair's design pattern at all.
+format_version: 1
+generic_part: support_to_ground
+description: what holds a part stably at a height above the ground
+patterns:
+  four_legs:
+    realization: legs
+    prior: 0.45
+    params: {count: 4}
+  three_legs:
+    realization: legs
+    prior: 0.2
+    params: {count: 3}
+  one_leg_with_base:
+    realization: leg_with_base
+    prior: 0.15
+    params:
+      max_centre_offset: {value: 5, units: cm}
+  blob:
+    realization: blob
+    prior: 0.2
+    params: {min_footprint_fraction: 0.5}

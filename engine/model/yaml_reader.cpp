@@ -1,0 +1,177 @@
+#include "engine/model/yaml_reader.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "engine/core/registry.h"
+
+namespace fclass {
+
+namespace {
+std::string nodeTypeName(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "'" + n.Scalar().substr(0, 40) + "'";
+    default:
+      return "an undefined value";
+  }
+}
+
+bool isIdentifier(const std::string& s) {
+  if (s.empty() || !(s[0] >= 'a' && s[0] <= 'z')) return false;
+  for (char c : s)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  return true;
+}
+}  // namespace
+
+const YamlField* YamlFields::get(const std::string& name) const {
+  for (const YamlField& f : items)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+std::string joinPath(const std::string& a, const std::string& b) {
+  return a.empty() ? b : a + "." + b;
+}
+
+std::string indexPath(const std::string& a, size_t i) { return a + "[" + std::to_string(i) + "]"; }
+
+std::string quoteNode(const YAML::Node& node) { return nodeTypeName(node); }
+
+SourceLocation YamlReader::at(const YAML::Node& node) const {
+  const YAML::Mark m = node.Mark();
+  if (m.is_null()) return {file_, 0, 0};
+  return {file_, m.line + 1, m.column + 1};
+}
+
+void YamlReader::error(const YAML::Node& node, const std::string& key_path,
+                       const std::string& message) {
+  error(at(node), key_path, message);
+}
+
+void YamlReader::error(SourceLocation where, const std::string& key_path,
+                       const std::string& message) {
+  diagnostics_.push_back({std::move(where), key_path, message});
+}
+
+std::optional<YamlFields> YamlReader::mapping(const YAML::Node& node, const std::string& path,
+                                              const std::vector<std::string>& allowed,
+                                              const std::vector<std::string>& required) {
+  if (!node.IsMap()) {
+    error(node, path, "expected a mapping, got " + nodeTypeName(node));
+    return std::nullopt;
+  }
+  YamlFields out;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const YAML::Node key = it->first;
+    if (!key.IsScalar()) {
+      error(key, path, "keys must be plain names, got " + nodeTypeName(key));
+      continue;
+    }
+    const std::string name = key.Scalar();
+    if (const YamlField* first = out.get(name)) {
+      const SourceLocation f = at(first->key);
+      error(key, joinPath(path, name),
+            "duplicate key '" + name + "' (first at line " + std::to_string(f.line) + ")");
+      continue;
+    }
+    bool known = allowed.empty();
+    for (const std::string& a : allowed) known = known || a == name;
+    if (!known) {
+      error(key, joinPath(path, name),
+            "unknown key '" + name + "'; expected one of: " + joinIds(allowed));
+      continue;
+    }
+    out.items.push_back({name, key, it->second});
+  }
+  for (const std::string& r : required)
+    if (!out.get(r)) error(node, path, "missing required key '" + r + "'");
+  return out;
+}
+
+std::optional<double> YamlReader::number(const YAML::Node& node, const std::string& path) {
+  if (node.IsScalar()) {
+    const std::string& s = node.Scalar();
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (!s.empty() && end && *end == '\0' && std::isfinite(v)) return v;
+  }
+  error(node, path, "expected a number, got " + nodeTypeName(node));
+  return std::nullopt;
+}
+
+std::optional<double> YamlReader::numberIn(const YAML::Node& node, const std::string& path,
+                                           double lo, double hi) {
+  std::optional<double> v = number(node, path);
+  if (!v) return std::nullopt;
+  if (*v < lo || *v > hi) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "must be within [%g, %g], got %g", lo, hi, *v);
+    error(node, path, buf);
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<long long> YamlReader::integer(const YAML::Node& node, const std::string& path) {
+  if (node.IsScalar()) {
+    const std::string& s = node.Scalar();
+    char* end = nullptr;
+    const long long v = std::strtoll(s.c_str(), &end, 10);
+    if (!s.empty() && end && *end == '\0') return v;
+  }
+  error(node, path, "expected a whole number, got " + nodeTypeName(node));
+  return std::nullopt;
+}
+
+std::optional<bool> YamlReader::boolean(const YAML::Node& node, const std::string& path) {
+  if (node.IsScalar()) {
+    const std::string& s = node.Scalar();
+    if (s == "true") return true;
+    if (s == "false") return false;
+  }
+  error(node, path, "expected true or false, got " + nodeTypeName(node));
+  return std::nullopt;
+}
+
+std::optional<std::string> YamlReader::text(const YAML::Node& node, const std::string& path) {
+  if (node.IsScalar()) return node.Scalar();
+  error(node, path, "expected text, got " + nodeTypeName(node));
+  return std::nullopt;
+}
+
+std::optional<std::string> YamlReader::identifier(const YAML::Node& node, const std::string& path) {
+  if (node.IsScalar() && isIdentifier(node.Scalar())) return node.Scalar();
+  error(node, path,
+        "expected a name of lower-case letters, digits and '_' (starting with a letter), got " +
+            nodeTypeName(node));
+  return std::nullopt;
+}
+
+std::optional<std::vector<std::string>> YamlReader::identifierList(const YAML::Node& node,
+                                                                   const std::string& path) {
+  if (!node.IsSequence()) {
+    error(node, path, "expected a list of names, got " + nodeTypeName(node));
+    return std::nullopt;
+  }
+  std::vector<std::string> out;
+  bool ok = true;
+  for (size_t i = 0; i < node.size(); ++i) {
+    std::optional<std::string> id = identifier(node[i], indexPath(path, i));
+    if (id)
+      out.push_back(*id);
+    else
+      ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+}  // namespace fclass

@@ -1,0 +1,12 @@
+// central_axis: a possibly deformed stick that unifies the other parts of a symmetric object (a
+// fuselage, an umbrella shaft), paper 4.3.1.
+#pragma once
+
+#include "engine/model/component_spec.h"
+
+namespace fclass {
+
+/// Declaration: parameters, realizations, cues. Reads nothing; writes attachment.
+ComponentSpec centralAxisSpec();
+
+}  // namespace fclass

@@ -1,0 +1,12 @@
+// container: a concavity that can hold contents — a cylindrical part or a convex and a concave
+// plate in occlusion, with an aperture (paper 4.2, 4.3.1).
+#pragma once
+
+#include "engine/model/component_spec.h"
+
+namespace fclass {
+
+/// Declaration: parameters, realizations, cues. Reads nothing; writes attachment.
+ComponentSpec containerSpec();
+
+}  // namespace fclass

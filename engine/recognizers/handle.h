@@ -1,0 +1,11 @@
+// handle: a part that lets a person grasp the object it is attached to (paper 4.3.1).
+#pragma once
+
+#include "engine/model/component_spec.h"
+
+namespace fclass {
+
+/// Declaration: parameters, realizations, cues. Reads attachment; writes nothing.
+ComponentSpec handleSpec();
+
+}  // namespace fclass

@@ -1,0 +1,13 @@
+// placeable: a flat part on which something is placed (a seat, a back support, a
+// table top, a bed), paper sections 3.1 and 4.3.1.
+#pragma once
+
+#include "engine/model/component_spec.h"
+
+namespace fclass {
+
+/// Declaration: parameters, realizations, cues. Reads support_top and attachment;
+/// writes supported_surface and attachment.
+ComponentSpec placeableSpec();
+
+}  // namespace fclass

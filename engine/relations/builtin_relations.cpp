@@ -1,0 +1,23 @@
+#include "engine/relations/builtin_relations.h"
+
+#include "engine/relations/above.h"
+#include "engine/relations/all_connected_to.h"
+#include "engine/relations/clear_above.h"
+#include "engine/relations/connected.h"
+#include "engine/relations/normals_perpendicular.h"
+#include "engine/relations/parallel.h"
+#include "engine/relations/perpendicular.h"
+#include "engine/relations/room_for_sitter.h"
+#include "engine/relations/similar_size.h"
+#include "engine/relations/supports_stably.h"
+
+namespace fclass {
+
+void addBuiltinRelations(Catalog& catalog) {
+  for (ComponentSpec (*declare)() :
+       {aboveSpec, connectedSpec, normalsPerpendicularSpec, parallelSpec, perpendicularSpec,
+        similarSizeSpec, supportsStablySpec, allConnectedToSpec, clearAboveSpec, roomForSitterSpec})
+    catalog.add(declare());
+}
+
+}  // namespace fclass

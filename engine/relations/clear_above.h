@@ -1,0 +1,12 @@
+// clear_above: whole-object test that nothing stands on a surface (paper 5.5: an object put on the
+// seat).
+#pragma once
+
+#include "engine/model/component_spec.h"
+
+namespace fclass {
+
+/// Declaration: parameters and roles.
+ComponentSpec clearAboveSpec();
+
+}  // namespace fclass

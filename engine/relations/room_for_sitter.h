@@ -1,0 +1,12 @@
+// room_for_sitter: whole-object test that a seat, its back and its support leave room for a sitting
+// person's body and legs (paper 3.4).
+#pragma once
+
+#include "engine/model/component_spec.h"
+
+namespace fclass {
+
+/// Declaration: parameters and roles.
+ComponentSpec roomForSitterSpec();
+
+}  // namespace fclass
