@@ -12,3 +12,4 @@ add_executable(fclass-check fclass/check_main.cpp)
 target_link_libraries(fclass-check PRIVATE fclass_cli_check fclass_warnings)
 
 install(TARGETS fclass fclass-check RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_subdirectory(bench)

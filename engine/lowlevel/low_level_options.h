@@ -33,6 +33,10 @@ struct LowLevelOptions {
   /// A candidate's oriented normal must leave at most this fraction of the
   /// non-inlier points below it (the support plane hides what is under it).
   double max_below_fraction = 0.08;
+  /// ... or at most this many times the points above it (stacked objects).
+  double max_below_to_above = 1.0;
+  /// Points support a plane only if their normal is within this angle of the plane's.
+  double plane_normal_tolerance_deg = 25;
   /// Minimum inliers of a support plane, as a fraction of the valid points.
   double min_plane_fraction = 0.05;
   /// Percentile (0..100) of point heights along a given up that places a synthetic
@@ -41,11 +45,14 @@ struct LowLevelOptions {
 
   // --- Object isolation -------------------------------------------------------------
   /// Points less than this above the plane (plus the inlier band) are removed with it.
-  double min_height_above_plane = 0.004;  ///< m
-  double cluster_tolerance_base = 0.006;  ///< m, max gap between cluster neighbours
-  double cluster_tolerance_factor = 0.01; ///< 1/m, · range²
-  int cluster_window = 2;                 ///< px, neighbour window radius on grids
-  int min_cluster_points = 50;            ///< smaller clusters are dropped as noise
+  double min_height_above_plane = 0.004;   ///< m
+  double cluster_tolerance_base = 0.006;   ///< m, max gap between cluster neighbours
+  double cluster_tolerance_factor = 0.01;  ///< 1/m, · range²
+  int cluster_window = 2;                  ///< px, neighbour window radius on grids
+  int min_cluster_points = 50;             ///< smaller clusters are dropped as noise
+  /// Plane-level patches bounded mostly (this fraction) by object points belong to the
+  /// object (a container's inside bottom); see Isolation::recovered.
+  double enclosed_ground_fraction = 0.75;
 
   // --- Normals ----------------------------------------------------------------------
   /// m, half-size of the neighbourhood on the surface; converted per pixel to a grid
@@ -56,10 +63,10 @@ struct LowLevelOptions {
   int normal_k = 16;           ///< neighbours on unorganized scans
 
   // --- Edges ------------------------------------------------------------------------
-  double jump_threshold_base = 0.004;    ///< m, depth jump between neighbours at range 0
-  double jump_threshold_factor = 0.02;   ///< 1/m, · range²
-  double crease_curvature = 0.035;       ///< surface variation above which a point is a crease
-  double crease_angle_deg = 25;          ///< normal angle across 2 px marking a crease
+  double jump_threshold_base = 0.004;   ///< m, depth jump between neighbours at range 0
+  double jump_threshold_factor = 0.02;  ///< 1/m, · range²
+  double crease_curvature = 0.035;      ///< surface variation above which a point is a crease
+  double crease_angle_deg = 25;         ///< normal angle across 2 px marking a crease
 
   // --- Region growing ---------------------------------------------------------------
   double smooth_angle_deg = 10;  ///< max normal angle between neighbours in one region
@@ -67,9 +74,9 @@ struct LowLevelOptions {
   int unorganized_k = 8;         ///< neighbours per point in the unorganized graph
 
   // --- Region graph -----------------------------------------------------------------
-  int graph_window = 2;            ///< px, links across up to this many pixels (and holes)
-  int min_boundary_links = 3;      ///< fewer links: not adjacent
-  double connected_fraction = 0.5; ///< continuous link fraction making a pair connected
+  int graph_window = 2;                 ///< px, links across up to this many pixels (and holes)
+  int min_boundary_links = 3;           ///< fewer links: not adjacent
+  double connected_fraction = 0.5;      ///< continuous link fraction making a pair connected
   double occlusion_consistency = 0.75;  ///< fraction of jump links with the same nearer side
 
   /// False with a one-line reason naming the field, its value and the bound.

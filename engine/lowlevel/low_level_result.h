@@ -22,20 +22,22 @@ enum class UpSource {
   kSupportPlane,  ///< a support plane was detected in the scan; up = its normal
   kGiven,         ///< `--up X,Y,Z` was given and no plane along it was found
   kGivenPlane,    ///< `--up` was given and a support plane along it was found
+  kAssumed,       ///< no `--up`, no plane found: up = LowLevelOptions::expected_up
 };
 
 /// The plane the object stands on, `normal · p + offset = 0` for points p on it.
 struct SupportPlane {
   /// True when a plane was found in the data (kSupportPlane, kGivenPlane). When false
-  /// (kGiven) the plane is synthetic: normal = the given up, through the lowest valid
-  /// points along up (a low percentile of their heights), and nothing was removed.
+  /// (kGiven, kAssumed) the plane is synthetic: normal = the given (or expected) up,
+  /// through the lowest valid points along it (a low percentile of their heights), and
+  /// nothing is removed as ground.
   bool found = false;
   UpSource source = UpSource::kSupportPlane;
   Eigen::Vector3d normal = -Eigen::Vector3d::UnitY();  ///< unit, sensor frame, points up
-  double offset = 0;  ///< m; height of the sensor origin above the plane
-  int inlier_count = 0;     ///< scan points within the inlier band of the plane
-  double rms = 0;           ///< m, rms distance of the inliers to the plane
-  std::vector<int> inliers; ///< indices of the plane's points (empty when !found)
+  double offset = 0;         ///< m; height of the sensor origin above the plane
+  int inlier_count = 0;      ///< scan points within the inlier band of the plane
+  double rms = 0;            ///< m, rms distance of the inliers to the plane
+  std::vector<int> inliers;  ///< indices of the plane's points (empty when !found)
 
   /// Signed height of `p` (m, sensor frame) above the plane, positive on the up side.
   double height(const Eigen::Vector3d& p) const { return normal.dot(p) + offset; }
@@ -67,7 +69,7 @@ struct ObjectFrame {
 struct Cluster {
   std::vector<int> point_indices;                      ///< into Scan::points, ascending
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< m, sensor frame
-  double max_height = 0;  ///< m, highest point above the support plane
+  double max_height = 0;                               ///< m, highest point above the support plane
 };
 
 /// Bits of `LowLevelResult::edge_flags`.
@@ -84,10 +86,10 @@ struct Region {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< m, sensor frame
   /// Unit mean of the point normals, oriented toward the sensor, sensor frame.
   Eigen::Vector3d mean_normal = Eigen::Vector3d::Zero();
-  double mean_curvature = 0;  ///< mean surface variation λ0/(λ0+λ1+λ2), in [0, 1/3]
-  double mean_range = 0;      ///< m, mean distance of the points from the sensor origin
-  int jump_edge_points = 0;   ///< points of the region flagged kJumpEdge
-  int crease_edge_points = 0; ///< points of the region flagged kCreaseEdge
+  double mean_curvature = 0;   ///< mean surface variation λ0/(λ0+λ1+λ2), in [0, 1/3]
+  double mean_range = 0;       ///< m, mean distance of the points from the sensor origin
+  int jump_edge_points = 0;    ///< points of the region flagged kJumpEdge
+  int crease_edge_points = 0;  ///< points of the region flagged kCreaseEdge
 };
 
 /// How two adjacent regions meet (paper section 4.1).

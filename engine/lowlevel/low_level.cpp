@@ -1,0 +1,97 @@
+#include "engine/lowlevel/low_level.h"
+
+#include <algorithm>
+#include <chrono>
+#include <iterator>
+#include <string>
+
+#include "engine/core/error.h"
+#include "engine/lowlevel/crease_edges.h"
+#include "engine/lowlevel/jump_edges.h"
+#include "engine/lowlevel/neighbourhood.h"
+#include "engine/lowlevel/normals.h"
+#include "engine/lowlevel/object_frame.h"
+#include "engine/lowlevel/object_isolation.h"
+#include "engine/lowlevel/region_graph.h"
+#include "engine/lowlevel/region_growing.h"
+#include "engine/lowlevel/support_plane.h"
+
+namespace fclass {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point* t) {
+  const auto now = Clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - *t).count();
+  *t = now;
+  return ms;
+}
+
+}  // namespace
+
+LowLevelResult runLowLevel(const Scan& scan, const LowLevelOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("low-level options: " + why);
+  const SourceLocation where{scan.source, 0, 0};
+  if (scan.validCount() < static_cast<std::size_t>(options.min_cluster_points))
+    throw InputError(where, "only " + std::to_string(scan.validCount()) +
+                                " valid points: too few to find an object");
+
+  LowLevelResult res;
+  const auto start = Clock::now();
+  auto t = start;
+  const std::vector<float> ranges = pointRanges(scan);
+  const Neighbourhood neighbours =
+      scan.organized() ? Neighbourhood::grid(scan)
+                       : Neighbourhood::knn(scan, std::max(options.normal_k, options.unorganized_k),
+                                            options.unorganized_k);
+  res.timing.neighbourhood_ms = msSince(&t);
+
+  // Normals of every valid point: the plane finder checks them, the regions use them.
+  std::vector<char> mask(scan.points.size(), 0);
+  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = !Scan::isHole(scan.points[i]);
+  NormalField field = estimateNormals(scan, ranges, mask, neighbours, options);
+  res.timing.normals_ms = msSince(&t);
+
+  res.ground = findSupportPlane(scan, ranges, &field.normals, options);
+  res.up = res.ground.normal;
+  res.timing.support_plane_ms = msSince(&t);
+
+  Isolation iso = isolateObjects(scan, ranges, res.ground, neighbours, options);
+  if (iso.clusters.empty())
+    throw InputError(where, "no object above the support plane (no cluster of at least " +
+                                std::to_string(options.min_cluster_points) + " points)");
+  if (!iso.recovered.empty()) {  // enclosed patches are object, not ground
+    std::vector<int> kept;
+    std::set_difference(res.ground.inliers.begin(), res.ground.inliers.end(), iso.recovered.begin(),
+                        iso.recovered.end(), std::back_inserter(kept));
+    res.ground.inliers = std::move(kept);
+    res.ground.inlier_count = static_cast<int>(res.ground.inliers.size());
+  }
+  res.clusters = std::move(iso.clusters);
+  res.cluster_of = std::move(iso.cluster_of);
+  res.object_indices = res.clusters.front().point_indices;
+  res.frame = makeObjectFrame(res.ground, res.clusters.front().centroid);
+  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = res.cluster_of[i] >= 0;
+  res.timing.isolation_ms = msSince(&t);
+
+  res.edge_flags.assign(scan.points.size(), 0);
+  markJumpEdges(ranges, mask, neighbours, options, &res.edge_flags);
+  markCreaseEdges(field.curvature, mask, options, &res.edge_flags);
+  res.timing.edges_ms = msSince(&t);
+
+  res.regions = growRegions(scan, ranges, field, res.edge_flags, res.cluster_of, neighbours,
+                            options, &res.region_of);
+  res.timing.regions_ms = msSince(&t);
+
+  res.graph = buildRegionGraph(scan, ranges, res.region_of, neighbours, options);
+  res.timing.graph_ms = msSince(&t);
+
+  res.normals = std::move(field.normals);
+  res.curvature = std::move(field.curvature);
+  res.timing.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return res;
+}
+
+}  // namespace fclass

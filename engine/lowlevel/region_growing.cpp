@@ -1,0 +1,139 @@
+#include "engine/lowlevel/region_growing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "engine/lowlevel/jump_edges.h"
+
+namespace fclass {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& ranges,
+                                const NormalField& field, const std::vector<std::uint8_t>& flags,
+                                const std::vector<int>& cluster_of, const Neighbourhood& neighbours,
+                                const LowLevelOptions& options, std::vector<int>* region_of_out) {
+  const int n = static_cast<int>(scan.points.size());
+  std::vector<int>& label = *region_of_out;
+  label.assign(n, -1);
+  const float cos_smooth = static_cast<float>(std::cos(options.smooth_angle_deg * kPi / 180));
+  auto hasNormal = [&](int i) { return std::isfinite(field.normals[i].x()); };
+  auto continuous = [&](int i, int j, int steps) {
+    return cluster_of[j] == cluster_of[i] && !isDepthJump(options, ranges[i], ranges[j], steps);
+  };
+  auto smooth = [&](int i, int j) {
+    return hasNormal(i) && hasNormal(j) && field.normals[i].dot(field.normals[j]) >= cos_smooth;
+  };
+
+  std::vector<int> queue;
+  queue.reserve(n);
+  std::vector<int> sizes;
+  // 1. Cores between edges.
+  auto grow = [&](bool respect_edges) {
+    for (int s = 0; s < n; ++s) {
+      if (label[s] >= 0 || cluster_of[s] < 0 || !hasNormal(s)) continue;
+      if (respect_edges && flags[s]) continue;
+      const int id = static_cast<int>(sizes.size());
+      sizes.push_back(0);
+      queue.clear();
+      queue.push_back(s);
+      label[s] = id;
+      for (std::size_t head = 0; head < queue.size(); ++head) {
+        const int i = queue[head];
+        ++sizes[id];
+        neighbours.forEachDirect(i, [&](int j, int steps) {
+          if (label[j] >= 0 || cluster_of[j] < 0) return;
+          if (respect_edges && flags[j]) return;
+          if (!continuous(i, j, steps) || !smooth(i, j)) return;
+          label[j] = id;
+          queue.push_back(j);
+        });
+      }
+    }
+  };
+  auto dissolveSmall = [&] {
+    for (int i = 0; i < n; ++i)
+      if (label[i] >= 0 && sizes[label[i]] < options.min_region_points) label[i] = -1;
+  };
+  auto dilate = [&] {
+    queue.clear();
+    for (int i = 0; i < n; ++i)
+      if (label[i] >= 0) queue.push_back(i);
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const int i = queue[head];
+      neighbours.forEachDirect(i, [&](int j, int steps) {
+        if (label[j] >= 0 || cluster_of[j] < 0 || !continuous(i, j, steps)) return;
+        label[j] = label[i];
+        queue.push_back(j);
+      });
+    }
+  };
+  grow(true);
+  dissolveSmall();
+  dilate();
+  // 4. Islands no core reached.
+  grow(false);
+  // Recount (dilation changed sizes), dissolve small islands and fill from neighbours.
+  std::fill(sizes.begin(), sizes.end(), 0);
+  for (int i = 0; i < n; ++i)
+    if (label[i] >= 0) ++sizes[label[i]];
+  dissolveSmall();
+  dilate();
+  // Points reachable but without normals can only be joined by dilation; the rest stay -1.
+
+  // Renumber: by cluster, then by first point index.
+  std::fill(sizes.begin(), sizes.end(), 0);
+  for (int i = 0; i < n; ++i)
+    if (label[i] >= 0) ++sizes[label[i]];
+  std::vector<int> first(sizes.size(), n);
+  for (int i = n - 1; i >= 0; --i)
+    if (label[i] >= 0) first[label[i]] = i;
+  std::vector<int> order;
+  for (std::size_t r = 0; r < sizes.size(); ++r)
+    if (sizes[r] >= options.min_region_points) order.push_back(static_cast<int>(r));
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const int ca = cluster_of[first[a]], cb = cluster_of[first[b]];
+    return ca != cb ? ca < cb : first[a] < first[b];
+  });
+  std::vector<int> renumber(sizes.size(), -1);
+  for (std::size_t k = 0; k < order.size(); ++k) renumber[order[k]] = static_cast<int>(k);
+  std::vector<Region> regions(order.size());
+  for (int i = 0; i < n; ++i) {
+    if (label[i] < 0) continue;
+    label[i] = renumber[label[i]];
+    if (label[i] >= 0) regions[label[i]].point_indices.push_back(i);
+  }
+  for (std::size_t k = 0; k < regions.size(); ++k) {
+    Region& r = regions[k];
+    r.id = static_cast<int>(k);
+    r.cluster = cluster_of[r.point_indices.front()];
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero(), nsum = Eigen::Vector3d::Zero();
+    double csum = 0, rsum = 0;
+    int with_normal = 0;
+    for (int i : r.point_indices) {
+      sum += scan.points[i].cast<double>();
+      rsum += ranges[i];
+      if (hasNormal(i)) {
+        nsum += field.normals[i].cast<double>();
+        csum += field.curvature[i];
+        ++with_normal;
+      }
+      if (flags[i] & kJumpEdge) ++r.jump_edge_points;
+      if (flags[i] & kCreaseEdge) ++r.crease_edge_points;
+    }
+    const double cnt = static_cast<double>(r.point_indices.size());
+    r.centroid = sum / cnt;
+    r.mean_range = rsum / cnt;
+    if (with_normal > 0) {
+      r.mean_normal = nsum.normalized();
+      r.mean_curvature = csum / with_normal;
+    }
+  }
+  return regions;
+}
+
+}  // namespace fclass

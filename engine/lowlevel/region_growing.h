@@ -1,0 +1,35 @@
+// Region growing into an over-segmentation (the first steps of the UE algorithm the
+// paper follows: edges first, then smooth regions between them).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/io/scan.h"
+#include "engine/lowlevel/low_level_options.h"
+#include "engine/lowlevel/low_level_result.h"
+#include "engine/lowlevel/neighbourhood.h"
+#include "engine/lowlevel/normals.h"
+
+namespace fclass {
+
+/// Grows regions over the points with cluster_of[i] ≥ 0 and fills `region_of`.
+///
+/// 1. Cores: from seeds in index order, flood-fill over direct-neighbour links between
+///    edge-free points (no kJumpEdge / kCreaseEdge) of the same cluster with no depth
+///    jump and normals within smooth_angle_deg.
+/// 2. Cores smaller than min_region_points are dissolved.
+/// 3. The remaining points (edge bands, dissolved cores) join the nearest core by a
+///    breadth-first dilation over depth-continuous links within their cluster, so a
+///    crease band splits down its middle and no region crosses a jump.
+/// 4. What no core reaches (islands behind jumps) is grown the same way ignoring the
+///    edge flags; islands smaller than min_region_points stay unlabelled (-1).
+///
+/// Regions are ordered by cluster, then by first point index; their statistics
+/// (centroid, mean normal, curvature, range, edge counts) are filled in.
+std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& ranges,
+                                const NormalField& field, const std::vector<std::uint8_t>& flags,
+                                const std::vector<int>& cluster_of, const Neighbourhood& neighbours,
+                                const LowLevelOptions& options, std::vector<int>* region_of);
+
+}  // namespace fclass

@@ -1,0 +1,239 @@
+#include "engine/lowlevel/support_plane.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+
+#include "engine/core/error.h"
+#include "engine/lowlevel/neighbourhood.h"
+
+namespace fclass {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// A small deterministic generator (SplitMix64): identical sequences on every platform,
+/// unlike std::uniform_int_distribution.
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
+
+ private:
+  std::uint64_t state_;
+};
+
+struct Plane {
+  Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+  double d = 0;
+  double height(const Eigen::Vector3f& p) const { return n.dot(p.cast<double>()) + d; }
+};
+
+/// Least-squares plane through the points `idx` (PCA: normal = smallest eigenvector).
+bool fitPlane(const Scan& scan, const std::vector<int>& idx, Plane* plane, double* rms) {
+  if (idx.size() < 3) return false;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (int i : idx) mean += scan.points[i].cast<double>();
+  mean /= static_cast<double>(idx.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int i : idx) {
+    const Eigen::Vector3d q = scan.points[i].cast<double>() - mean;
+    cov += q * q.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  if (es.info() != Eigen::Success) return false;
+  const Eigen::Vector3d n = es.eigenvectors().col(0).normalized();
+  if (plane->n.dot(n) < 0) {
+    plane->n = -n;
+  } else {
+    plane->n = n;
+  }
+  plane->d = -plane->n.dot(mean);
+  if (rms) *rms = std::sqrt(std::max(0.0, es.eigenvalues()(0)) / static_cast<double>(idx.size()));
+  return true;
+}
+
+struct Candidate {
+  Plane plane;
+  std::vector<int> inliers;
+  int above = 0, below = 0;
+  int support = 0;  ///< inliers whose normals agree with the plane
+  double rms = 0;
+  bool accepted = false;
+  std::string why;
+};
+
+}  // namespace
+
+double planeBand(const LowLevelOptions& options, double range) {
+  return depthThreshold(options.plane_threshold_base, options.plane_threshold_factor, range);
+}
+
+SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges,
+                              const std::vector<Eigen::Vector3f>* normals,
+                              const LowLevelOptions& options) {
+  const float cos_normal =
+      static_cast<float>(std::cos(options.plane_normal_tolerance_deg * kPi / 180));
+  // A point supports a plane hypothesis when it lies in the band and, if normals are
+  // known, its normal agrees with the plane's (either orientation).
+  auto agrees = [&](int i, const Eigen::Vector3d& n) {
+    if (!normals) return true;
+    const Eigen::Vector3f& ni = (*normals)[i];
+    if (!std::isfinite(ni.x())) return false;
+    return std::abs(ni.dot(n.cast<float>())) >= cos_normal;
+  };
+  std::vector<int> valid;
+  valid.reserve(scan.points.size());
+  for (std::size_t i = 0; i < scan.points.size(); ++i)
+    if (!Scan::isHole(scan.points[i])) valid.push_back(static_cast<int>(i));
+  const std::size_t n_valid = valid.size();
+  if (n_valid < 3) throw InputError(SourceLocation{scan.source, 0, 0}, "fewer than 3 valid points");
+
+  const bool given = options.up.has_value();
+  const Eigen::Vector3d reference =
+      given ? options.up->normalized() : options.expected_up.normalized();
+  const double max_angle =
+      (given ? options.given_up_tolerance_deg : options.max_tilt_from_expected_deg) * kPi / 180;
+  const Eigen::Vector3d origin = scan.sensor_origin.cast<double>();
+
+  // Deterministic subsample for hypothesis scoring.
+  const std::size_t m = std::min<std::size_t>(n_valid, options.ransac_sample_points);
+  std::vector<int> sample(m);
+  for (std::size_t k = 0; k < m; ++k) sample[k] = valid[k * n_valid / m];
+  std::vector<float> band(m);
+  for (std::size_t k = 0; k < m; ++k)
+    band[k] = static_cast<float>(planeBand(options, ranges[sample[k]]));
+
+  Rng rng(options.ransac_seed);
+  std::vector<Candidate> candidates;
+  std::vector<char> used(m, 0);
+  for (int p = 0; p < options.max_planes; ++p) {
+    std::vector<int> remaining;
+    for (std::size_t k = 0; k < m; ++k)
+      if (!used[k]) remaining.push_back(static_cast<int>(k));
+    if (remaining.size() < 3 ||
+        remaining.size() < options.min_plane_fraction * static_cast<double>(m))
+      break;
+    Plane best;
+    int best_count = 0;
+    const double log_fail = std::log(1 - 0.999);
+    int needed = options.ransac_iterations;
+    for (int it = 0; it < needed && it < options.ransac_iterations; ++it) {
+      const int a = remaining[rng.below(remaining.size())];
+      const int b = remaining[rng.below(remaining.size())];
+      const int c = remaining[rng.below(remaining.size())];
+      if (a == b || b == c || a == c) continue;
+      const Eigen::Vector3d pa = scan.points[sample[a]].cast<double>();
+      const Eigen::Vector3d nrm = (scan.points[sample[b]].cast<double>() - pa)
+                                      .cross(scan.points[sample[c]].cast<double>() - pa);
+      if (nrm.norm() < 1e-12) continue;
+      Plane h;
+      h.n = nrm.normalized();
+      h.d = -h.n.dot(pa);
+      int count = 0;
+      for (int k : remaining)
+        if (std::abs(h.height(scan.points[sample[k]])) <= band[k] && agrees(sample[k], h.n))
+          ++count;
+      if (count > best_count) {
+        best_count = count;
+        best = h;
+        const double w = static_cast<double>(count) / static_cast<double>(remaining.size());
+        const double denom = std::log(std::max(1e-12, 1 - w * w * w));
+        needed = std::max(50, static_cast<int>(std::ceil(log_fail / denom)));
+      }
+    }
+    if (best_count < 3) break;
+    // Refine on the subsample inliers, then on every valid point, twice.
+    Candidate cand;
+    cand.plane = best;
+    std::vector<int> inl;
+    for (int k : remaining)
+      if (std::abs(best.height(scan.points[sample[k]])) <= band[k] && agrees(sample[k], best.n))
+        inl.push_back(sample[k]);
+    fitPlane(scan, inl, &cand.plane, &cand.rms);
+    for (int pass = 0; pass < 2; ++pass) {
+      cand.inliers.clear();
+      for (int i : valid)
+        if (std::abs(cand.plane.height(scan.points[i])) <= planeBand(options, ranges[i]) &&
+            agrees(i, cand.plane.n))
+          cand.inliers.push_back(i);
+      if (!fitPlane(scan, cand.inliers, &cand.plane, &cand.rms)) break;
+    }
+    for (int k : remaining)
+      if (std::abs(cand.plane.height(scan.points[sample[k]])) <= band[k]) used[k] = 1;
+
+    // Orientation: toward the sensor, or along the given up.
+    const bool flip =
+        given ? cand.plane.n.dot(reference) < 0 : cand.plane.n.dot(origin) + cand.plane.d < 0;
+    if (flip) {
+      cand.plane.n = -cand.plane.n;
+      cand.plane.d = -cand.plane.d;
+    }
+    cand.inliers.clear();
+    for (int i : valid) {
+      const double h = cand.plane.height(scan.points[i]);
+      const double t = planeBand(options, ranges[i]);
+      if (std::abs(h) <= t) {
+        cand.inliers.push_back(i);
+        cand.support += agrees(i, cand.plane.n);
+      } else if (h > t)
+        ++cand.above;
+      else if (h < -2 * t)
+        ++cand.below;
+    }
+    const double angle = std::acos(std::clamp(cand.plane.n.dot(reference), -1.0, 1.0));
+    const double off_plane = static_cast<double>(n_valid - cand.inliers.size());
+    std::ostringstream why;
+    if (cand.support < options.min_plane_fraction * static_cast<double>(n_valid))
+      why << "too few inliers (" << cand.support << ")";
+    else if (angle > max_angle)
+      why << "normal " << angle * 180 / kPi << " deg from the expected up";
+    else if (cand.above < options.min_cluster_points)
+      why << "only " << cand.above << " points above it";
+    else if (cand.below > options.max_below_fraction * off_plane &&
+             cand.below > options.max_below_to_above * cand.above)
+      why << cand.below << " points below it";
+    cand.why = why.str();
+    cand.accepted = cand.why.empty();
+    candidates.push_back(std::move(cand));
+  }
+
+  SupportPlane out;
+  const Candidate* chosen = nullptr;
+  for (const Candidate& c : candidates)
+    if (c.accepted && (!chosen || c.support > chosen->support)) chosen = &c;
+  if (chosen) {
+    out.found = true;
+    out.source = given ? UpSource::kGivenPlane : UpSource::kSupportPlane;
+    out.normal = chosen->plane.n;
+    out.offset = chosen->plane.d;
+    out.inliers = chosen->inliers;
+    out.inlier_count = static_cast<int>(chosen->inliers.size());
+    out.rms = chosen->rms;
+    return out;
+  }
+  // Synthetic ground: normal = up through the lowest points.
+  std::vector<double> heights;
+  heights.reserve(n_valid);
+  for (int i : valid) heights.push_back(reference.dot(scan.points[i].cast<double>()));
+  const std::size_t k =
+      std::min(n_valid - 1, static_cast<std::size_t>(options.synthetic_ground_percentile / 100 *
+                                                     static_cast<double>(n_valid)));
+  std::nth_element(heights.begin(), heights.begin() + static_cast<std::ptrdiff_t>(k),
+                   heights.end());
+  out.found = false;
+  out.source = given ? UpSource::kGiven : UpSource::kAssumed;
+  out.normal = reference;
+  out.offset = -heights[k];
+  return out;
+}
+
+}  // namespace fclass
