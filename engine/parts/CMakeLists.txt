@@ -2,6 +2,11 @@ fclass_add_module(parts
   SOURCES
     point_grid.cpp
     quadric_fit.cpp
+    circle_fit.cpp
     part_fitting.cpp
+    region_merging.cpp
+    part_relations.cpp
+    blobs.cpp
+    containers.cpp
     space_oracle.cpp
   PUBLIC_DEPS fclass::core Eigen3::Eigen)

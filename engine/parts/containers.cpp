@@ -1,0 +1,172 @@
+#include "engine/parts/containers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "engine/parts/circle_fit.h"
+
+namespace fclass {
+namespace {
+
+bool isCurvedPlate(const PrimitivePart& p, int convexity) {
+  return p.kind == PartKind::kPlate && p.deformed && p.convexity == convexity;
+}
+
+/// The inner surface: deformed and concave. Seen through the opening it is often only a
+/// crescent, which the elongation test calls a (bent) stick, so either kind qualifies.
+bool isConcaveSurface(const PrimitivePart& p) { return p.deformed && p.convexity == -1; }
+
+bool axial(const QuadricFit& q) {
+  return q.type == QuadricType::kCylinder || q.type == QuadricType::kCone;
+}
+
+/// Heights of points along `axis` from `origin`.
+std::vector<double> heights(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& origin,
+                            const Eigen::Vector3d& axis) {
+  std::vector<double> h;
+  h.reserve(pts.size());
+  for (const auto& p : pts) h.push_back((p - origin).dot(axis));
+  return h;
+}
+
+double percentile(std::vector<double> v, double f) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t k =
+      std::min(v.size() - 1, static_cast<size_t>(std::floor(f * (v.size() - 1) + 0.5)));
+  return v[k];
+}
+
+/// Fills the aperture and size of `c` from the rim of `pts` along `axis` through `origin`
+/// (a point on the axis); `radius_hint` > 0 is used when the rim does not fit a circle.
+void fitAperture(Container& c, const std::vector<Eigen::Vector3d>& pts,
+                 const Eigen::Vector3d& origin, const Eigen::Vector3d& axis, double radius_hint,
+                 const ContainerOptions& o) {
+  const std::vector<double> h = heights(pts, origin, axis);
+  const double top = percentile(h, 0.995), bottom = std::min(0.0, percentile(h, 0.005));
+  c.height = top - bottom;  // from the support plane (h = 0) when standing on it
+  const double band = std::max(o.rim_band_min, o.rim_band * c.height);
+  std::vector<Eigen::Vector3d> rim;
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (h[i] >= top - band && h[i] <= top + band / 2) rim.push_back(pts[i]);
+  const Eigen::Vector3d axis_top = origin + top * axis;
+  Circle3d circle = fitCircleWithNormal(rim, axis);
+  const bool plausible = circle.valid && circle.radius > 0.2 * radius_hint &&
+                         circle.radius < 2.0 * std::max(radius_hint, 1e-3) &&
+                         (circle.center - axis_top).norm() < std::max(radius_hint, 0.01);
+  c.aperture_normal = axis;
+  if (plausible || radius_hint <= 0) {
+    c.aperture_center = circle.valid ? circle.center : axis_top;
+    c.aperture_radius = circle.valid ? circle.radius : 0;
+  } else {
+    c.aperture_center = axis_top;
+    c.aperture_radius = radius_hint;
+  }
+  // Place the centre on the rim plane (the circle fit centres it at the rim points' mean).
+  c.aperture_center += (top - (c.aperture_center - origin).dot(axis)) * axis;
+  c.capacity = M_PI * c.aperture_radius * c.aperture_radius * c.height;
+}
+
+/// Axis of the outer part oriented upward (or, for a lying part, toward the inner part).
+Eigen::Vector3d orientAxis(Eigen::Vector3d a, const Eigen::Vector3d& toward) {
+  if (std::abs(a.z()) >= 0.5) return a.z() < 0 ? -a : a;
+  return a.dot(toward) < 0 ? -a : a;
+}
+
+std::vector<Eigen::Vector3d> gather(const std::vector<Eigen::Vector3d>& points,
+                                    const std::vector<int>& idx) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(idx.size());
+  for (int i : idx) out.push_back(points[i]);
+  return out;
+}
+
+}  // namespace
+
+std::vector<Container> findContainers(const std::vector<PrimitivePart>& parts,
+                                      const std::vector<PartRelation>& relations,
+                                      const std::vector<Eigen::Vector3d>& points,
+                                      const SpaceOracle* oracle, const ContainerOptions& o) {
+  std::vector<Container> out;
+  std::set<int> used;
+  // (a) Convex outer + concave inner deformed plates in occlusion.
+  for (const PartRelation& r : relations) {
+    if (r.connection != Connection::kOccluded || r.min_distance > o.max_gap) continue;
+    for (int flip = 0; flip < 2; ++flip) {
+      const int io = flip ? r.b : r.a, ii = flip ? r.a : r.b;
+      const PrimitivePart& outer = parts[io];
+      const PrimitivePart& inner = parts[ii];
+      if (!isCurvedPlate(outer, 1) || !isConcaveSurface(inner)) continue;
+      if (used.count(io) || used.count(ii)) continue;
+      // The inner surface must lie inside the outer one.
+      const QuadricFit& q = outer.quadric;
+      Eigen::Vector3d axis = Eigen::Vector3d::UnitZ(), center = outer.centroid;
+      double radius = 0;
+      if (axial(q) || q.type == QuadricType::kSphere) {
+        center = q.center;
+        radius = q.radius;
+        if (axial(q)) axis = q.axis;
+        double mean_r = 0;
+        for (int i : inner.point_indices) {
+          Eigen::Vector3d d = points[i] - center;
+          if (axial(q)) d -= d.dot(axis) * axis;
+          mean_r += d.norm();
+        }
+        mean_r /= std::max<size_t>(1, inner.point_indices.size());
+        if (mean_r > o.inner_radius_factor * radius) continue;
+      } else if (q.type == QuadricType::kEllipsoid) {
+        center = q.center;
+        radius = q.semi_axes.maxCoeff();
+      }
+      axis = orientAxis(axis.normalized(), inner.centroid - outer.centroid);
+      Container c;
+      c.parts = {io, ii};
+      std::vector<int> idx = outer.point_indices;
+      idx.insert(idx.end(), inner.point_indices.begin(), inner.point_indices.end());
+      // Heights from the support plane when the axis is upright, else from the centre.
+      Eigen::Vector3d origin = center;
+      if (std::abs(axis.z()) >= 0.5) origin = center - (center.z() / axis.z()) * axis;
+      fitAperture(c, gather(points, idx), origin, axis, radius, o);
+      c.outer_radius = radius > 0 ? radius : c.aperture_radius;
+      c.aperture_found = true;
+      used.insert(io);
+      used.insert(ii);
+      out.push_back(c);
+    }
+  }
+  // (b) A single upright cylindrical (or conical) convex part with an opening on top.
+  const double cos_tilt = std::cos(o.single_max_tilt_deg * M_PI / 180);
+  for (const PrimitivePart& p : parts) {
+    if (used.count(p.id) || !isCurvedPlate(p, 1) || !axial(p.quadric)) continue;
+    Eigen::Vector3d axis = p.quadric.axis.normalized();
+    if (std::abs(axis.z()) < cos_tilt) continue;
+    if (axis.z() < 0) axis = -axis;
+    Container c;
+    c.parts = {p.id};
+    const Eigen::Vector3d origin = p.quadric.center - (p.quadric.center.z() / axis.z()) * axis;
+    const std::vector<Eigen::Vector3d> pts = gather(points, p.point_indices);
+    fitAperture(c, pts, origin, axis, p.quadric.radius, o);
+    // The rim of the visible front arc is not a full circle: the cylinder's own radius
+    // and axis describe the aperture better than a fit to it.
+    const double top = (c.aperture_center - origin).dot(axis);
+    c.aperture_center = origin + top * axis;
+    c.aperture_radius = p.quadric.radius;
+    c.outer_radius = p.quadric.radius;
+    c.capacity = M_PI * c.aperture_radius * c.aperture_radius * c.height;
+    c.aperture_found = false;
+    if (oracle) {
+      const double depth = std::max(0.01, 0.15 * c.height);
+      const SpaceCensus census =
+          oracle->censusCylinder(c.aperture_center - depth * axis, axis, 0.7 * c.aperture_radius,
+                                 std::min(0.01, depth / 2), o.disc_step);
+      c.aperture_found = census.freeFraction() >= o.open_free_fraction;
+    }
+    used.insert(p.id);
+    out.push_back(c);
+  }
+  for (size_t i = 0; i < out.size(); ++i) out[i].id = static_cast<int>(i);
+  return out;
+}
+
+}  // namespace fclass

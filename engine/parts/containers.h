@@ -1,0 +1,44 @@
+// Containers (paper section 4.2): concavities found as a convex (outer) and a concave
+// (inner) deformed surface in an occlusion relation (the inner one may be a crescent
+// that the elongation test calls a bent stick), or as a single upright cylindrical
+// part, with the aperture curve (a circle: centre, normal, radius) fitted to the rim.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "engine/parts/primitive_part.h"
+#include "engine/parts/space_oracle.h"
+
+namespace fclass {
+
+struct ContainerOptions {
+  /// Rim band: points within max(rim_band_min, rim_band · height) of the top (along the
+  /// axis) form the aperture curve. m / fraction.
+  double rim_band = 0.08;
+  double rim_band_min = 0.004;
+  /// Outer and inner plates must be closer than this (m).
+  double max_gap = 0.03;
+  /// The inner plate's points must lie within this factor of the outer's radius from the
+  /// outer's axis (or sphere centre).
+  double inner_radius_factor = 1.15;
+  /// Single cylindrical parts are containers only when their axis is within this angle
+  /// of the up direction (deg): an opening is looked for at the upper end.
+  double single_max_tilt_deg = 35;
+  /// Single cylindrical parts: the aperture is found (open top) when at least this
+  /// fraction of the samples of a disc (0.7 · radius) just below the rim is free space
+  /// (the sensor saw into the part through its top).
+  double open_free_fraction = 0.4;
+  double disc_step = 0.004;  ///< m, sample spacing of the disc test
+};
+
+/// Containers over `parts` (object frame; `relations` sorted by (a, b)). `oracle`
+/// (optional) decides whether single cylindrical parts are open; without it their
+/// aperture is not found. Each part is in at most one container.
+std::vector<Container> findContainers(const std::vector<PrimitivePart>& parts,
+                                      const std::vector<PartRelation>& relations,
+                                      const std::vector<Eigen::Vector3d>& points,
+                                      const SpaceOracle* oracle,
+                                      const ContainerOptions& options = {});
+
+}  // namespace fclass

@@ -1,0 +1,230 @@
+#include "engine/parts/region_merging.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include "engine/parts/quadric_fit.h"
+
+namespace fclass {
+
+bool MergeOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(rms_growth >= 1))
+    return fail("merge.rms_growth = " + std::to_string(rms_growth) + " must be >= 1");
+  if (!(noise_rms >= 0))
+    return fail("merge.noise_rms = " + std::to_string(noise_rms) + " must be >= 0");
+  if (max_fit_points < 20)
+    return fail("merge.max_fit_points = " + std::to_string(max_fit_points) + " must be >= 20");
+  if (!(two_sided_fraction > 0 && two_sided_fraction < 0.5))
+    return fail("merge.two_sided_fraction = " + std::to_string(two_sided_fraction) +
+                " must be in (0, 0.5)");
+  if (min_part_points < 1)
+    return fail("merge.min_part_points = " + std::to_string(min_part_points) + " must be >= 1");
+  return true;
+}
+
+namespace {
+
+struct Surface {
+  double rms = 0;
+  QuadricFit fit;  // the best of plane / sphere / cylinder by rms
+};
+
+std::vector<int> strided(const std::vector<int>& idx, int max_points) {
+  if (static_cast<int>(idx.size()) <= max_points) return idx;
+  std::vector<int> out;
+  const double stride = static_cast<double>(idx.size()) / max_points;
+  for (int i = 0; i < max_points; ++i) out.push_back(idx[static_cast<size_t>(i * stride)]);
+  return out;
+}
+
+Surface fitSurface(const std::vector<Eigen::Vector3d>& points,
+                   const std::vector<Eigen::Vector3d>& normals, const std::vector<int>& idx,
+                   const MergeOptions& o) {
+  Surface s;
+  const std::vector<int> sub = strided(idx, o.max_fit_points);
+  if (sub.size() < 8) return s;
+  std::vector<Eigen::Vector3d> pts, nrm;
+  for (int i : sub) {
+    pts.push_back(points[i]);
+    if (!normals.empty()) nrm.push_back(normals[i]);
+  }
+  QuadricFitOptions qo;
+  qo.max_fit_points = o.max_fit_points;
+  const QuadricFit fits[3] = {fitPlane(pts), fitSphere(pts, qo), fitCylinder(pts, nrm, qo)};
+  s.rms = INFINITY;
+  for (const QuadricFit& f : fits)
+    if (f.type != QuadricType::kNone && f.residual_rms < s.rms) {
+      s.rms = f.residual_rms;
+      s.fit = f;
+    }
+  if (!std::isfinite(s.rms)) s.rms = 0;
+  return s;
+}
+
+/// True when the group's normals face both away from and toward the fitted axis/centre.
+bool twoSided(const Surface& s, const std::vector<Eigen::Vector3d>& points,
+              const std::vector<Eigen::Vector3d>& normals, const std::vector<int>& idx,
+              const MergeOptions& o) {
+  if (normals.empty() ||
+      (s.fit.type != QuadricType::kCylinder && s.fit.type != QuadricType::kSphere))
+    return false;
+  const std::vector<int> sub = strided(idx, o.max_fit_points);
+  int out = 0, in = 0, n = 0;
+  for (int i : sub) {
+    if (!normals[i].allFinite()) continue;
+    Eigen::Vector3d radial = points[i] - s.fit.center;
+    if (s.fit.type == QuadricType::kCylinder) radial -= radial.dot(s.fit.axis) * s.fit.axis;
+    if (radial.norm() < 1e-9) continue;
+    const double c = normals[i].dot(radial.normalized());
+    ++n;
+    if (c > 0.3) ++out;
+    if (c < -0.3) ++in;
+  }
+  return n > 0 && out >= o.two_sided_fraction * n && in >= o.two_sided_fraction * n;
+}
+
+}  // namespace
+
+GroupLink linkBetween(const std::vector<int>& ga, const std::vector<int>& gb,
+                      const std::vector<RegionLink>& links) {
+  GroupLink g;
+  const std::set<int> a(ga.begin(), ga.end()), b(gb.begin(), gb.end());
+  bool connected = false, occluded = false;
+  for (const RegionLink& l : links) {
+    if (!((a.count(l.a) && b.count(l.b)) || (a.count(l.b) && b.count(l.a)))) continue;
+    g.boundary_length += l.boundary_length;
+    connected = connected || l.connection == Connection::kConnected;
+    occluded = occluded || l.connection == Connection::kOccluded;
+  }
+  g.connection = connected  ? Connection::kConnected
+                 : occluded ? Connection::kOccluded
+                            : Connection::kDisconnected;
+  return g;
+}
+
+std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& points,
+                                           const std::vector<Eigen::Vector3d>& normals,
+                                           const std::vector<std::vector<int>>& regions,
+                                           const std::vector<RegionLink>& links,
+                                           const MergeOptions& o) {
+  const int n = static_cast<int>(regions.size());
+  // Union-find style groups: group id = representative region; members and points.
+  std::vector<int> group_of(n);
+  std::vector<std::vector<int>> members(n), pts(n);
+  std::vector<Surface> surf(n);
+  for (int r = 0; r < n; ++r) {
+    group_of[r] = r;
+    members[r] = {r};
+    pts[r] = regions[r];
+    surf[r] = fitSurface(points, normals, pts[r], o);
+  }
+  // Group adjacency through connected links: (g1, g2) -> boundary length.
+  auto adjacency = [&]() {
+    std::map<std::pair<int, int>, int> adj;
+    for (const RegionLink& l : links) {
+      if (l.connection != Connection::kConnected) continue;
+      if (l.a < 0 || l.b < 0 || l.a >= n || l.b >= n) continue;
+      const int ga = group_of[l.a], gb = group_of[l.b];
+      if (ga < 0 || gb < 0 || ga == gb) continue;
+      adj[{std::min(ga, gb), std::max(ga, gb)}] += l.boundary_length;
+    }
+    return adj;
+  };
+  // Cache of evaluated candidate unions: cost (< 0: rejected).
+  std::map<std::pair<int, int>, std::pair<double, Surface>> cache;
+  auto evaluate = [&](int ga, int gb) -> std::pair<double, Surface> {
+    auto it = cache.find({ga, gb});
+    if (it != cache.end()) return it->second;
+    std::vector<int> u = pts[ga];
+    u.insert(u.end(), pts[gb].begin(), pts[gb].end());
+    std::sort(u.begin(), u.end());
+    const Surface s = fitSurface(points, normals, u, o);
+    const double allowed =
+        std::max(o.noise_rms, o.rms_growth * std::max(surf[ga].rms, surf[gb].rms));
+    double cost = s.rms / std::max(allowed, 1e-12);
+    if (s.rms > allowed || twoSided(s, points, normals, u, o)) cost = -1;
+    cache[{ga, gb}] = {cost, s};
+    return {cost, s};
+  };
+  for (;;) {
+    const auto adj = adjacency();
+    int best_a = -1, best_b = -1;
+    double best_cost = INFINITY;
+    Surface best_s;
+    for (const auto& [key, len] : adj) {
+      (void)len;
+      const auto [cost, s] = evaluate(key.first, key.second);
+      if (cost >= 0 && cost < best_cost) {
+        best_cost = cost;
+        best_a = key.first;
+        best_b = key.second;
+        best_s = s;
+      }
+    }
+    if (best_a < 0) break;
+    // Merge b into a (a < b keeps the smallest region id as representative).
+    for (int r : members[best_b]) group_of[r] = best_a;
+    members[best_a].insert(members[best_a].end(), members[best_b].begin(), members[best_b].end());
+    pts[best_a].insert(pts[best_a].end(), pts[best_b].begin(), pts[best_b].end());
+    std::sort(pts[best_a].begin(), pts[best_a].end());
+    members[best_b].clear();
+    pts[best_b].clear();
+    surf[best_a] = best_s;
+    for (auto it = cache.begin(); it != cache.end();) {
+      const auto& k = it->first;
+      if (k.first == best_a || k.second == best_a || k.first == best_b || k.second == best_b)
+        it = cache.erase(it);
+      else
+        ++it;
+    }
+  }
+  // Small groups join their connected neighbour with the longest boundary, smallest
+  // first, so that a chain of small pieces ends up in a big one.
+  for (;;) {
+    int small = -1;
+    for (int g = 0; g < n; ++g)
+      if (!members[g].empty() && static_cast<int>(pts[g].size()) < o.min_part_points &&
+          (small < 0 || pts[g].size() < pts[small].size()))
+        small = g;
+    if (small < 0) break;
+    const auto adj = adjacency();
+    int target = -1, best_len = -1;
+    for (const auto& [key, len] : adj) {
+      int other = key.first == small ? key.second : key.second == small ? key.first : -1;
+      if (other < 0) continue;
+      if (len > best_len || (len == best_len && other < target)) {
+        best_len = len;
+        target = other;
+      }
+    }
+    if (target >= 0) {
+      for (int r : members[small]) group_of[r] = target;
+      members[target].insert(members[target].end(), members[small].begin(), members[small].end());
+      pts[target].insert(pts[target].end(), pts[small].begin(), pts[small].end());
+      std::sort(pts[target].begin(), pts[target].end());
+    }
+    for (int r : members[small])
+      if (group_of[r] == small) group_of[r] = -1;
+    members[small].clear();
+    pts[small].clear();
+  }
+  std::vector<std::vector<int>> out;
+  for (int g = 0; g < n; ++g) {
+    if (members[g].empty()) continue;
+    std::vector<int> m = members[g];
+    std::sort(m.begin(), m.end());
+    out.push_back(m);
+  }
+  std::sort(out.begin(), out.end(),
+            [](const std::vector<int>& a, const std::vector<int>& b) { return a[0] < b[0]; });
+  return out;
+}
+
+}  // namespace fclass

@@ -1,0 +1,64 @@
+// Merging low-level regions into primitive parts along the region connectivity graph
+// (paper section 4.1: "we traverse the connectivity graph and collect connected regions
+// into individual primitive parts").
+//
+// Two groups of regions merge only when a *connected* edge joins them and their union is
+// still one smooth surface seen from one side: a plane, sphere or cylinder fits the union
+// about as well as it fits each group, and the union's normals do not face both away
+// from and toward its axis (the two sides of a thin wall). Occluded and disconnected
+// edges are never merged across.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "engine/parts/primitive_part.h"
+
+namespace fclass {
+
+/// One edge of the region graph, with region ids into the `regions` argument.
+struct RegionLink {
+  int a = -1, b = -1;  ///< a < b
+  Connection connection = Connection::kDisconnected;
+  int boundary_length = 0;  ///< links across the shared boundary (≈ pixels)
+  int occluder = -1;        ///< kOccluded: the nearer region (a or b), else -1
+};
+
+struct MergeOptions {
+  /// Union rms may exceed the worse group's rms by this factor (dimensionless)...
+  double rms_growth = 1.6;
+  /// ... or be up to this (m) whatever the groups' own rms: sensor noise level.
+  double noise_rms = 0.0025;
+  /// Fits use at most this many points per group (deterministic stride).
+  int max_fit_points = 300;
+  /// A union whose normals face both outward (≥ this fraction) and inward (≥ this
+  /// fraction) of its fitted cylinder/sphere is two sides of a wall: not merged.
+  double two_sided_fraction = 0.15;
+  /// Groups with fewer points join their connected neighbour with the longest shared
+  /// boundary (or are dropped when they have none).
+  int min_part_points = 40;
+
+  bool IsValid(std::string* why) const;
+};
+
+/// Groups of region ids, one per part, each sorted ascending; groups are ordered by
+/// their smallest region id. `points`/`normals` (object frame; normals unit or NaN, may
+/// be empty) are indexed by the regions' point indices. Deterministic.
+std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& points,
+                                           const std::vector<Eigen::Vector3d>& normals,
+                                           const std::vector<std::vector<int>>& regions,
+                                           const std::vector<RegionLink>& links,
+                                           const MergeOptions& options = {});
+
+/// The connection between two groups of regions: connected if any member link is
+/// connected, else occluded if any is occluded, else disconnected; with the summed
+/// boundary length.
+struct GroupLink {
+  Connection connection = Connection::kDisconnected;
+  int boundary_length = 0;
+};
+GroupLink linkBetween(const std::vector<int>& group_a, const std::vector<int>& group_b,
+                      const std::vector<RegionLink>& links);
+
+}  // namespace fclass
