@@ -36,6 +36,7 @@ string(REPLACE ";" " " FCLASS_PCL_COMPONENTS "${FCLASS_PCL_COMPONENTS}")
 
 add_subdirectory(engine)
 add_subdirectory(tools)
+add_subdirectory(tests/fuzz)  # libFuzzer targets when FCLASS_FUZZ=ON
 
 if(FCLASS_BUILD_TESTS)
   enable_testing()

@@ -2,16 +2,24 @@
 
 # Warnings as errors for the project's own code only (third-party headers come in as SYSTEM).
 add_library(fclass_warnings INTERFACE)
-target_compile_options(fclass_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror -Wshadow=local
+target_compile_options(fclass_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+  $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local> $<$<CXX_COMPILER_ID:Clang>:-Wshadow-uncaptured-local>
   -Wno-error=deprecated-declarations
   # GCC 12 reports false maybe-uninitialized positives inside libstdc++ at -O2/-O3
   # (GCC bugs 105562, 107138); the sanitizer build catches real uninitialized reads.
-  -Wno-maybe-uninitialized)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 install(TARGETS fclass_warnings EXPORT fclassTargets)
 
 add_library(fclass_sanitizers INTERFACE)
 if(FCLASS_SANITIZE)
   target_compile_options(fclass_sanitizers INTERFACE -fsanitize=address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(fclass_sanitizers INTERFACE -fsanitize=address,undefined)
+endif()
+if(FCLASS_FUZZ)
+  # Coverage for libFuzzer plus ASan/UBSan in every module; the fuzz targets themselves
+  # add -fsanitize=fuzzer (tests/fuzz/CMakeLists.txt).
+  target_compile_options(fclass_sanitizers INTERFACE -fsanitize=fuzzer-no-link,address,undefined
     -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(fclass_sanitizers INTERFACE -fsanitize=address,undefined)
 endif()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Configures and builds fclass. Usage: tools/build.sh [--sanitize] [--fuzz] [BUILD_DIR]
 # Default build directory: build/ (build-asan/ with --sanitize, build-fuzz/ with --fuzz).
+# --fuzz configures with clang-14 and builds only the libFuzzer targets (see tools/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -19,13 +20,15 @@ if [ -z "$dir" ]; then
   [ "$fuzz" = ON ] && dir=build-fuzz
 fi
 
-extra=()
+extra=() targets=()
 if [ "$fuzz" = ON ]; then
   extra+=(-DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DFCLASS_BUILD_TESTS=OFF
           -DFCLASS_BUILD_BENCHMARKS=OFF)
+  targets+=(--target model_loader_fuzzer)
 fi
 build_type=Release
 [ "$sanitize" = ON ] && build_type=Debug
+[ "$fuzz" = ON ] && build_type=RelWithDebInfo
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=$build_type -DFCLASS_SANITIZE=$sanitize \
   -DFCLASS_FUZZ=$fuzz "${extra[@]}" >/dev/null
-cmake --build "$dir" -j "$(nproc)"
+cmake --build "$dir" -j "${FCLASS_JOBS:-$(nproc)}" "${targets[@]}"

@@ -10,6 +10,7 @@
 
 #include "engine/model/param_reader.h"
 #include "engine/model/text_guard.h"
+#include "engine/model/yaml_document.h"
 #include "engine/model/yaml_reader.h"
 
 namespace fclass {
@@ -82,19 +83,14 @@ class Loader {
       diagnostics_.insert(diagnostics_.end(), guard.begin(), guard.end());
       return;
     }
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      diagnostics_.push_back(
-          {{file, e.mark.is_null() ? 0 : e.mark.line + 1, e.mark.is_null() ? 0 : e.mark.column + 1},
-           "",
-           "invalid YAML: " + e.msg});
-      return;
-    }
+    std::optional<YAML::Node> document = parseYamlDocument(file, text, diagnostics_);
+    if (!document) return;
     YamlReader reader(file, diagnostics_);
+    const YAML::Node root = *document;
     if (root.IsNull()) {
-      reader.error({file, 0, 0}, "", "empty file: expected a class or design-pattern description");
+      reader.error({file, 1, 1}, "",
+                   "empty file: expected a class ('class:') or design-pattern ('generic_part:') "
+                   "description");
       return;
     }
     if (!root.IsMap()) {
@@ -426,11 +422,15 @@ class Loader {
         readPartNames(r, f->value, joinPath(path, "parts"), model, spec, test.parts);
       } else if (spec) {
         size_t required = 0;
-        for (const RoleSpec& role : spec->roles) required += role.optional ? 0 : 1;
+        std::vector<std::string> roles;
+        for (const RoleSpec& role : spec->roles) {
+          required += role.optional ? 0 : 1;
+          roles.push_back(role.optional ? role.name + "?" : role.name);
+        }
         if (required > 0)
           r.error(node[i], path,
-                  "whole-object test '" + spec->id + "' needs 'parts' (" +
-                      std::to_string(required) + " part names)");
+                  "whole-object test '" + spec->id + "' needs 'parts': the class's parts for " +
+                      "its roles " + joinIds(roles) + " ('?': may be left out)");
       }
       if (spec) {
         const YamlField* params = fields->get("params");
@@ -451,12 +451,20 @@ class Loader {
     set.where = r.at(root);
     const ComponentSpec* spec = nullptr;
     if (const YamlField* f = top->get("generic_part")) {
-      spec = component(r, f->value, "generic_part", ComponentKind::kRecognizer, &set.generic_part);
       set.where = r.at(f->value);
-      if (spec && spec->realizations.empty()) {
-        r.error(f->value, "generic_part",
-                "recognizer '" + spec->id + "' has no realizations to make design patterns of");
-        spec = nullptr;
+      if (std::optional<std::string> id = r.identifier(f->value, "generic_part")) {
+        set.generic_part = *id;
+        spec = catalog_.recognizers.find(*id);
+        if (!spec || spec->realizations.empty()) {
+          std::vector<std::string> parts;
+          for (const std::string& rid : catalog_.recognizers.ids())
+            if (!catalog_.recognizers.find(rid)->realizations.empty()) parts.push_back(rid);
+          r.error(f->value, "generic_part",
+                  spec ? "recognizer '" + *id + "' has no realizations to make design patterns of"
+                       : "unknown generic part '" + *id +
+                             "'; design patterns can be given for: " + joinIds(parts));
+          spec = nullptr;
+        }
       }
     }
     if (const YamlField* f = top->get("description"))

@@ -1,6 +1,7 @@
 #include "engine/model/param_reader.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "engine/core/registry.h"
 
@@ -16,13 +17,30 @@ std::string anArticle(Dimension d) {
   return d == Dimension::kArea || d == Dimension::kAngle ? "an " : "a ";
 }
 
+/// The unit examples in messages are written in: SI, but degrees for angles.
+std::string exampleUnit(Dimension d) { return d == Dimension::kAngle ? "deg" : canonicalUnit(d); }
+
+std::string unitsSuffix(Dimension d) {
+  return d == Dimension::kNone ? std::string() : ", units: " + exampleUnit(d);
+}
+
+/// How to write a value of `spec`: its default for a quantity, a sample gaussian else.
+std::string exampleOf(const ParamSpec& spec) {
+  if (spec.type != ParamType::kQuantity || !spec.default_distribution)
+    return "{gaussian: {mean: 0.45, sigma: 0.07}" + unitsSuffix(spec.dimension) + "}";
+  const double si = spec.default_distribution->params.at(0);
+  const double shown = spec.dimension == Dimension::kAngle ? si * 180.0 / M_PI : si;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", shown);
+  return std::string("{value: ") + buf + unitsSuffix(spec.dimension) + "}";
+}
+
 }  // namespace
 
 std::optional<Distribution> readDistribution(YamlReader& reader, const YAML::Node& node,
                                              const std::string& path, const ParamSpec& spec) {
   const bool quantity = spec.type == ParamType::kQuantity;
-  const std::string example =
-      quantity ? "{value: 0.3, units: m}" : "{gaussian: {mean: 0.45, sigma: 0.07}, units: m}";
+  const std::string example = exampleOf(spec);
   if (!node.IsMap()) {
     reader.error(node, path,
                  "expected " + std::string(quantity ? "a quantity" : "a distribution") +
@@ -83,11 +101,14 @@ std::optional<Distribution> readDistribution(YamlReader& reader, const YAML::Nod
     }
     if (u->dimension != spec.dimension) {
       reader.error(units->value, joinPath(path, "units"),
-                   "unit '" + *sym + "' measures " + dimensionName(u->dimension) + ", but '" +
-                       spec.name + "' is " + anArticle(spec.dimension) +
+                   "unit '" + *sym + "' measures " +
+                       (u->dimension == Dimension::kNone ? std::string("plain numbers")
+                                                         : dimensionName(u->dimension)) +
+                       ", but '" + spec.name + "' is " + anArticle(spec.dimension) +
                        (spec.dimension == Dimension::kNone
                             ? std::string("plain number (omit units or write 1)")
-                            : unitsOf(spec.dimension).substr(2)));
+                            : std::string(dimensionName(spec.dimension)) +
+                                  " (units: " + joinIds(unitSymbols(spec.dimension)) + ")"));
       return std::nullopt;
     }
     scale = u->to_canonical;
@@ -138,7 +159,18 @@ std::optional<Distribution> readDistribution(YamlReader& reader, const YAML::Nod
     // Report in the units the author wrote.
     std::vector<double> written = values;
     for (double& x : written) x /= scale;
-    reader.error(v, kpath, kind.check(written));
+    const std::string message = kind.check(written);
+    // A message about one named parameter ("sigma must be > 0") points at that value.
+    if (kind.form == DistributionForm::kMap)
+      for (const std::string& pname : kind.param_names)
+        if (message.rfind(pname + " ", 0) == 0) {
+          for (auto it = v.begin(); it != v.end(); ++it)
+            if (it->first.Scalar() == pname) {
+              reader.error(it->second, joinPath(kpath, pname), message);
+              return std::nullopt;
+            }
+        }
+    reader.error(v, kpath, message);
     return std::nullopt;
   }
   Distribution d;

@@ -1,6 +1,8 @@
 #include "engine/model/yaml_reader.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "engine/core/registry.h"
@@ -8,6 +10,15 @@
 namespace fclass {
 
 namespace {
+
+/// At most 40 bytes of `s`, cut at a character boundary ("..." when shortened).
+std::string shortened(const std::string& s) {
+  if (s.size() <= 40) return s;
+  size_t k = 40;
+  while (k > 0 && (static_cast<unsigned char>(s[k]) & 0xC0) == 0x80) --k;
+  return s.substr(0, k) + "...";
+}
+
 std::string nodeTypeName(const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Map:
@@ -17,11 +28,16 @@ std::string nodeTypeName(const YAML::Node& n) {
     case YAML::NodeType::Null:
       return "nothing";
     case YAML::NodeType::Scalar:
-      return "'" + n.Scalar().substr(0, 40) + "'";
+      if (n.Tag() == "!") return "the quoted text '" + shortened(n.Scalar()) + "'";
+      return "'" + shortened(n.Scalar()) + "'";
     default:
       return "an undefined value";
   }
 }
+
+/// A scalar written without quotes: only such a scalar can be a number or a boolean
+/// ('0.5' in quotes is text, as in JSON and the JSON Schemas).
+bool isPlainScalar(const YAML::Node& n) { return n.IsScalar() && n.Tag() != "!"; }
 
 bool isIdentifier(const std::string& s) {
   if (s.empty() || !(s[0] >= 'a' && s[0] <= 'z')) return false;
@@ -45,6 +61,25 @@ std::string indexPath(const std::string& a, size_t i) { return a + "[" + std::to
 
 std::string quoteNode(const YAML::Node& node) { return nodeTypeName(node); }
 
+std::string oneLine(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 SourceLocation YamlReader::at(const YAML::Node& node) const {
   const YAML::Mark m = node.Mark();
   if (m.is_null()) return {file_, 0, 0};
@@ -58,7 +93,7 @@ void YamlReader::error(const YAML::Node& node, const std::string& key_path,
 
 void YamlReader::error(SourceLocation where, const std::string& key_path,
                        const std::string& message) {
-  diagnostics_.push_back({std::move(where), key_path, message});
+  diagnostics_.push_back({std::move(where), oneLine(key_path), oneLine(message)});
 }
 
 std::optional<YamlFields> YamlReader::mapping(const YAML::Node& node, const std::string& path,
@@ -97,11 +132,18 @@ std::optional<YamlFields> YamlReader::mapping(const YAML::Node& node, const std:
 }
 
 std::optional<double> YamlReader::number(const YAML::Node& node, const std::string& path) {
-  if (node.IsScalar()) {
+  if (isPlainScalar(node)) {
     const std::string& s = node.Scalar();
     char* end = nullptr;
+    errno = 0;
     const double v = std::strtod(s.c_str(), &end);
-    if (!s.empty() && end && *end == '\0' && std::isfinite(v)) return v;
+    if (!s.empty() && end && *end == '\0') {
+      if (std::isfinite(v) && errno != ERANGE) return v;
+      if (!std::isnan(v)) {
+        error(node, path, "number out of range: " + nodeTypeName(node));
+        return std::nullopt;
+      }
+    }
   }
   error(node, path, "expected a number, got " + nodeTypeName(node));
   return std::nullopt;
@@ -121,18 +163,23 @@ std::optional<double> YamlReader::numberIn(const YAML::Node& node, const std::st
 }
 
 std::optional<long long> YamlReader::integer(const YAML::Node& node, const std::string& path) {
-  if (node.IsScalar()) {
+  if (isPlainScalar(node)) {
     const std::string& s = node.Scalar();
     char* end = nullptr;
+    errno = 0;
     const long long v = std::strtoll(s.c_str(), &end, 10);
-    if (!s.empty() && end && *end == '\0') return v;
+    if (!s.empty() && end && *end == '\0') {
+      if (errno != ERANGE) return v;
+      error(node, path, "whole number out of range: " + nodeTypeName(node));
+      return std::nullopt;
+    }
   }
   error(node, path, "expected a whole number, got " + nodeTypeName(node));
   return std::nullopt;
 }
 
 std::optional<bool> YamlReader::boolean(const YAML::Node& node, const std::string& path) {
-  if (node.IsScalar()) {
+  if (isPlainScalar(node)) {
     const std::string& s = node.Scalar();
     if (s == "true") return true;
     if (s == "false") return false;

@@ -68,5 +68,8 @@ std::string joinPath(const std::string& a, const std::string& b);
 std::string indexPath(const std::string& a, size_t i);
 /// A scalar's text for messages, shortened to 40 characters.
 std::string quoteNode(const YAML::Node& node);
+/// `s` with control characters escaped (`\n`, `\t`, `\x01`), so that every diagnostic
+/// stays one line.
+std::string oneLine(const std::string& s);
 
 }  // namespace fclass
