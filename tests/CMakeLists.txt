@@ -17,3 +17,4 @@ fclass_add_test_suite(parts SOURCES parts/part_fitting.cpp parts/quadric_fit.cpp
 fclass_add_test_suite(scanner SOURCES scanner/rng.cpp scanner/triangle_mesh.cpp scanner/mesh_check.cpp scanner/mesh_loader.cpp scanner/ray_caster.cpp scanner/sensor_model.cpp scanner/camera_pose.cpp scanner/range_scanner.cpp DEPS fclass::scanner)
 fclass_add_test_suite(io_writer SOURCES io/pcd_writer.cpp DEPS fclass::io ${PCL_LIBRARIES})
 target_include_directories(test_io_writer SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+add_test(NAME "model: bundled YAML validates against the JSON Schemas" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/model/validate_schemas.py ${PROJECT_SOURCE_DIR})

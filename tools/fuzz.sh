@@ -3,14 +3,16 @@
 # runs it for SECONDS (default 60) on a seed corpus of every bundled class and pattern
 # file plus the broken corpus. Exits non-zero when the fuzzer finds a crash, a leak, a
 # timeout or undefined behaviour; the input that triggered it is left in
-# build-fuzz/artifacts/ (add it to tests/fuzz/regressions/ once fixed).
-# Usage: tools/fuzz.sh [SECONDS]     Environment: FCLASS_JOBS (build jobs, default nproc).
+# <build dir>/artifacts/ (add it to tests/fuzz/regressions/ once fixed, with its expected
+# diagnostics in tests/model/broken_corpus.cpp). The corpus grows in <build dir>/fuzz-corpus.
+# Usage: tools/fuzz.sh [SECONDS]
+# Environment: FCLASS_JOBS (build jobs, default nproc), FCLASS_FUZZ_DIR (default build-fuzz).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
-
-tools/build.sh --fuzz "${FCLASS_FUZZ_DIR:-build-fuzz}"
 dir="${FCLASS_FUZZ_DIR:-build-fuzz}"
+
+tools/build.sh --fuzz "$dir"
 fuzzer=$dir/tests/fuzz/model_loader_fuzzer
 
 # Seeds: valid files, broken files, regressions, and one class joined to its patterns by

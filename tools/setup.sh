@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libpcl-dev catch2 libcli11-dev nlohmann-json3-dev
   libembree-dev libassimp-dev libbenchmark-dev libpng-dev
   clang-14 libclang-rt-14-dev clang-format
+  python3-yaml python3-jsonschema
 )
 
 missing=()
