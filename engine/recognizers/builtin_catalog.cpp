@@ -6,6 +6,7 @@
 #include "engine/recognizers/leg.h"
 #include "engine/recognizers/off_ground_support.h"
 #include "engine/recognizers/placeable.h"
+#include "engine/recognizers/recognizer.h"
 #include "engine/recognizers/stabilizer.h"
 #include "engine/recognizers/support_to_ground.h"
 #include "engine/recognizers/wing.h"
@@ -28,6 +29,20 @@ const Catalog& builtinCatalog() {
     return c;
   }();
   return catalog;
+}
+
+const Registry<RecognizerImpl>& recognizerImpls() {
+  static const Registry<RecognizerImpl> registry = [] {
+    Registry<RecognizerImpl> r;
+    for (RecognizerImpl (*impl)() :
+         {centralAxisImpl, containerImpl, handleImpl, legImpl, offGroundSupportImpl, placeableImpl,
+          stabilizerImpl, supportToGroundImpl, wingImpl}) {
+      RecognizerImpl i = impl();
+      r.add(i.id, i);
+    }
+    return r;
+  }();
+  return registry;
 }
 
 }  // namespace fclass

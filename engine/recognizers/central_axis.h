@@ -3,10 +3,14 @@
 #pragma once
 
 #include "engine/model/component_spec.h"
+#include "engine/recognizers/recognizer.h"
 
 namespace fclass {
 
 /// Declaration: parameters, realizations, cues. Reads nothing; writes attachment.
 ComponentSpec centralAxisSpec();
+
+/// The geometry (see the .cpp for the tests and measurements), registered by id.
+RecognizerImpl centralAxisImpl();
 
 }  // namespace fclass

@@ -1,6 +1,41 @@
+// handle (paper 4.3.1: "the number of sides (one or two), the direction of handle, the
+// connected part, and the graspability dimensions").
+//
+// The attachment (the part the handle is on): the parts of the attachment cue; without
+// it, the largest part (by area) that the candidate touches (connected, occluded, or
+// within max_attachment_gap) and that is larger than the candidate. When one of the
+// attachment's parts is fitted by a cylinder or cone, distances to the attachment are
+// radial distances to that surface (positive outside); otherwise distances to its points.
+//
+// For every other part H (stick or plate), with u its principal axis and t the position
+// of its points along u: the points within max_attachment_gap of the attachment are its
+// contacts; the quarters of H at either end of u are its ends.
+//  - two_sided: both ends have contacts; one_sided: exactly one end has contacts.
+//  - The middle half of H must not lie on the attachment (fewer than half of its points
+//    are contacts), and H must be smaller than the attachment.
+// Measured and graded: offset (largest distance of H from the attachment), grasp_length
+// (two_sided: the distance between the mean contact points of the two ends; one_sided:
+// H's length), grasp_thickness (sticks: their diameter; plates: area / centre-line
+// length).
+// Free space for the fingers, tested against the scan (free_space.h):
+//  - two_sided: the opening between the grip and the attachment must be at least
+//    finger_clearance wide (offset − grasp_thickness), and the box filling it (the middle
+//    half of the span, the part's width across, a margin of max(2 mm, 2 × roughness) from
+//    both surfaces) must hold scan points in at most max_occupied_fraction of its samples.
+//  - one_sided: the shell from the bar's surface out to finger_clearance around its
+//    distal half, tested the same way.
+//  Blocked space rejects; space the sensor did not see lowers the grade by at most half.
+// Cue read: attachment. Cues written: none.
 #include "engine/recognizers/handle.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "engine/recognizers/cue_ids.h"
+#include "engine/recognizers/recognizer_common.h"
+#include "engine/relations/free_space.h"
+#include "engine/relations/part_geometry.h"
 
 namespace fclass {
 
@@ -12,7 +47,8 @@ ComponentSpec handleSpec() {
   s.cost = 1.5;
   s.params = {
       ParamSpec::distribution("grasp_length", Dimension::kLength,
-                              "length of the graspable span (along the handle)",
+                              "length of the graspable span: between the two attachment points "
+                              "(two-sided), the part's length (one-sided)",
                               Distribution::uniform(0.0, 1.0, Dimension::kLength)),
       ParamSpec::distribution("grasp_thickness", Dimension::kLength,
                               "thickness of the handle where it is held",
@@ -23,6 +59,9 @@ ComponentSpec handleSpec() {
       ParamSpec::quantity("finger_clearance", Dimension::kLength, 0.015,
                           "free space needed between handle and attachment for fingers; scan "
                           "points there make it ungraspable, unseen space is unknown"),
+      ParamSpec::number("max_occupied_fraction", 0.05, 0.0, 1.0,
+                        "largest fraction of the finger space's samples that may hold scan "
+                        "points (stray returns at the handle's edges) before it is blocked"),
       ParamSpec::quantity("max_attachment_gap", Dimension::kLength, 0.02,
                           "largest gap between a handle end and the attachment"),
   };
@@ -31,7 +70,233 @@ ComponentSpec handleSpec() {
       {"one_sided", "a bar connected to the attachment at one end", {}},
   };
   s.cues_read = {cues::kAttachment};
+  s.implemented = true;
   return s;
 }
+
+namespace {
+
+/// Most points of a candidate used for its measurements (evenly strided).
+constexpr size_t kMaxHandlePoints = 500;
+
+struct Attachment {
+  std::vector<int> parts;
+  double area = 0;
+  bool cylinder = false;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitZ();
+  double radius = 0;
+
+  /// Signed distance of q to the attachment's surface (m; cylinder: positive outside).
+  double distance(const SegmentedScan& scan, const Eigen::Vector3d& q) const {
+    if (cylinder) {
+      const Eigen::Vector3d d = q - c;
+      return (d - d.dot(axis) * axis).norm() - radius;
+    }
+    return distanceToParts(scan, q, parts, 300);
+  }
+  /// Unit direction from the attachment's surface toward q.
+  Eigen::Vector3d outward(const SegmentedScan& scan, const Eigen::Vector3d& q) const {
+    Eigen::Vector3d d;
+    if (cylinder) {
+      d = q - c;
+      d -= d.dot(axis) * axis;
+    } else {
+      d = q - closestPointOfParts(scan, q, parts, 300);
+    }
+    return d.norm() > 1e-9 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::UnitX();
+  }
+};
+
+Attachment makeAttachment(const SegmentedScan& scan, const std::vector<int>& parts) {
+  Attachment a;
+  a.parts = parts;
+  double best = -1;
+  for (int id : parts) {
+    const PrimitivePart& p = scan.parts.at(id);
+    a.area += p.area;
+    const bool cyl = p.quadric.type == QuadricType::kCylinder || p.quadric.type == QuadricType::kCone;
+    if (cyl && p.quadric.radius > 0 && p.area > best) {
+      best = p.area;
+      a.cylinder = true;
+      a.c = p.quadric.center;
+      a.axis = p.quadric.axis.normalized();
+      a.radius = p.quadric.radius;
+    }
+  }
+  return a;
+}
+
+/// The largest touching part larger than `h`, or -1.
+int findAttachment(const RecognizerCall& call, const PrimitivePart& h, double gap) {
+  int best = -1;
+  for (const PrimitivePart& p : call.scan.parts) {
+    if (p.id == h.id || p.area <= h.area) continue;
+    const Connection conn = partConnection(call.scan, h.id, p.id);
+    const bool touching = conn == Connection::kConnected || conn == Connection::kOccluded ||
+                          partGap(call.scan, h.id, p.id) <= gap;
+    if (touching && (best < 0 || p.area > call.scan.parts[best].area)) best = p.id;
+  }
+  return best;
+}
+
+Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h, const Attachment& att,
+                       const DesignPattern& pat, int rank, double prior) {
+  const SegmentedScan& scan = call.scan;
+  const ParamSet& P = call.params;
+  const bool two = pat.realization == "two_sided";
+  HypothesisBuilder b({h.id}, pat, rank, prior);
+  b.record("attachment_part", att.parts.empty() ? -1 : att.parts.front());
+  if (!b.require(h.area < att.area, "not smaller than the part it is attached to")) return b.finish();
+  const double gap = P.number("max_attachment_gap");
+  const Eigen::Vector3d u = h.axes.col(0);
+  const size_t stride = std::max<size_t>(1, h.point_indices.size() / kMaxHandlePoints);
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<double> t, d;
+  for (size_t k = 0; k < h.point_indices.size(); k += stride) {
+    const Eigen::Vector3d& q = scan.points[h.point_indices[k]];
+    pts.push_back(q);
+    t.push_back((q - h.centroid).dot(u));
+    d.push_back(att.distance(scan, q));
+  }
+  if (!b.require(!pts.empty(), "no points")) return b.finish();
+  const double tmin = *std::min_element(t.begin(), t.end());
+  const double tmax = *std::max_element(t.begin(), t.end());
+  const double L = tmax - tmin;
+  Eigen::Vector3d c1 = Eigen::Vector3d::Zero(), c2 = Eigen::Vector3d::Zero();
+  int n1 = 0, n2 = 0, mid = 0, mid_contacts = 0;
+  size_t far = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (d[i] > d[far]) far = i;
+    const bool contact = d[i] <= gap;
+    if (t[i] <= tmin + 0.25 * L) {
+      if (contact) c1 += pts[i], ++n1;
+    } else if (t[i] >= tmax - 0.25 * L) {
+      if (contact) c2 += pts[i], ++n2;
+    } else {
+      ++mid;
+      mid_contacts += contact ? 1 : 0;
+    }
+  }
+  b.record("end_contacts", double((n1 > 0) + (n2 > 0)));
+  if (!b.require(n1 > 0 || n2 > 0, "no end within max_attachment_gap of the attachment"))
+    return b.finish();
+  if (two && !b.require(n1 > 0 && n2 > 0, "attached at one end only")) return b.finish();
+  if (!two && !b.require(!(n1 > 0 && n2 > 0), "attached at both ends")) return b.finish();
+  if (!b.require(mid == 0 || mid_contacts * 2 < mid, "its middle lies on the attachment"))
+    return b.finish();
+  const double offset = d[far];
+  double thickness = h.thickness;
+  if (h.kind == PartKind::kPlate) {
+    const double centre_line = std::max(h.extents(0), std::sqrt(std::max(h.elongation, 1.0) * h.area));
+    thickness = centre_line > 0 ? h.area / centre_line : h.extents(1);
+  }
+  double span = h.length;
+  if (two) span = (c1 / n1 - c2 / n2).norm();
+  b.measure("offset", offset, P.distribution("offset"));
+  b.measure("grasp_length", span, P.distribution("grasp_length"));
+  b.measure("grasp_thickness", thickness, P.distribution("grasp_thickness"));
+  if (!b.ok()) return b.finish();
+  const double clearance = P.number("finger_clearance");
+  const double margin = std::max(0.002, 2 * h.roughness);
+  VolumeCensus census;
+  if (two) {
+    const double inner = offset - thickness;
+    b.record("opening", inner);
+    if (!b.require(inner >= clearance, "the opening between the handle and the part is " +
+                                           formatSi(inner, Dimension::kLength) +
+                                           " (fingers need finger_clearance " +
+                                           formatSi(clearance, Dimension::kLength) + ")"))
+      return b.finish();
+    const Eigen::Vector3d m = pts[far];
+    const Eigen::Vector3d w = att.outward(scan, m);
+    Eigen::Vector3d along = u - u.dot(w) * w;
+    along = along.norm() > 1e-9 ? Eigen::Vector3d(along.normalized()) : w.unitOrthogonal();
+    const Eigen::Vector3d across = w.cross(along);
+    double wmin = std::numeric_limits<double>::infinity(), wmax = -wmin;
+    for (const Eigen::Vector3d& q : pts) {
+      wmin = std::min(wmin, (q - m).dot(across));
+      wmax = std::max(wmax, (q - m).dot(across));
+    }
+    Box box;
+    box.axes.col(0) = w;
+    box.axes.col(1) = along;
+    box.axes.col(2) = across;
+    box.extents = Eigen::Vector3d(std::max(inner - 2 * margin, 1e-3), std::max(0.5 * span, 1e-3),
+                                  std::max(wmax - wmin, 0.005));
+    const Eigen::Vector3d surface_point = m - w * offset;
+    box.center = surface_point + w * (inner / 2) + across * ((wmin + wmax) / 2);
+    census = censusBox(scan, call.space, box, std::max(0.0015, std::min(clearance, inner) / 6));
+  } else {
+    // the distal half: from the centre to the end without contacts
+    const Eigen::Vector3d a = h.centroid;
+    const Eigen::Vector3d e = h.centroid + u * (n1 > 0 ? tmax : tmin);
+    const double len = (e - a).norm();
+    const double r_in = thickness / 2 + margin, r_out = thickness / 2 + clearance;
+    Box box;
+    box.axes.col(0) = (e - a).norm() > 1e-9 ? Eigen::Vector3d((e - a).normalized()) : u;
+    box.axes.col(1) = box.axes.col(0).unitOrthogonal();
+    box.axes.col(2) = box.axes.col(0).cross(box.axes.col(1));
+    box.extents = Eigen::Vector3d(std::max(len, 1e-3), 2 * r_out, 2 * r_out);
+    box.center = (a + e) / 2;
+    census = censusBox(scan, call.space, box, std::max(0.0015, clearance / 5),
+                       [&](const Eigen::Vector3d& q) {
+                         const double r = std::hypot(q.y(), q.z());
+                         return r >= r_in && r <= r_out;
+                       });
+  }
+  b.record("finger_space_occupied_fraction", census.occupiedFraction());
+  b.record("finger_space_unknown_fraction", census.unknownFraction());
+  b.factor("finger_clearance", clearanceGrade(census, P.number("max_occupied_fraction")),
+           "no room for fingers: " + describeCensus(census));
+  return b.finish();
+}
+
+std::vector<Hypothesis> proposeHandle(const RecognizerCall& call) {
+  const SegmentedScan& scan = call.scan;
+  const double gap = call.params.number("max_attachment_gap");
+  const Cue* cue = call.cues.find(cues::kAttachment);
+  std::vector<Hypothesis> out;
+  const Attachment cued = cue ? makeAttachment(scan, cue->parts) : Attachment{};
+  for (const PrimitivePart& h : scan.parts) {
+    if (cue && contains(cue->parts, h.id)) continue;
+    Attachment att = cued;
+    if (!cue) {
+      const int a = findAttachment(call, h, gap);
+      if (a < 0) continue;  // nothing to be a handle of
+      att = makeAttachment(scan, {a});
+    }
+    forPatterns(call, "two_sided", [&](const DesignPattern& pat, int rank, double prior) {
+      out.push_back(gradeHandle(call, h, att, pat, rank, prior));
+    });
+    forPatterns(call, "one_sided", [&](const DesignPattern& pat, int rank, double prior) {
+      out.push_back(gradeHandle(call, h, att, pat, rank, prior));
+    });
+  }
+  return finishHypotheses(std::move(out));
+}
+
+/// Parts recorded as adjacent to (connected or occluded with) a larger part — or, with
+/// an attachment cue, to one of its parts — times the number of allowed patterns.
+double estimateHandle(const RecognizerCall& call) {
+  const SegmentedScan& scan = call.scan;
+  const Cue* cue = call.cues.find(cues::kAttachment);
+  std::vector<char> cand(scan.parts.size(), 0);
+  for (const PartRelation& r : scan.relations) {
+    if (r.connection == Connection::kDisconnected) continue;
+    if (cue) {
+      if (contains(cue->parts, r.a) && !contains(cue->parts, r.b)) cand[r.b] = 1;
+      if (contains(cue->parts, r.b) && !contains(cue->parts, r.a)) cand[r.a] = 1;
+    } else {
+      cand[scan.parts[r.a].area < scan.parts[r.b].area ? r.a : r.b] = 1;
+    }
+  }
+  double n = 0;
+  for (char c : cand) n += c;
+  return n * double(call.patterns.size());
+}
+
+}  // namespace
+
+RecognizerImpl handleImpl() { return {"handle", proposeHandle, estimateHandle}; }
 
 }  // namespace fclass

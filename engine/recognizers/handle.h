@@ -2,10 +2,14 @@
 #pragma once
 
 #include "engine/model/component_spec.h"
+#include "engine/recognizers/recognizer.h"
 
 namespace fclass {
 
 /// Declaration: parameters, realizations, cues. Reads attachment; writes nothing.
 ComponentSpec handleSpec();
+
+/// The geometry (see the .cpp for the tests and measurements), registered by id.
+RecognizerImpl handleImpl();
 
 }  // namespace fclass

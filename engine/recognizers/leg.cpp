@@ -1,6 +1,24 @@
+// leg (paper 4.3.1: "a stick or a collection of several sticks joined together").
+//
+// Realizations:
+//  - single_stick: every leg shape (leg.h) whose lower end is within ground_gap of the
+//    support plane.
+//  - joined_sticks: chains of 2..max_members leg shapes, the first reaching the ground,
+//    each next one starting (lower end) within max_joint_gap of the previous one's
+//    upper end.
+// Measured and graded: length (summed along the chain), thickness (the thinnest member),
+// tilt (the chain's bottom-to-top vector against up).
+// Cue read: supported_surface (the upper end must be within max_top_gap of those parts,
+// which the leg may not use). Cues written: none.
 #include "engine/recognizers/leg.h"
 
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
 #include "engine/recognizers/cue_ids.h"
+#include "engine/recognizers/recognizer_common.h"
+#include "engine/relations/part_geometry.h"
 
 namespace fclass {
 
@@ -19,6 +37,9 @@ ComponentSpec legSpec() {
                               Distribution::gaussian(0.0, 0.35, Dimension::kAngle)),
       ParamSpec::quantity("ground_gap", Dimension::kLength, 0.03,
                           "largest height of the lower end above the support plane"),
+      ParamSpec::quantity("max_top_gap", Dimension::kLength, 0.05,
+                          "largest gap between the upper end and the supported surface given "
+                          "as a cue"),
   };
   s.realizations = {
       {"single_stick", "one stick", {}},
@@ -29,7 +50,121 @@ ComponentSpec legSpec() {
                             "largest gap between joined stick ends")}},
   };
   s.cues_read = {cues::kSupportedSurface};
+  s.implemented = true;
   return s;
 }
+
+std::optional<LegShape> legShape(const PrimitivePart& p) {
+  LegShape l;
+  l.part = p.id;
+  if (p.kind == PartKind::kStick) {
+    l.bottom = lowerEnd(p);
+    l.top = upperEnd(p);
+    l.length = p.length;
+    l.thickness = p.thickness;
+  } else if (p.quadric.type == QuadricType::kCylinder || p.quadric.type == QuadricType::kCone) {
+    const Eigen::Vector3d a = p.quadric.axis.z() >= 0 ? p.quadric.axis : Eigen::Vector3d(-p.quadric.axis);
+    if (a.z() < 1e-6) return std::nullopt;
+    // the axis line through the fit's centre, cut at the part's height range
+    const Eigen::Vector3d c = p.quadric.center;
+    l.bottom = c + a * ((p.min_z - c.z()) / a.z());
+    l.top = c + a * ((p.max_z - c.z()) / a.z());
+    l.length = (l.top - l.bottom).norm();
+    l.thickness = 2 * p.quadric.radius;
+  } else {
+    return std::nullopt;
+  }
+  l.tilt = tiltFromUp(l.top - l.bottom);
+  return l;
+}
+
+namespace {
+
+/// Grades one chain of legs (bottom first).
+Hypothesis gradeLeg(const RecognizerCall& call, const std::vector<LegShape>& chain,
+                    const DesignPattern& pat, int rank, double prior) {
+  std::vector<int> ids;
+  double length = 0, thickness = 1e9;
+  for (const LegShape& l : chain) {
+    ids.push_back(l.part);
+    length += l.length;
+    thickness = std::min(thickness, l.thickness);
+  }
+  HypothesisBuilder b(ids, pat, rank, prior);
+  const ParamSet& P = call.params;
+  const Eigen::Vector3d bottom = chain.front().bottom, top = chain.back().top;
+  b.record("bottom_height", bottom.z());
+  b.require(bottom.z() <= P.number("ground_gap"),
+            "the lower end is " + formatSi(bottom.z(), Dimension::kLength) +
+                " above the ground (at most ground_gap " +
+                formatSi(P.number("ground_gap"), Dimension::kLength) + ")");
+  if (const Cue* surface = call.cues.find(cues::kSupportedSurface)) {
+    b.require(!sharesPart(ids, surface->parts), "uses a part of the supported surface");
+    const double d = b.ok() ? distanceToParts(call.scan, top, surface->parts) : 0;
+    b.record("top_gap", d);
+    b.require(d <= P.number("max_top_gap"),
+              "the upper end is " + formatSi(d, Dimension::kLength) +
+                  " from the supported surface (at most max_top_gap " +
+                  formatSi(P.number("max_top_gap"), Dimension::kLength) + ")");
+  }
+  b.measure("length", length, P.distribution("length"));
+  b.measure("thickness", thickness, P.distribution("thickness"));
+  b.measure("tilt", tiltFromUp(top - bottom), P.distribution("tilt"));
+  return b.finish();
+}
+
+std::vector<Hypothesis> proposeLeg(const RecognizerCall& call) {
+  std::vector<LegShape> legs;
+  for (const PrimitivePart& p : call.scan.parts)
+    if (std::optional<LegShape> l = legShape(p)) legs.push_back(*l);
+  std::vector<Hypothesis> out;
+  forPatterns(call, "single_stick", [&](const DesignPattern& pat, int rank, double prior) {
+    for (const LegShape& l : legs) out.push_back(gradeLeg(call, {l}, pat, rank, prior));
+  });
+  forPatterns(call, "joined_sticks", [&](const DesignPattern& pat, int rank, double prior) {
+    const int max_members = int(pat.params.number("max_members"));
+    const double joint = pat.params.number("max_joint_gap");
+    const double ground = call.params.number("ground_gap");
+    std::vector<LegShape> chain;
+    std::function<void()> extend = [&] {
+      if (chain.size() >= 2) out.push_back(gradeLeg(call, chain, pat, rank, prior));
+      if (int(chain.size()) >= max_members || out.size() > 4 * kMaxRejectedHypotheses) return;
+      for (const LegShape& next : legs) {
+        bool used = false;
+        for (const LegShape& c : chain) used |= c.part == next.part;
+        if (used || (next.bottom - chain.back().top).norm() > joint) continue;
+        if (next.top.z() <= chain.back().top.z()) continue;  // chains go upward
+        chain.push_back(next);
+        extend();
+        chain.pop_back();
+      }
+    };
+    for (const LegShape& first : legs) {
+      if (first.bottom.z() > ground) continue;
+      chain = {first};
+      extend();
+    }
+  });
+  return finishHypotheses(std::move(out));
+}
+
+/// Leg shapes whose lower end is within ground_gap (single_stick), twice that when
+/// joined_sticks is allowed; with a supported_surface cue only those whose top is within
+/// max_top_gap of the cue's height.
+double estimateLeg(const RecognizerCall& call) {
+  const Cue* surface = call.cues.find(cues::kSupportedSurface);
+  double n = 0;
+  for (const PrimitivePart& p : call.scan.parts) {
+    if (p.kind != PartKind::kStick || p.min_z > call.params.number("ground_gap")) continue;
+    if (surface && std::abs(p.max_z - surface->value) > call.params.number("max_top_gap") + 0.05)
+      continue;
+    n += 1;
+  }
+  return usesRealization(call, "joined_sticks") ? 2 * n : n;
+}
+
+}  // namespace
+
+RecognizerImpl legImpl() { return {"leg", proposeLeg, estimateLeg}; }
 
 }  // namespace fclass

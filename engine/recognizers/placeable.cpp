@@ -1,6 +1,35 @@
+// placeable (paper 3.1, 3.2, 4.3.1, fig. 9).
+//
+// Realizations:
+//  - single_plate: every plate whose deformation is at most max_deformation.
+//  - side_by_side: groups of parallel plates or sticks (`members`) that are pairwise
+//    chained by gaps ≤ max_gap, with surface height steps ≤ max_height_step (plates:
+//    along the normal), at least min_members of them; each connected group is one
+//    hypothesis.
+// Measured and graded: area (summed), length and width (the sides of the surface's
+// rectangle: a plate's extents 0 and 1, a group's principal extents), height_above_ground
+// (centre z), tilt (angle between the surface normal and up), and, when clearance_above
+// > 0, the free space above the surface: the box over 80% of its rectangle from
+// max(1 cm, 3 × roughness) above it up to clearance_above; more than
+// max_occupied_fraction of its samples holding scan points rejects the hypothesis,
+// unseen samples lower the grade by at most half (free_space.h).
+// Cues read: attachment (the surface must be connected to those parts — gap ≤
+// max_attachment_gap or an occluded adjacency — and must not use them); support_top
+// (every contact point of the support must lie within max_attachment_gap of the surface).
+// Cues written: supported_surface (parts, centre, upward normal, value = centre height)
+// and attachment (parts).
 #include "engine/recognizers/placeable.h"
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
 #include "engine/recognizers/cue_ids.h"
+#include "engine/recognizers/recognizer_common.h"
+#include "engine/relations/connected.h"
+#include "engine/relations/free_space.h"
+#include "engine/relations/part_geometry.h"
 
 namespace fclass {
 
@@ -31,8 +60,12 @@ ComponentSpec placeableSpec() {
       ParamSpec::quantity("clearance_above", Dimension::kLength, 0.0,
                           "height above the surface that must be free of scan points (0: not "
                           "tested); unseen space counts as unknown, not free"),
+      ParamSpec::number("max_occupied_fraction", 0.03, 0.0, 1.0,
+                        "largest fraction of the clearance volume's samples that may hold scan "
+                        "points (noise, stray returns) before the surface counts as covered"),
       ParamSpec::quantity("max_attachment_gap", Dimension::kLength, 0.03,
-                          "largest gap to the attachment part given as a cue"),
+                          "largest gap to the attachment part given as a cue, and to the "
+                          "contact points of a support given as a cue"),
   };
   s.realizations = {
       {"single_plate", "one plate, proper or deformed within max_deformation", {}},
@@ -48,7 +81,162 @@ ComponentSpec placeableSpec() {
   };
   s.cues_read = {cues::kSupportTop, cues::kAttachment};
   s.cues_written = {cues::kSupportedSurface, cues::kAttachment};
+  s.implemented = true;
   return s;
 }
+
+namespace {
+
+/// Largest angle (rad) between members of a side-by-side group.
+constexpr double kParallelTolerance = 15.0 * M_PI / 180.0;
+
+/// The graded properties, the clearance and the cues of a surface made of `ids`.
+Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
+                        const DesignPattern& pattern, int rank, double prior) {
+  const SegmentedScan& scan = call.scan;
+  const ParamSet& P = call.params;
+  HypothesisBuilder b(ids, pattern, rank, prior);
+  const PartSetShape s = describeParts(scan, ids);
+  const double gap = P.number("max_attachment_gap");
+  if (const Cue* att = call.cues.find(cues::kAttachment)) {
+    if (!b.require(!sharesPart(ids, att->parts), "uses a part of the attachment " + idList(att->parts)))
+      return b.finish();
+    const RelationResult r = connectedSets(scan, ids, att->parts, gap, true);
+    b.require(r.holds, "not connected to the attachment " + idList(att->parts) + ": " + r.reason);
+  }
+  if (const Cue* top = call.cues.find(cues::kSupportTop)) {
+    for (const Eigen::Vector3d& q : top->points) {
+      const double d = distanceToParts(scan, q, ids);
+      if (!b.require(d <= gap, "a contact point of the support is " + formatSi(d, Dimension::kLength) +
+                                   " from the surface (at most " + formatSi(gap, Dimension::kLength) +
+                                   ")"))
+        break;
+    }
+  }
+  double length = s.extents(0), width = s.extents(1);
+  if (ids.size() == 1) {
+    length = scan.parts[ids[0]].extents(0);
+    width = scan.parts[ids[0]].extents(1);
+  }
+  b.measure("area", s.area, P.distribution("area"));
+  b.measure("length", length, P.distribution("length"));
+  b.measure("width", width, P.distribution("width"));
+  b.measure("height_above_ground", s.centroid.z(), P.distribution("height_above_ground"));
+  b.measure("tilt", tiltFromUp(s.direction), P.distribution("tilt"));
+  const double clearance = P.number("clearance_above");
+  if (b.ok() && clearance > 0) {
+    double roughness = 0;
+    for (int id : ids) roughness = std::max(roughness, scan.parts[id].roughness);
+    const double margin = std::min(std::max(0.01, 3 * roughness), clearance / 2);
+    const Box box = boxAboveSurface(s, clearance, margin, 0.8);
+    const VolumeCensus c = censusBox(scan, call.space, box, std::max(0.005, clearance / 12));
+    b.record("clearance_occupied_fraction", c.occupiedFraction());
+    b.record("clearance_unknown_fraction", c.unknownFraction());
+    b.factor("clearance_above", clearanceGrade(c, P.number("max_occupied_fraction")),
+             "covered: " + describeCensus(c) + " within " + formatSi(clearance, Dimension::kLength) +
+                 " above the surface");
+  }
+  Cue surface;
+  surface.id = cues::kSupportedSurface;
+  surface.point = s.centroid;
+  surface.direction = s.direction;
+  surface.value = s.centroid.z();
+  b.addCue(surface);
+  Cue att;
+  att.id = cues::kAttachment;
+  att.point = s.centroid;
+  att.direction = s.direction;
+  b.addCue(att);
+  return b.finish();
+}
+
+bool isMember(const PrimitivePart& p, const std::string& members) {
+  if (members == "plates") return p.kind == PartKind::kPlate;
+  if (members == "sticks") return p.kind == PartKind::kStick;
+  return true;
+}
+
+std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
+  const SegmentedScan& scan = call.scan;
+  const double max_def = call.params.number("max_deformation");
+  std::vector<Hypothesis> out;
+  forPatterns(call, "single_plate", [&](const DesignPattern& pat, int rank, double prior) {
+    for (const PrimitivePart& p : scan.parts) {
+      if (p.kind != PartKind::kPlate) continue;
+      if (p.deformation > max_def) {
+        HypothesisBuilder b({p.id}, pat, rank, prior);
+        b.record("deformation", p.deformation);
+        b.require(false, "deformation " + formatSi(p.deformation, Dimension::kNone) +
+                             " above max_deformation " + formatSi(max_def, Dimension::kNone));
+        out.push_back(b.finish());
+        continue;
+      }
+      Hypothesis h = gradeSurface(call, {p.id}, pat, rank, prior);
+      h.measurements["deformation"] = p.deformation;
+      out.push_back(std::move(h));
+    }
+  });
+  forPatterns(call, "side_by_side", [&](const DesignPattern& pat, int rank, double prior) {
+    const std::string members = pat.params.text("members");
+    const int min_members = int(pat.params.number("min_members"));
+    const double max_gap = pat.params.number("max_gap");
+    const double max_step = pat.params.number("max_height_step");
+    std::vector<int> cand;
+    for (const PrimitivePart& p : scan.parts)
+      if (isMember(p, members) && p.deformation <= max_def) cand.push_back(p.id);
+    // union-find over neighbouring parallel members
+    std::vector<int> root(scan.parts.size());
+    std::iota(root.begin(), root.end(), 0);
+    auto find = [&](int x) {
+      while (root[x] != x) x = root[x] = root[root[x]];
+      return x;
+    };
+    for (size_t i = 0; i < cand.size(); ++i)
+      for (size_t j = i + 1; j < cand.size(); ++j) {
+        const PrimitivePart& a = scan.parts[cand[i]];
+        const PrimitivePart& c = scan.parts[cand[j]];
+        if (a.kind != c.kind) continue;
+        if (undirectedAngle(a.direction, c.direction) > kParallelTolerance) continue;
+        if (a.kind == PartKind::kPlate &&
+            std::abs((c.centroid - a.centroid).dot(a.direction)) > max_step)
+          continue;
+        if (partGap(scan, a.id, c.id) > max_gap) continue;
+        root[find(a.id)] = find(c.id);
+      }
+    std::map<int, std::vector<int>> groups;
+    for (int id : cand) groups[find(id)].push_back(id);
+    for (auto& [r, g] : groups) {
+      if (int(g.size()) < min_members) continue;
+      out.push_back(gradeSurface(call, g, pat, rank, prior));
+    }
+  });
+  return finishHypotheses(std::move(out));
+}
+
+/// Plates (single_plate) plus members / 2 (side_by_side); with an attachment cue only
+/// parts recorded as adjacent to the attachment count.
+double estimatePlaceable(const RecognizerCall& call) {
+  const Cue* att = call.cues.find(cues::kAttachment);
+  std::vector<char> near(call.scan.parts.size(), att == nullptr);
+  if (att)
+    for (const PartRelation& r : call.scan.relations) {
+      if (contains(att->parts, r.a)) near[r.b] = 1;
+      if (contains(att->parts, r.b)) near[r.a] = 1;
+    }
+  double plates = 0, all = 0;
+  for (const PrimitivePart& p : call.scan.parts) {
+    if (!near[p.id]) continue;
+    all += 1;
+    plates += p.kind == PartKind::kPlate ? 1 : 0;
+  }
+  double n = 0;
+  if (usesRealization(call, "single_plate")) n += plates;
+  if (usesRealization(call, "side_by_side")) n += all / 2;
+  return n;
+}
+
+}  // namespace
+
+RecognizerImpl placeableImpl() { return {"placeable", proposePlaceable, estimatePlaceable}; }
 
 }  // namespace fclass

@@ -1,6 +1,21 @@
+// stabilizer (paper 4.3.1: "for vertical stability, one small wing suffices. For
+// horizontal stability, however, two small wings of similar size are required").
+//
+// Realizations: single_fin: every plate passing wingObstacle (wing.h, deformation ≤ 0.1);
+// fin_pair: every pair of them whose areas differ at most by max_size_ratio and whose
+// normals are within max_normal_angle. Plates of the wing_normal cue (the wings) are
+// never stabilizers.
+// Measured and graded: area and span of each plate.
+// Cues read: attachment (the plates must touch it), wing_normal (excludes the wings).
+// Cues written: none.
 #include "engine/recognizers/stabilizer.h"
 
+#include <algorithm>
+
 #include "engine/recognizers/cue_ids.h"
+#include "engine/recognizers/recognizer_common.h"
+#include "engine/recognizers/wing.h"
+#include "engine/relations/part_geometry.h"
 
 namespace fclass {
 
@@ -28,7 +43,74 @@ ComponentSpec stabilizerSpec() {
                             "largest angle between the two normals")}},
   };
   s.cues_read = {cues::kAttachment, cues::kWingNormal};
+  s.implemented = true;
   return s;
 }
+
+namespace {
+
+constexpr double kFinMaxDeformation = 0.1;
+
+std::vector<Hypothesis> proposeStabilizer(const RecognizerCall& call) {
+  const SegmentedScan& scan = call.scan;
+  const ParamSet& P = call.params;
+  const Cue* att = call.cues.find(cues::kAttachment);
+  const Cue* wing = call.cues.find(cues::kWingNormal);
+  const std::vector<int> attachment = att ? att->parts : std::vector<int>{};
+  std::vector<int> fins;
+  for (const PrimitivePart& p : scan.parts) {
+    if (wing && contains(wing->parts, p.id)) continue;
+    if (wingObstacle(scan, p, attachment, kFinMaxDeformation, P.number("max_attachment_gap")).empty())
+      fins.push_back(p.id);
+  }
+  std::vector<Hypothesis> out;
+  forPatterns(call, "single_fin", [&](const DesignPattern& pat, int rank, double prior) {
+    for (int id : fins) {
+      const PrimitivePart& p = scan.parts[id];
+      HypothesisBuilder b({id}, pat, rank, prior);
+      b.measure("area", p.area, P.distribution("area"));
+      b.measure("span", p.extents(0), P.distribution("span"));
+      out.push_back(b.finish());
+    }
+  });
+  forPatterns(call, "fin_pair", [&](const DesignPattern& pat, int rank, double prior) {
+    for (size_t i = 0; i < fins.size(); ++i)
+      for (size_t j = i + 1; j < fins.size(); ++j) {
+        const PrimitivePart& a = scan.parts[fins[i]];
+        const PrimitivePart& c = scan.parts[fins[j]];
+        HypothesisBuilder b({a.id, c.id}, pat, rank, prior);
+        const double ratio = std::max(a.area, c.area) / std::max(std::min(a.area, c.area), 1e-12);
+        const double angle = undirectedAngle(a.direction, c.direction);
+        b.record("size_ratio", ratio);
+        b.record("normal_angle", angle);
+        b.require(ratio <= pat.params.number("max_size_ratio"),
+                  "areas differ by a factor " + formatSi(ratio, Dimension::kNone));
+        b.require(angle <= pat.params.number("max_normal_angle"),
+                  "normals " + formatSi(angle, Dimension::kAngle) + " apart");
+        b.measure("area", a.area, P.distribution("area"));
+        b.measure("area_2", c.area, P.distribution("area"));
+        b.measure("span", a.extents(0), P.distribution("span"));
+        b.measure("span_2", c.extents(0), P.distribution("span"));
+        out.push_back(b.finish());
+      }
+  });
+  return finishHypotheses(std::move(out));
+}
+
+/// Plates not among the wings: P for single_fin, P·(P − 1)/2 for fin_pair.
+double estimateStabilizer(const RecognizerCall& call) {
+  const Cue* wing = call.cues.find(cues::kWingNormal);
+  int plates = 0;
+  for (const PrimitivePart& p : call.scan.parts)
+    if (p.kind == PartKind::kPlate && !(wing && contains(wing->parts, p.id))) ++plates;
+  double n = 0;
+  if (usesRealization(call, "single_fin")) n += plates;
+  if (usesRealization(call, "fin_pair")) n += choose(plates, 2);
+  return n;
+}
+
+}  // namespace
+
+RecognizerImpl stabilizerImpl() { return {"stabilizer", proposeStabilizer, estimateStabilizer}; }
 
 }  // namespace fclass

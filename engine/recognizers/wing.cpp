@@ -1,6 +1,13 @@
+// wing (paper 4.3.1: "wings are realized by plates").
+//
+// Realization single_plate: every plate passing wingObstacle (deformation, attachment).
+// Measured and graded: span (the plate's longer side), chord (shorter side), area.
+// Cue read: attachment (the wing must touch it). Cues written: none.
 #include "engine/recognizers/wing.h"
 
 #include "engine/recognizers/cue_ids.h"
+#include "engine/recognizers/recognizer_common.h"
+#include "engine/relations/connected.h"
 
 namespace fclass {
 
@@ -23,7 +30,68 @@ ComponentSpec wingSpec() {
   };
   s.realizations = {{"single_plate", "one plate", {}}};
   s.cues_read = {cues::kAttachment};
+  s.implemented = true;
   return s;
 }
+
+std::string wingObstacle(const SegmentedScan& scan, const PrimitivePart& p,
+                         const std::vector<int>& attachment, double max_deformation,
+                         double max_gap) {
+  if (p.kind != PartKind::kPlate) return "not a plate";
+  if (p.deformation > max_deformation)
+    return "deformation " + formatSi(p.deformation, Dimension::kNone) + " above max_deformation " +
+           formatSi(max_deformation, Dimension::kNone);
+  if (contains(attachment, p.id)) return "part of the attachment";
+  if (!attachment.empty()) {
+    const RelationResult r = connectedSets(scan, {p.id}, attachment, max_gap, true);
+    if (!r.holds) return "not connected to the attachment " + idList(attachment) + ": " + r.reason;
+  }
+  return {};
+}
+
+namespace {
+
+std::vector<Hypothesis> proposeWing(const RecognizerCall& call) {
+  const ParamSet& P = call.params;
+  const Cue* att = call.cues.find(cues::kAttachment);
+  const std::vector<int> attachment = att ? att->parts : std::vector<int>{};
+  std::vector<Hypothesis> out;
+  forPatterns(call, "single_plate", [&](const DesignPattern& pat, int rank, double prior) {
+    for (const PrimitivePart& p : call.scan.parts) {
+      if (p.kind != PartKind::kPlate || contains(attachment, p.id)) continue;
+      HypothesisBuilder b({p.id}, pat, rank, prior);
+      const std::string why = wingObstacle(call.scan, p, attachment, P.number("max_deformation"),
+                                           P.number("max_attachment_gap"));
+      b.require(why.empty(), why);
+      b.measure("span", p.extents(0), P.distribution("span"));
+      b.measure("chord", p.extents(1), P.distribution("chord"));
+      b.measure("area", p.area, P.distribution("area"));
+      out.push_back(b.finish());
+    }
+  });
+  return finishHypotheses(std::move(out));
+}
+
+/// Plates (with an attachment cue: plates recorded as adjacent to it).
+double estimateWing(const RecognizerCall& call) {
+  const Cue* att = call.cues.find(cues::kAttachment);
+  double n = 0;
+  for (const PrimitivePart& p : call.scan.parts) {
+    if (p.kind != PartKind::kPlate) continue;
+    if (att) {
+      bool near = false;
+      for (int a : att->parts)
+        if (const PartRelation* r = call.scan.relation(a, p.id))
+          near |= r->connection != Connection::kDisconnected;
+      if (!near) continue;
+    }
+    n += 1;
+  }
+  return n;
+}
+
+}  // namespace
+
+RecognizerImpl wingImpl() { return {"wing", proposeWing, estimateWing}; }
 
 }  // namespace fclass

@@ -1,6 +1,6 @@
 fclass_add_module(relations
   SOURCES
     above.cpp all_connected_to.cpp builtin_relations.cpp clear_above.cpp connected.cpp
-    normals_perpendicular.cpp parallel.cpp perpendicular.cpp room_for_sitter.cpp
-    similar_size.cpp supports_stably.cpp
-  PUBLIC_DEPS fclass::model)
+    free_space.cpp normals_perpendicular.cpp parallel.cpp part_geometry.cpp perpendicular.cpp
+    relation.cpp room_for_sitter.cpp similar_size.cpp stability.cpp supports_stably.cpp
+  PUBLIC_DEPS fclass::model fclass::parts)

@@ -3,10 +3,14 @@
 #pragma once
 
 #include "engine/model/component_spec.h"
+#include "engine/relations/relation.h"
 
 namespace fclass {
 
 /// Declaration: parameters and roles.
 ComponentSpec allConnectedToSpec();
+
+/// The geometry, registered under the spec's id.
+RelationImpl allConnectedToImpl();
 
 }  // namespace fclass

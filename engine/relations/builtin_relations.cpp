@@ -7,6 +7,7 @@
 #include "engine/relations/normals_perpendicular.h"
 #include "engine/relations/parallel.h"
 #include "engine/relations/perpendicular.h"
+#include "engine/relations/relation.h"
 #include "engine/relations/room_for_sitter.h"
 #include "engine/relations/similar_size.h"
 #include "engine/relations/supports_stably.h"
@@ -18,6 +19,31 @@ void addBuiltinRelations(Catalog& catalog) {
        {aboveSpec, connectedSpec, normalsPerpendicularSpec, parallelSpec, perpendicularSpec,
         similarSizeSpec, supportsStablySpec, allConnectedToSpec, clearAboveSpec, roomForSitterSpec})
     catalog.add(declare());
+}
+
+const Registry<RelationImpl>& relationImpls() {
+  static const Registry<RelationImpl> registry = [] {
+    Registry<RelationImpl> r;
+    for (RelationImpl (*impl)() : {aboveImpl, connectedImpl, normalsPerpendicularImpl, parallelImpl,
+                                   perpendicularImpl, similarSizeImpl, supportsStablyImpl}) {
+      RelationImpl i = impl();
+      r.add(i.id, i);
+    }
+    return r;
+  }();
+  return registry;
+}
+
+const Registry<RelationImpl>& wholeObjectTestImpls() {
+  static const Registry<RelationImpl> registry = [] {
+    Registry<RelationImpl> r;
+    for (RelationImpl (*impl)() : {allConnectedToImpl, clearAboveImpl, roomForSitterImpl}) {
+      RelationImpl i = impl();
+      r.add(i.id, i);
+    }
+    return r;
+  }();
+  return registry;
 }
 
 }  // namespace fclass

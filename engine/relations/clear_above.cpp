@@ -1,5 +1,10 @@
 #include "engine/relations/clear_above.h"
 
+#include <algorithm>
+
+#include "engine/relations/free_space.h"
+#include "engine/relations/part_geometry.h"
+
 namespace fclass {
 
 ComponentSpec clearAboveSpec() {
@@ -13,7 +18,26 @@ ComponentSpec clearAboveSpec() {
                         "largest fraction of samples over the surface holding scan points"),
   };
   s.roles = {{"surface", "the placeable surface", false}};
+  s.implemented = true;
   return s;
 }
+
+namespace {
+/// The box over the surface's rectangle (shrunk to 80%), from 1 cm above it to `height`,
+/// sampled every height/10 (≥ 5 mm). Fails when more than max_occupied_fraction of the
+/// samples hold scan points; grade clearanceGrade (unseen space halves it at most);
+/// value: the occupied fraction.
+RelationResult evaluateClearAbove(const RelationCall& c) {
+  const PartSetShape s = describeParts(c.scan, c.roles.at(0));
+  const double h = c.params.number("height");
+  const Box box = boxAboveSurface(s, h, std::min(0.01, h / 4), 0.8);
+  const VolumeCensus census = censusBox(c.scan, c.space, box, std::max(0.005, h / 10));
+  const double g = clearanceGrade(census, c.params.number("max_occupied_fraction"));
+  if (g <= 0) return fails(census.occupiedFraction(), "blocked above: " + describeCensus(census));
+  return holds(g, census.occupiedFraction(), describeCensus(census));
+}
+}  // namespace
+
+RelationImpl clearAboveImpl() { return {"clear_above", evaluateClearAbove}; }
 
 }  // namespace fclass

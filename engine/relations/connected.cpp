@@ -1,5 +1,11 @@
 #include "engine/relations/connected.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+#include "engine/relations/part_geometry.h"
+
 namespace fclass {
 
 ComponentSpec connectedSpec() {
@@ -14,7 +20,48 @@ ComponentSpec connectedSpec() {
                          "an occluded adjacency is taken as the hypothesis that the parts touch"),
   };
   s.roles = {{"a", "first part", false}, {"b", "second part", false}};
+  s.implemented = true;
   return s;
 }
+
+RelationResult connectedSets(const SegmentedScan& scan, const std::vector<int>& a,
+                             const std::vector<int>& b, double max_gap, bool accept_occluded) {
+  if (a.empty() || b.empty()) return fails(0, "a part set is empty");
+  double best_gap = std::numeric_limits<double>::infinity();
+  bool occluded = false;
+  char buf[160];
+  for (int i : a)
+    for (int j : b) {
+      if (i == j) return holds(1.0, 0.0, "they share part " + std::to_string(i));
+      const PartRelation* r = scan.relation(i, j);
+      if (r && r->connection == Connection::kConnected) {
+        std::snprintf(buf, sizeof buf, "parts %d and %d are connected", i, j);
+        return holds(1.0, r->min_distance, buf);
+      }
+      if (r && r->connection == Connection::kOccluded) occluded = true;
+      // a recorded adjacency across a real gap is not touching, whatever the distance
+      if (r && r->connection == Connection::kDisconnected && r->boundary_length > 0) continue;
+      best_gap = std::min(best_gap, partGap(scan, i, j));
+    }
+  if (best_gap <= max_gap) {
+    std::snprintf(buf, sizeof buf, "closest points %.3f m apart (at most %.3f m)", best_gap,
+                  max_gap);
+    return holds(1.0 - 0.5 * best_gap / std::max(max_gap, 1e-9), best_gap, buf);
+  }
+  if (occluded && accept_occluded)
+    return holds(0.8, best_gap, "occluded adjacency: assumed touching where unseen");
+  if (occluded) return fails(best_gap, "only an occluded adjacency, and occlusion is not accepted");
+  std::snprintf(buf, sizeof buf, "closest points %.3f m apart (at most %.3f m)", best_gap, max_gap);
+  return fails(best_gap, buf);
+}
+
+namespace {
+RelationResult evaluateConnected(const RelationCall& c) {
+  return connectedSets(c.scan, c.roles.at(0), c.roles.at(1), c.params.number("max_gap"),
+                       c.params.boolean("accept_occluded"));
+}
+}  // namespace
+
+RelationImpl connectedImpl() { return {"connected", evaluateConnected}; }
 
 }  // namespace fclass

@@ -1,5 +1,11 @@
 #include "engine/relations/room_for_sitter.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "engine/relations/free_space.h"
+#include "engine/relations/part_geometry.h"
+
 namespace fclass {
 
 ComponentSpec roomForSitterSpec() {
@@ -18,7 +24,72 @@ ComponentSpec roomForSitterSpec() {
   s.roles = {{"seat", "the sitting surface", false},
              {"back", "the back support", true},
              {"support", "the support to ground", true}};
+  s.implemented = true;
   return s;
 }
+
+namespace {
+/// Body volume: the box over the seat's rectangle (80% of it) from 2 cm above the seat
+/// to body_clearance; with a back, the box is moved away from the back by 15% of the
+/// seat's depth and shortened as much. Leg room (only with a back, which defines the
+/// front): a box in front of the front edge, leg_room deep, 60% of the seat's width
+/// wide, from 10 cm above the ground to 5 cm under the seat. Each fails when more than
+/// max_occupied_fraction of its samples hold scan points; grade: the product of their
+/// clearanceGrades; value: the larger occupied fraction.
+RelationResult evaluateRoomForSitter(const RelationCall& c) {
+  const PartSetShape seat = describeParts(c.scan, c.roles.at(0));
+  const bool has_back = c.roles.size() > 1 && !c.roles[1].empty();
+  const double max_occ = c.params.number("max_occupied_fraction");
+  const double body = c.params.number("body_clearance");
+  Box box = boxAboveSurface(seat, body, 0.02, 0.8);
+  Eigen::Vector3d front = Eigen::Vector3d::Zero();  // horizontal unit vector away from the back
+  if (has_back) {
+    const PartSetShape back = describeParts(c.scan, c.roles[1]);
+    Eigen::Vector3d d = seat.centroid - back.centroid;
+    d.z() = 0;
+    if (d.norm() > 1e-6) {
+      front = d.normalized();
+      // shorten along the box axis closest to `front`, moving it forward
+      const int k = std::abs(box.axes.col(0).dot(front)) >= std::abs(box.axes.col(1).dot(front)) ? 0 : 1;
+      const double cut = 0.15 * box.extents(k) / 0.8;
+      box.extents(k) = std::max(box.extents(k) - cut, 0.01);
+      box.center += (box.axes.col(k).dot(front) >= 0 ? 1.0 : -1.0) * box.axes.col(k) * (cut / 2);
+    }
+  }
+  const VolumeCensus above = censusBox(c.scan, c.space, box, std::max(0.01, body / 15));
+  const double g_body = clearanceGrade(above, max_occ);
+  if (g_body <= 0) return fails(above.occupiedFraction(), "no room above the seat: " + describeCensus(above));
+  double grade = g_body, worst = above.occupiedFraction();
+  if (front.norm() > 0) {
+    const double seat_bottom = seat.min_z;
+    const double lo = 0.10, hi = seat_bottom - 0.05;
+    if (hi - lo > 0.05) {
+      // the seat's half depth along `front`
+      double half = 0;
+      for (int k = 0; k < 2; ++k) half += 0.5 * seat.extents(k) * std::abs(seat.axes.col(k).dot(front));
+      const double depth = c.params.number("leg_room");
+      Box legs;
+      const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(front);
+      legs.axes.col(0) = front;
+      legs.axes.col(1) = side;
+      legs.axes.col(2) = Eigen::Vector3d::UnitZ();
+      double width = 0;
+      for (int k = 0; k < 2; ++k) width += seat.extents(k) * std::abs(seat.axes.col(k).dot(side));
+      legs.extents = Eigen::Vector3d(depth, 0.6 * width, hi - lo);
+      legs.center = Eigen::Vector3d(seat.centroid.x(), seat.centroid.y(), (lo + hi) / 2) +
+                    front * (half + 0.02 + depth / 2);
+      const VolumeCensus below = censusBox(c.scan, c.space, legs, std::max(0.01, depth / 12));
+      const double g_legs = clearanceGrade(below, max_occ);
+      if (g_legs <= 0)
+        return fails(below.occupiedFraction(), "no leg room in front of the seat: " + describeCensus(below));
+      grade *= g_legs;
+      worst = std::max(worst, below.occupiedFraction());
+    }
+  }
+  return holds(grade, worst, "room above the seat: " + describeCensus(above));
+}
+}  // namespace
+
+RelationImpl roomForSitterImpl() { return {"room_for_sitter", evaluateRoomForSitter}; }
 
 }  // namespace fclass

@@ -1,5 +1,12 @@
 #include "engine/relations/supports_stably.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+#include "engine/relations/part_geometry.h"
+#include "engine/relations/stability.h"
+
 namespace fclass {
 
 ComponentSpec supportsStablySpec() {
@@ -13,9 +20,43 @@ ComponentSpec supportsStablySpec() {
                         "the support polygon"),
       ParamSpec::quantity("max_gap", Dimension::kLength, 0.05,
                           "largest gap between the support's top and the supported part"),
+      ParamSpec::quantity("max_centre_offset", Dimension::kLength, 0.05,
+                          "a support meeting the part at one point (one leg) must meet it "
+                          "within this horizontal distance of the part's centre"),
   };
   s.roles = {{"support", "the part that holds", false}, {"supported", "the part held up", false}};
+  s.implemented = true;
   return s;
 }
+
+namespace {
+/// The two stability tests of stability.h on the support's connection points and
+/// footprint (supportGeometry) against the supported part's centroid and ground
+/// projection; first, the support's top must come within max_gap of the supported part.
+/// Grade: 0.5 + 0.5 × the support fraction; value: the support fraction.
+RelationResult evaluateSupportsStably(const RelationCall& c) {
+  const std::vector<int>& support = c.roles.at(0);
+  const std::vector<int>& supported = c.roles.at(1);
+  const SupportGeometry g = supportGeometry(c.scan, support);
+  double gap = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& t : g.tops) gap = std::min(gap, distanceToParts(c.scan, t, supported));
+  char buf[160];
+  if (!(gap <= c.params.number("max_gap"))) {
+    std::snprintf(buf, sizeof buf, "the support's top is %.3f m from the supported part (at most %.3f m)",
+                  gap, c.params.number("max_gap"));
+    return fails(0, buf);
+  }
+  const PartSetShape held = describeParts(c.scan, supported);
+  const StabilityResult r = assessStability(
+      g.connections, g.footprint, held.centroid.head<2>(), groundProjection(c.scan, supported),
+      c.params.number("max_centre_offset"), c.params.number("min_support_fraction"));
+  if (!r.stable) return fails(r.support_fraction, r.reason);
+  std::snprintf(buf, sizeof buf, "%.0f%% of the projection inside the support polygon",
+                100 * r.support_fraction);
+  return holds(0.5 + 0.5 * r.support_fraction, r.support_fraction, buf);
+}
+}  // namespace
+
+RelationImpl supportsStablyImpl() { return {"supports_stably", evaluateSupportsStably}; }
 
 }  // namespace fclass

@@ -1,0 +1,96 @@
+#include "engine/relations/free_space.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace fclass {
+
+VolumeCensus censusBox(const SegmentedScan& scan, const SpaceOracle* space,
+                       const Eigen::Vector3d& center, const Eigen::Matrix3d& axes,
+                       const Eigen::Vector3d& extents, double step,
+                       const std::function<bool(const Eigen::Vector3d&)>& keep) {
+  VolumeCensus c;
+  if (!(extents.minCoeff() > 0)) return c;
+  step = std::max(step, 1e-4);
+  int n[3];
+  for (;;) {
+    for (int k = 0; k < 3; ++k) n[k] = std::max(1, int(std::ceil(extents(k) / step)));
+    if (double(n[0]) * n[1] * n[2] <= kMaxVolumeSamples) break;
+    step *= 1.25;
+  }
+  const Eigen::Vector3d half = extents / 2;
+  const size_t cells = static_cast<size_t>(n[0]) * n[1] * n[2];
+  std::vector<char> hit(cells, 0);
+  for (const Eigen::Vector3d& p : scan.points) {
+    const Eigen::Vector3d q = axes.transpose() * (p - center);
+    if (std::abs(q.x()) > half.x() || std::abs(q.y()) > half.y() || std::abs(q.z()) > half.z())
+      continue;
+    ++c.points_inside;
+    int idx[3];
+    for (int k = 0; k < 3; ++k)
+      idx[k] = std::clamp(int((q(k) + half(k)) / extents(k) * n[k]), 0, n[k] - 1);
+    hit[(size_t(idx[0]) * n[1] + idx[1]) * n[2] + idx[2]] = 1;
+  }
+  for (int i = 0; i < n[0]; ++i)
+    for (int j = 0; j < n[1]; ++j)
+      for (int k = 0; k < n[2]; ++k) {
+        const Eigen::Vector3d q((i + 0.5) / n[0] * extents.x() - half.x(),
+                                (j + 0.5) / n[1] * extents.y() - half.y(),
+                                (k + 0.5) / n[2] * extents.z() - half.z());
+        if (keep && !keep(q)) continue;
+        ++c.samples;
+        if (hit[(size_t(i) * n[1] + j) * n[2] + k]) {
+          ++c.occupied;
+          continue;
+        }
+        if (!space) {
+          ++c.unknown;
+          continue;
+        }
+        if (space->query(center + axes * q) == SpaceState::kFree)
+          ++c.free;
+        else
+          ++c.unknown;
+      }
+  return c;
+}
+
+double clearanceGrade(const VolumeCensus& c, double max_occupied_fraction) {
+  if (c.samples == 0) return 0.5;
+  if (c.occupiedFraction() > max_occupied_fraction) return 0.0;
+  return 1.0 - 0.5 * c.unknownFraction();
+}
+
+std::string describeCensus(const VolumeCensus& c) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%d of %d samples hold scan points (%.1f%%), %.0f%% unseen",
+                c.occupied, c.samples, 100.0 * c.occupiedFraction(), 100.0 * c.unknownFraction());
+  return buf;
+}
+
+Box boxAboveSurface(const PartSetShape& s, double height, double margin, double shrink) {
+  Box b;
+  Eigen::Vector3d n = s.direction.normalized();
+  Eigen::Vector3d u = s.axes.col(0) - s.axes.col(0).dot(n) * n;
+  if (u.norm() < 1e-6) u = n.unitOrthogonal();
+  u.normalize();
+  const Eigen::Vector3d v = n.cross(u);
+  // the rectangle's extents along u and v from the shape's principal extents
+  const double eu = s.extents(0), ev = s.extents(1);
+  b.axes.col(0) = u;
+  b.axes.col(1) = v;
+  b.axes.col(2) = n;
+  const double top_of_surface = 0.5 * s.extents(2);
+  b.extents = Eigen::Vector3d(eu * shrink, ev * shrink, std::max(height - margin, 1e-3));
+  b.center = s.centroid + n * (top_of_surface + margin + b.extents.z() / 2);
+  return b;
+}
+
+VolumeCensus censusBox(const SegmentedScan& scan, const SpaceOracle* space, const Box& box,
+                       double step, const std::function<bool(const Eigen::Vector3d&)>& keep) {
+  return censusBox(scan, space, box.center, box.axes, box.extents, step, keep);
+}
+
+}  // namespace fclass

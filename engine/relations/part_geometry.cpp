@@ -1,0 +1,247 @@
+#include "engine/relations/part_geometry.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fclass {
+
+namespace {
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+}  // namespace
+
+std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p) {
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
+  });
+  p.erase(std::unique(p.begin(), p.end(),
+                      [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+                        return (a - b).norm() < 1e-12;
+                      }),
+          p.end());
+  if (p.size() < 3) return p;
+  std::vector<Eigen::Vector2d> h(2 * p.size());
+  size_t k = 0;
+  const double eps = 1e-14;
+  for (size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= eps) --k;
+    h[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= eps) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+double polygonArea(const std::vector<Eigen::Vector2d>& poly) {
+  double a = 0;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d& p = poly[i];
+    const Eigen::Vector2d& q = poly[(i + 1) % poly.size()];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return std::abs(a) / 2;
+}
+
+double signedDistanceConvex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p) {
+  if (hull.size() < 3) return std::numeric_limits<double>::infinity();
+  double worst = -std::numeric_limits<double>::infinity();  // max over edges of outside distance
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d a = hull[i], b = hull[(i + 1) % hull.size()];
+    const Eigen::Vector2d e = b - a;
+    const double len = e.norm();
+    if (len <= 0) continue;
+    // outward normal of a CCW polygon's edge: (e.y, -e.x)
+    const double d = ((p - a).x() * e.y() - (p - a).y() * e.x()) / len;
+    worst = std::max(worst, d);
+  }
+  return worst;
+}
+
+bool insideConvex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p,
+                  double tolerance) {
+  if (hull.size() < 3 || polygonArea(hull) <= 1e-12) return false;
+  return signedDistanceConvex(hull, p) <= tolerance;
+}
+
+double undirectedAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const double na = a.norm(), nb = b.norm();
+  if (na <= 0 || nb <= 0) return 0;
+  return std::acos(std::clamp(std::abs(a.dot(b)) / (na * nb), 0.0, 1.0));
+}
+
+double tiltFromUp(const Eigen::Vector3d& direction) {
+  return undirectedAngle(direction, Eigen::Vector3d::UnitZ());
+}
+
+PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& ids) {
+  PartSetShape s;
+  if (ids.empty()) return s;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int n = 0;
+  s.min_z = std::numeric_limits<double>::infinity();
+  s.max_z = -std::numeric_limits<double>::infinity();
+  s.sticks_only = true;
+  Eigen::Vector3d stick_dir = Eigen::Vector3d::Zero();
+  for (int id : ids) {
+    const PrimitivePart& p = scan.parts.at(id);
+    s.area += p.area;
+    s.min_z = std::min(s.min_z, p.min_z);
+    s.max_z = std::max(s.max_z, p.max_z);
+    if (p.kind != PartKind::kStick) s.sticks_only = false;
+    Eigen::Vector3d d = p.direction;
+    if (stick_dir.dot(d) < 0) d = -d;
+    stick_dir += d;
+    for (int i : p.point_indices) {
+      sum += scan.points[i];
+      ++n;
+    }
+  }
+  s.point_count = n;
+  if (n == 0) {  // parts without points: use their own summaries
+    for (int id : ids) sum += scan.parts[id].centroid;
+    s.centroid = sum / double(ids.size());
+    s.axes = scan.parts[ids[0]].axes;
+    s.extents = scan.parts[ids[0]].extents;
+  } else {
+    s.centroid = sum / n;
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (int id : ids)
+      for (int i : scan.parts[id].point_indices) {
+        const Eigen::Vector3d d = scan.points[i] - s.centroid;
+        cov += d * d.transpose();
+      }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov / n);
+    for (int c = 0; c < 3; ++c) s.axes.col(c) = es.eigenvectors().col(2 - c);
+    if (s.axes.determinant() < 0) s.axes.col(2) = -s.axes.col(2);
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d hi = -lo;
+    for (int id : ids)
+      for (int i : scan.parts[id].point_indices) {
+        const Eigen::Vector3d q = s.axes.transpose() * (scan.points[i] - s.centroid);
+        lo = lo.cwiseMin(q);
+        hi = hi.cwiseMax(q);
+      }
+    s.extents = hi - lo;
+  }
+  if (s.sticks_only) {
+    s.direction = stick_dir.norm() > 0 ? Eigen::Vector3d(stick_dir.normalized())
+                                       : Eigen::Vector3d::UnitZ();
+  } else if (ids.size() == 1) {
+    s.direction = scan.parts[ids[0]].direction;
+  } else {
+    s.direction = s.axes.col(2);
+  }
+  if (s.direction.z() < -1e-9) s.direction = -s.direction;
+  if (!s.sticks_only && std::abs(s.direction.z()) < 0.1 &&
+      s.direction.dot(scan.sensor_origin - s.centroid) < 0 && ids.size() > 1)
+    s.direction = -s.direction;
+  return s;
+}
+
+double distanceToParts(const SegmentedScan& scan, const Eigen::Vector3d& p,
+                       const std::vector<int>& ids, int max_points) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int id : ids) {
+    const std::vector<int>& idx = scan.parts.at(id).point_indices;
+    if (idx.empty()) {
+      best = std::min(best, (scan.parts[id].centroid - p).norm());
+      continue;
+    }
+    const size_t stride = std::max<size_t>(1, idx.size() / std::max(1, max_points));
+    size_t best_k = 0;
+    double local = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < idx.size(); k += stride) {
+      const double d = (scan.points[idx[k]] - p).squaredNorm();
+      if (d < local) local = d, best_k = k;
+    }
+    // refine around the best strided sample
+    const size_t lo = best_k >= stride ? best_k - stride : 0;
+    const size_t hi = std::min(idx.size(), best_k + stride + 1);
+    for (size_t k = lo; k < hi; ++k) local = std::min(local, (scan.points[idx[k]] - p).squaredNorm());
+    best = std::min(best, std::sqrt(local));
+  }
+  return best;
+}
+
+Eigen::Vector3d closestPointOfParts(const SegmentedScan& scan, const Eigen::Vector3d& p,
+                                    const std::vector<int>& ids, int max_points) {
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d out = p;
+  for (int id : ids) {
+    const std::vector<int>& idx = scan.parts.at(id).point_indices;
+    const size_t stride = std::max<size_t>(1, idx.size() / std::max(1, max_points));
+    for (size_t k = 0; k < idx.size(); k += stride) {
+      const double d = (scan.points[idx[k]] - p).squaredNorm();
+      if (d < best) best = d, out = scan.points[idx[k]];
+    }
+  }
+  return out;
+}
+
+double partGap(const SegmentedScan& scan, int a, int b) {
+  if (a == b) return 0;
+  if (const PartRelation* r = scan.relation(a, b)) return r->min_distance;
+  const PrimitivePart& pa = scan.parts.at(a);
+  const std::vector<int>& idx = pa.point_indices;
+  if (idx.empty()) return distanceToParts(scan, pa.centroid, {b});
+  const size_t stride = std::max<size_t>(1, idx.size() / 300);
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < idx.size(); k += stride)
+    best = std::min(best, distanceToParts(scan, scan.points[idx[k]], {b}, 300));
+  return best;
+}
+
+Connection partConnection(const SegmentedScan& scan, int a, int b) {
+  if (const PartRelation* r = scan.relation(a, b)) return r->connection;
+  return Connection::kDisconnected;
+}
+
+Eigen::Vector3d upperEnd(const PrimitivePart& part) {
+  if (part.representative_points.empty()) return part.centroid;
+  Eigen::Vector3d best = part.representative_points[0];
+  for (const Eigen::Vector3d& q : part.representative_points)
+    if (q.z() > best.z()) best = q;
+  return best;
+}
+
+Eigen::Vector3d lowerEnd(const PrimitivePart& part) {
+  if (part.representative_points.empty()) return part.centroid;
+  Eigen::Vector3d best = part.representative_points[0];
+  for (const Eigen::Vector3d& q : part.representative_points)
+    if (q.z() < best.z()) best = q;
+  return best;
+}
+
+std::vector<Eigen::Vector2d> groundProjection(const SegmentedScan& scan,
+                                              const std::vector<int>& ids, int n) {
+  std::vector<Eigen::Vector2d> out;
+  n = std::max(n, 1);
+  for (int id : ids) {
+    const PrimitivePart& p = scan.parts.at(id);
+    if (p.kind == PartKind::kStick) {
+      const Eigen::Vector3d a = lowerEnd(p), b = upperEnd(p);
+      const int m = n * n;
+      for (int i = 0; i < m; ++i) {
+        const Eigen::Vector3d q = a + (b - a) * ((i + 0.5) / m);
+        out.emplace_back(q.x(), q.y());
+      }
+      continue;
+    }
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double u = ((i + 0.5) / n - 0.5) * p.extents(0);
+        const double v = ((j + 0.5) / n - 0.5) * p.extents(1);
+        const Eigen::Vector3d q = p.box_center + u * p.axes.col(0) + v * p.axes.col(1);
+        out.emplace_back(q.x(), q.y());
+      }
+  }
+  return out;
+}
+
+}  // namespace fclass

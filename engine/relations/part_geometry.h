@@ -1,0 +1,88 @@
+// Geometry of primitive parts and sets of them, shared by relations and recognizers.
+//
+// Frame: the object frame of SegmentedScan (origin on the support plane, +z up,
+// metres). "Ground projection" drops z.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "engine/parts/segmented_scan.h"
+
+namespace fclass {
+
+/// Convex hull of 2-D points, counter-clockwise, without collinear points (Andrew's
+/// monotone chain). Fewer than 3 distinct non-collinear points give the extreme points
+/// (a segment or a point): a degenerate polygon with zero area.
+std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
+
+/// Area of a simple polygon (m², absolute).
+double polygonArea(const std::vector<Eigen::Vector2d>& polygon);
+
+/// Whether `p` lies inside the convex counter-clockwise polygon `hull` or within
+/// `tolerance` (m) of its interior side. Degenerate hulls (fewer than 3 vertices)
+/// contain nothing.
+bool insideConvex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p,
+                  double tolerance = 0.0);
+
+/// Signed distance of `p` to the boundary of a convex CCW hull: negative inside (m).
+/// +infinity for a degenerate hull.
+double signedDistanceConvex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p);
+
+/// Shape summary of a set of primitive parts taken together.
+struct PartSetShape {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< m, mean of all points
+  /// Principal axes of all points (unit columns, largest spread first).
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d extents = Eigen::Vector3d::Zero();  ///< m, full lengths along `axes`
+  /// The set's direction: for sticks only, their mean (upward) direction; otherwise the
+  /// surface normal (a single plate's `direction`, else the smallest principal axis),
+  /// oriented upward (+z ≥ 0), or toward the sensor for vertical surfaces.
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
+  bool sticks_only = false;
+  double area = 0;  ///< m², sum of the parts' areas
+  double min_z = 0, max_z = 0;
+  int point_count = 0;
+};
+
+/// Summary of `ids` (part ids of `scan`). An empty set gives a zero shape.
+PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& ids);
+
+/// Smallest distance (m) from `p` to the points of the parts `ids` (at most
+/// `max_points` points per part, evenly strided; then the exact minimum near the best).
+double distanceToParts(const SegmentedScan& scan, const Eigen::Vector3d& p,
+                       const std::vector<int>& ids, int max_points = 600);
+
+/// The point of parts `ids` closest to `p` (same sampling as distanceToParts); `p` itself
+/// when the parts have no points.
+Eigen::Vector3d closestPointOfParts(const SegmentedScan& scan, const Eigen::Vector3d& p,
+                                    const std::vector<int>& ids, int max_points = 600);
+
+/// Smallest distance (m) between the point sets of two parts: the recorded relation's
+/// min_distance when the segmentation has one, else computed from the points.
+double partGap(const SegmentedScan& scan, int a, int b);
+
+/// How two parts touch: the recorded connection when there is a relation, else
+/// kDisconnected.
+Connection partConnection(const SegmentedScan& scan, int a, int b);
+
+/// The upper and lower end of a part (m): a stick's representative end with the
+/// larger / smaller z; for plates the highest / lowest representative point (the
+/// centroid when it has none).
+Eigen::Vector3d upperEnd(const PrimitivePart& part);
+Eigen::Vector3d lowerEnd(const PrimitivePart& part);
+
+/// Samples of the ground projection of parts `ids`: a `n`×`n` grid over each plate's
+/// oriented rectangle (centre `box_center`, axes 0 and 1, extents 0 and 1) and `n`²
+/// points along each stick, projected to xy (m).
+std::vector<Eigen::Vector2d> groundProjection(const SegmentedScan& scan,
+                                              const std::vector<int>& ids, int n = 12);
+
+/// Angle (rad, [0, π/2]) between two undirected directions.
+double undirectedAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+/// Angle (rad, [0, π/2]) between a part set's direction and up: for surfaces, the tilt
+/// of the surface (0 = horizontal); for sticks, the tilt of the stick (0 = vertical).
+double tiltFromUp(const Eigen::Vector3d& direction);
+
+}  // namespace fclass
