@@ -18,3 +18,6 @@ fclass_add_test_suite(scanner SOURCES scanner/rng.cpp scanner/triangle_mesh.cpp 
 fclass_add_test_suite(io_writer SOURCES io/pcd_writer.cpp DEPS fclass::io ${PCL_LIBRARIES})
 target_include_directories(test_io_writer SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 add_test(NAME "model: bundled YAML validates against the JSON Schemas" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/model/validate_schemas.py ${PROJECT_SOURCE_DIR})
+fclass_add_test_suite(cli_check SOURCES cli/fclass_check.cpp DEPS fclass::core)
+add_dependencies(test_cli_check fclass-check fclass)
+add_test(NAME "install: a find_package(fclass) consumer builds and runs" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
