@@ -7,12 +7,6 @@
 
 namespace fclass {
 
-bool isDepthJump(const LowLevelOptions& options, float ra, float rb, int steps) {
-  const double t =
-      depthThreshold(options.jump_threshold_base, options.jump_threshold_factor, std::min(ra, rb));
-  return std::abs(static_cast<double>(ra) - rb) > t * steps;
-}
-
 void markJumpEdges(const std::vector<float>& ranges, const std::vector<char>& mask,
                    const Neighbourhood& neighbours, const LowLevelOptions& options,
                    std::vector<std::uint8_t>* flags) {

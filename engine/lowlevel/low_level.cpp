@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iterator>
 #include <string>
 
@@ -48,10 +49,10 @@ LowLevelResult runLowLevel(const Scan& scan, const LowLevelOptions& options) {
                                             options.unorganized_k);
   res.timing.neighbourhood_ms = msSince(&t);
 
-  // Normals of every valid point: the plane finder checks them, the regions use them.
-  std::vector<char> mask(scan.points.size(), 0);
-  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = !Scan::isHole(scan.points[i]);
-  NormalField field = estimateNormals(scan, ranges, mask, neighbours, options);
+  // Normals: first for the plane finder's subsample, later for the clusters.
+  const NormalEstimator normal_estimator(scan, ranges, neighbours, options);
+  NormalField field;
+  normal_estimator.compute(planeSample(scan, options), &field);
   res.timing.normals_ms = msSince(&t);
 
   res.ground = findSupportPlane(scan, ranges, &field.normals, options);
@@ -73,8 +74,15 @@ LowLevelResult runLowLevel(const Scan& scan, const LowLevelOptions& options) {
   res.cluster_of = std::move(iso.cluster_of);
   res.object_indices = res.clusters.front().point_indices;
   res.frame = makeObjectFrame(res.ground, res.clusters.front().centroid);
-  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = res.cluster_of[i] >= 0;
+  std::vector<char> mask(scan.points.size(), 0);
+  std::vector<int> todo;
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    mask[i] = res.cluster_of[i] >= 0;
+    if (mask[i] && !std::isfinite(field.normals[i].x())) todo.push_back(static_cast<int>(i));
+  }
   res.timing.isolation_ms = msSince(&t);
+  normal_estimator.compute(todo, &field);
+  res.timing.normals_ms += msSince(&t);
 
   res.edge_flags.assign(scan.points.size(), 0);
   markJumpEdges(ranges, mask, neighbours, options, &res.edge_flags);

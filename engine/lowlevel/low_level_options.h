@@ -57,10 +57,10 @@ struct LowLevelOptions {
   // --- Normals ----------------------------------------------------------------------
   /// m, half-size of the neighbourhood on the surface; converted per pixel to a grid
   /// window radius using the scan's angular pixel pitch.
-  double normal_radius = 0.01;
+  double normal_radius = 0.015;
   int normal_min_window = 2;   ///< px, window radius bounds on organized scans
-  int normal_max_window = 10;  ///< px
-  int normal_k = 16;           ///< neighbours on unorganized scans
+  int normal_max_window = 12;  ///< px
+  int normal_k = 24;           ///< neighbours on unorganized scans
 
   // --- Edges ------------------------------------------------------------------------
   double jump_threshold_base = 0.004;   ///< m, depth jump between neighbours at range 0

@@ -84,7 +84,8 @@ struct Region {
   int cluster = -1;                                    ///< index in LowLevelResult::clusters
   std::vector<int> point_indices;                      ///< into Scan::points, ascending
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< m, sensor frame
-  /// Unit mean of the point normals, oriented toward the sensor, sensor frame.
+  /// Unit mean of the normals of the region's edge-free points (of all its points when
+  /// every one is an edge point), oriented toward the sensor, sensor frame.
   Eigen::Vector3d mean_normal = Eigen::Vector3d::Zero();
   double mean_curvature = 0;   ///< mean surface variation λ0/(λ0+λ1+λ2), in [0, 1/3]
   double mean_range = 0;       ///< m, mean distance of the points from the sensor origin
@@ -140,6 +141,7 @@ struct LowLevelResult {
 
   /// Per scan point (size = Scan::points.size()):
   std::vector<Eigen::Vector3f> normals;  ///< unit, toward the sensor; NaN where not computed
+  /// (computed on every cluster point, and on the plane finder's subsample)
   std::vector<float> curvature;          ///< surface variation; NaN where not computed
   std::vector<std::uint8_t> edge_flags;  ///< EdgeFlag bits; 0 off the clusters
   std::vector<int> cluster_of;           ///< cluster index or -1

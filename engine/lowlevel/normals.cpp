@@ -1,12 +1,18 @@
 #include "engine/lowlevel/normals.h"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "engine/lowlevel/jump_edges.h"
+
 namespace fclass {
 namespace {
+
+/// Largest window radius (px) summed explicitly next to depth jumps: keeps the cost
+/// of occlusion borders bounded whatever normal_max_window is.
+constexpr int kMaxExplicitWindow = 6;
 
 /// The 10 moments of a point set: count, Σx, Σy, Σz, Σxx, Σxy, Σxz, Σyy, Σyz, Σzz.
 struct Moments {
@@ -19,26 +25,52 @@ struct Moments {
   }
 };
 
-/// Normal and surface variation from moments (coordinates relative to `ref`).
+/// Normal and surface variation from moments (coordinates relative to any reference).
 bool solve(const double* m, Eigen::Vector3f* normal, float* curvature) {
   const double n = m[0];
   if (n < 5) return false;
-  const double mx = m[1] / n, my = m[2] / n, mz = m[3] / n;
-  Eigen::Matrix3d c;
-  c(0, 0) = m[4] / n - mx * mx;
-  c(0, 1) = c(1, 0) = m[5] / n - mx * my;
-  c(0, 2) = c(2, 0) = m[6] / n - mx * mz;
-  c(1, 1) = m[7] / n - my * my;
-  c(1, 2) = c(2, 1) = m[8] / n - my * mz;
-  c(2, 2) = m[9] / n - mz * mz;
-  const double trace = c.trace();
+  const double inv_n = 1.0 / n;
+  const double mx = m[1] * inv_n, my = m[2] * inv_n, mz = m[3] * inv_n;
+  double xx = m[4] * inv_n - mx * mx, xy = m[5] * inv_n - mx * my, xz = m[6] * inv_n - mx * mz;
+  double yy = m[7] * inv_n - my * my, yz = m[8] * inv_n - my * mz, zz = m[9] * inv_n - mz * mz;
+  const double trace = xx + yy + zz;
   if (!(trace > 0)) return false;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(c / trace);  // scaled for conditioning
-  const Eigen::Vector3d v = es.eigenvectors().col(0);
-  if (!v.allFinite()) return false;
-  *normal = v.normalized().cast<float>();
-  *curvature = static_cast<float>(std::max(0.0, es.eigenvalues()(0)) / es.eigenvalues().sum());
+  const double s = 1.0 / trace;  // scale-free: the eigenvalues sum to 1
+  xx *= s, xy *= s, xz *= s, yy *= s, yz *= s, zz *= s;
+  // Smallest eigenvector by power iteration on the adjugate: adj(C) = det(C)·C⁻¹ has
+  // the same eigenvectors with eigenvalues λ1λ2, λ0λ2, λ0λ1, so the normal dominates
+  // by a factor λ1/λ0 per step (≫ 1 on surfaces). Its largest column is the start.
+  const double a00 = yy * zz - yz * yz, a01 = xz * yz - xy * zz, a02 = xy * yz - xz * yy;
+  const double a11 = xx * zz - xz * xz, a12 = xy * xz - xx * yz, a22 = xx * yy - xy * xy;
+  const double n0 = a00 * a00 + a01 * a01 + a02 * a02;
+  const double n1 = a01 * a01 + a11 * a11 + a12 * a12;
+  const double n2 = a02 * a02 + a12 * a12 + a22 * a22;
+  double x, y, z;
+  if (n0 >= n1 && n0 >= n2) {
+    x = a00, y = a01, z = a02;
+  } else if (n1 >= n2) {
+    x = a01, y = a11, z = a12;
+  } else {
+    x = a02, y = a12, z = a22;
+  }
+  const double start = std::max(n0, std::max(n1, n2));
+  if (!(start > 1e-24)) {
+    // Degenerate (collinear points): no plane.
+    return false;
+  }
+  for (int it = 0; it < 2; ++it) {
+    const double nx = a00 * x + a01 * y + a02 * z;
+    const double ny = a01 * x + a11 * y + a12 * z;
+    const double nz = a02 * x + a12 * y + a22 * z;
+    const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
+    if (!(len > 0)) return false;
+    x = nx / len, y = ny / len, z = nz / len;
+  }
+  *normal = Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+  // Rayleigh quotient = λ0 (the trace is 1): the surface variation.
+  const double l0 = x * (xx * x + xy * y + xz * z) + y * (xy * x + yy * y + yz * z) +
+                    z * (xz * x + yz * y + zz * z);
+  *curvature = static_cast<float>(std::clamp(l0, 0.0, 1.0));
   return true;
 }
 
@@ -74,157 +106,154 @@ double angularPitch(const Scan& scan) {
   return angles[angles.size() / 2];
 }
 
-NormalField estimateNormals(const Scan& scan, const std::vector<float>& ranges,
-                            const std::vector<char>& mask, const Neighbourhood& neighbours,
-                            const LowLevelOptions& options) {
-  const std::size_t n = scan.points.size();
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  NormalField out;
-  out.normals.assign(n, Eigen::Vector3f::Constant(nan));
-  out.curvature.assign(n, nan);
-  const Eigen::Vector3f origin = scan.sensor_origin;
-
-  if (!neighbours.organized()) {
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!mask[i]) continue;
-      const Eigen::Vector3f& p = scan.points[i];
-      Moments mo;
-      mo.add(0, 0, 0);
-      neighbours.forEachNearest(static_cast<int>(i), options.normal_k, [&](int j) {
-        const Eigen::Vector3f q = scan.points[j] - p;
-        mo.add(q.x(), q.y(), q.z());
-      });
-      Eigen::Vector3f nrm;
-      float curv;
-      if (!solve(mo.m, &nrm, &curv)) continue;
-      orient(&nrm, p, origin);
-      out.normals[i] = nrm;
-      out.curvature[i] = curv;
-    }
-    return out;
-  }
-
+NormalEstimator::NormalEstimator(const Scan& scan, const std::vector<float>& ranges,
+                                 const Neighbourhood& neighbours, const LowLevelOptions& options)
+    : scan_(scan), ranges_(ranges), neighbours_(neighbours), options_(options) {
+  if (!neighbours.organized()) return;
   const int w = scan.width, h = scan.height;
-  // Bounding box of the mask, grown by the largest window.
-  int u0 = w, u1 = -1, v0 = h, v1 = -1;
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u)
-      if (mask[v * w + u])
-        u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
-  if (u1 < 0) return out;
-  const int wmax = options.normal_max_window, wmin = options.normal_min_window;
-  u0 = std::max(0, u0 - wmax), v0 = std::max(0, v0 - wmax);
-  u1 = std::min(w - 1, u1 + wmax), v1 = std::min(h - 1, v1 + wmax);
-  const int bw = u1 - u0 + 1, bh = v1 - v0 + 1;
-  const double pitch = angularPitch(scan);
   const auto& valid = neighbours.valid();
-
-  // Depth-jump flags inside the box (4-neighbours).
-  auto jumpThreshold = [&](double r) {
-    return depthThreshold(options.jump_threshold_base, options.jump_threshold_factor, r);
-  };
-  std::vector<int> jump_sum(static_cast<std::size_t>(bw + 1) * (bh + 1), 0);
-  // Reference point for the moments: keeps the sums well conditioned.
-  Eigen::Vector3d ref = Eigen::Vector3d::Zero();
-  for (int v = v0; v <= v1 && ref.isZero(); ++v)
-    for (int u = u0; u <= u1; ++u)
+  // Bounding box of the valid pixels.
+  int u0 = w, u1 = -1, v0 = h, v1 = -1;
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      if (!valid[v * w + u]) continue;
+      u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+    }
+  }
+  if (u1 < 0) return;
+  u0_ = u0, u1_ = u1, v0_ = v0, v1_ = v1;
+  const int bw = u1 - u0 + 1, bh = v1 - v0 + 1;
+  bw_ = bw;
+  pitch_ = angularPitch(scan);
+  for (int v = v0; v <= v1 && ref_.isZero(); ++v) {
+    for (int u = u0; u <= u1; ++u) {
       if (valid[v * w + u]) {
-        ref = scan.points[v * w + u].cast<double>();
+        ref_ = scan.points[v * w + u].cast<double>();
         break;
       }
-  std::vector<double> integral(static_cast<std::size_t>(bw + 1) * (bh + 1) * 10, 0.0);
-  auto at = [&](int bu, int bv) {
-    return integral.data() + (static_cast<std::size_t>(bv) * (bw + 1) + bu) * 10;
-  };
-  auto jat = [&](int bu, int bv) -> int& {
-    return jump_sum[static_cast<std::size_t>(bv) * (bw + 1) + bu];
-  };
+    }
+  }
+  // Only the first row and column need zeros: every other cell is written below.
+  integral_.reset(new double[static_cast<std::size_t>(bw + 1) * (bh + 1) * 10]);
+  std::fill(integral_.get(), integral_.get() + static_cast<std::size_t>(bw + 1) * 10, 0.0);
+  for (int bv = 1; bv <= bh; ++bv)
+    std::fill(integral_.get() + static_cast<std::size_t>(bv) * (bw + 1) * 10,
+              integral_.get() + static_cast<std::size_t>(bv) * (bw + 1) * 10 + 10, 0.0);
+  jump_integral_.assign(static_cast<std::size_t>(bw + 1) * (bh + 1), 0);
   for (int bv = 0; bv < bh; ++bv) {
     double row[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
     int jrow = 0;
     const int v = v0 + bv;
+    const double* above = integral_.get() + static_cast<std::size_t>(bv) * (bw + 1) * 10;
+    double* cell = integral_.get() + static_cast<std::size_t>(bv + 1) * (bw + 1) * 10;
+    const int* jabove = jump_integral_.data() + static_cast<std::size_t>(bv) * (bw + 1);
+    int* jcell = jump_integral_.data() + static_cast<std::size_t>(bv + 1) * (bw + 1);
+    jcell[0] = 0;
     for (int bu = 0; bu < bw; ++bu) {
       const int u = u0 + bu;
       const int i = v * w + u;
       if (valid[i]) {
-        const Eigen::Vector3d q = scan.points[i].cast<double>() - ref;
+        const Eigen::Vector3d q = scan.points[i].cast<double>() - ref_;
         row[0] += 1;
         row[1] += q.x(), row[2] += q.y(), row[3] += q.z();
         row[4] += q.x() * q.x(), row[5] += q.x() * q.y(), row[6] += q.x() * q.z();
         row[7] += q.y() * q.y(), row[8] += q.y() * q.z(), row[9] += q.z() * q.z();
-        const double t = jumpThreshold(ranges[i]);
-        bool jump = false;
-        if (u + 1 < w && valid[i + 1] && std::abs(ranges[i + 1] - ranges[i]) > t) jump = true;
-        if (u > 0 && valid[i - 1] && std::abs(ranges[i - 1] - ranges[i]) > t) jump = true;
-        if (v + 1 < h && valid[i + w] && std::abs(ranges[i + w] - ranges[i]) > t) jump = true;
-        if (v > 0 && valid[i - w] && std::abs(ranges[i - w] - ranges[i]) > t) jump = true;
-        jrow += jump;
+        const float r = ranges[i];
+        jrow += (u + 1 < w && valid[i + 1] && isDepthJump(options, r, ranges[i + 1])) ||
+                (u > 0 && valid[i - 1] && isDepthJump(options, r, ranges[i - 1])) ||
+                (v + 1 < h && valid[i + w] && isDepthJump(options, r, ranges[i + w])) ||
+                (v > 0 && valid[i - w] && isDepthJump(options, r, ranges[i - w]));
       }
-      const double* above = at(bu + 1, bv);
-      double* cell = at(bu + 1, bv + 1);
-      for (int c = 0; c < 10; ++c) cell[c] = above[c] + row[c];
-      jat(bu + 1, bv + 1) = jat(bu + 1, bv) + jrow;
+      for (int c = 0; c < 10; ++c) cell[(bu + 1) * 10 + c] = above[(bu + 1) * 10 + c] + row[c];
+      jcell[bu + 1] = jabove[bu + 1] + jrow;
     }
   }
+}
 
-  std::vector<char> stamp;
-  std::vector<int> queue;
-  for (int v = v0; v <= v1; ++v) {
-    for (int u = u0; u <= u1; ++u) {
-      const int i = v * w + u;
-      if (!mask[i] || !valid[i]) continue;
-      const double r = ranges[i];
-      int win = wmax;
-      if (pitch > 0) {
-        const double px = options.normal_radius / (r * pitch);
-        win = static_cast<int>(
-            std::lround(std::clamp(px, static_cast<double>(wmin), static_cast<double>(wmax))));
+bool NormalEstimator::computeOne(int i, Eigen::Vector3f* normal, float* curvature) const {
+  const Eigen::Vector3f& p = scan_.points[i];
+  if (Scan::isHole(p)) return false;
+  if (!neighbours_.organized()) {
+    Moments mo;
+    mo.add(0, 0, 0);
+    neighbours_.forEachNearest(i, options_.normal_k, [&](int j) {
+      const Eigen::Vector3f q = scan_.points[j] - p;
+      mo.add(q.x(), q.y(), q.z());
+    });
+    if (!solve(mo.m, normal, curvature)) return false;
+    orient(normal, p, scan_.sensor_origin);
+    return true;
+  }
+  const int w = scan_.width;
+  const int u = i % w, v = i / w;
+  const double r = ranges_[i];
+  const int wmin = options_.normal_min_window, wmax = options_.normal_max_window;
+  int win = wmax;
+  if (pitch_ > 0) {
+    const double px = options_.normal_radius / (r * pitch_);
+    win = px <= wmin ? wmin : px >= wmax ? wmax : static_cast<int>(px + 0.5);
+  }
+  const int a0 = std::max(u0_, u - win) - u0_, a1 = std::min(u1_, u + win) - u0_ + 1;
+  const int b0 = std::max(v0_, v - win) - v0_, b1 = std::min(v1_, v + win) - v0_ + 1;
+  const std::size_t stride = static_cast<std::size_t>(bw_ + 1);
+  auto jat = [&](int bu, int bv) { return jump_integral_[bv * stride + bu]; };
+  const int jumps = jat(a1, b1) - jat(a0, b1) - jat(a1, b0) + jat(a0, b0);
+  double m[10];
+  if (jumps == 0) {
+    const double* p11 = integral_.get() + (b1 * stride + a1) * 10;
+    const double* p01 = integral_.get() + (b1 * stride + a0) * 10;
+    const double* p10 = integral_.get() + (b0 * stride + a1) * 10;
+    const double* p00 = integral_.get() + (b0 * stride + a0) * 10;
+    for (int c = 0; c < 10; ++c) m[c] = p11[c] - p01[c] - p10[c] + p00[c];
+  } else {
+    // The window straddles a depth jump: sum only the pixels within the jump threshold
+    // of p's range (p's own surface; the far side of an occlusion is further away than
+    // that by definition of a jump).
+    Moments mo;
+    const int e = std::min(win, kMaxExplicitWindow);
+    const double band =
+        depthThreshold(options_.jump_threshold_base, options_.jump_threshold_factor, r);
+    const auto& valid = neighbours_.valid();
+    for (int vv = std::max(v0_, v - e); vv <= std::min(v1_, v + e); ++vv) {
+      for (int uu = std::max(u0_, u - e); uu <= std::min(u1_, u + e); ++uu) {
+        const int j = vv * w + uu;
+        if (!valid[j] || std::abs(ranges_[j] - r) > band) continue;
+        const Eigen::Vector3d q = scan_.points[j].cast<double>() - ref_;
+        mo.add(q.x(), q.y(), q.z());
       }
-      const int a0 = std::max(u0, u - win) - u0, a1 = std::min(u1, u + win) - u0 + 1;
-      const int b0 = std::max(v0, v - win) - v0, b1 = std::min(v1, v + win) - v0 + 1;
-      const int jumps = jat(a1, b1) - jat(a0, b1) - jat(a1, b0) + jat(a0, b0);
-      double m[10];
-      if (jumps == 0) {
-        const double *p11 = at(a1, b1), *p01 = at(a0, b1), *p10 = at(a1, b0), *p00 = at(a0, b0);
-        for (int c = 0; c < 10; ++c) m[c] = p11[c] - p01[c] - p10[c] + p00[c];
-      } else {
-        // The window straddles a depth jump: flood-fill from p inside the window over
-        // depth-continuous 4-neighbour links, so only p's own surface is summed.
-        Moments mo;
-        const int lw = a1 - a0;
-        stamp.assign(static_cast<std::size_t>(lw) * (b1 - b0), 0);
-        queue.clear();
-        queue.push_back(i);
-        stamp[static_cast<std::size_t>(v - v0 - b0) * lw + (u - u0 - a0)] = 1;
-        for (std::size_t head = 0; head < queue.size(); ++head) {
-          const int j = queue[head];
-          const Eigen::Vector3d q = scan.points[j].cast<double>() - ref;
-          mo.add(q.x(), q.y(), q.z());
-          const int ju = j % w - u0, jv = j / w - v0;
-          const double tj = jumpThreshold(ranges[j]);
-          const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
-          for (int k = 0; k < 4; ++k) {
-            const int nu = ju + du[k], nv = jv + dv[k];
-            if (nu < a0 || nu >= a1 || nv < b0 || nv >= b1) continue;
-            const int jj = (nv + v0) * w + (nu + u0);
-            char& seen = stamp[static_cast<std::size_t>(nv - b0) * lw + (nu - a0)];
-            if (seen || !valid[jj]) continue;
-            if (std::abs(ranges[jj] - ranges[j]) > tj) continue;
-            seen = 1;
-            queue.push_back(jj);
-          }
-        }
-        std::copy(mo.m, mo.m + 10, m);
-      }
-      Eigen::Vector3f nrm;
-      float curv;
-      if (!solve(m, &nrm, &curv)) continue;
-      orient(&nrm, scan.points[i], origin);
-      out.normals[i] = nrm;
-      out.curvature[i] = curv;
+    }
+    std::copy(mo.m, mo.m + 10, m);
+  }
+  if (!solve(m, normal, curvature)) return false;
+  orient(normal, p, scan_.sensor_origin);
+  return true;
+}
+
+void NormalEstimator::compute(const std::vector<int>& indices, NormalField* field) const {
+  const std::size_t n = scan_.points.size();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  if (field->normals.size() != n) field->normals.assign(n, Eigen::Vector3f::Constant(nan));
+  if (field->curvature.size() != n) field->curvature.assign(n, nan);
+  for (int i : indices) {
+    Eigen::Vector3f normal;
+    float curvature;
+    if (computeOne(i, &normal, &curvature)) {
+      field->normals[i] = normal;
+      field->curvature[i] = curvature;
     }
   }
-  return out;
+}
+
+NormalField estimateNormals(const Scan& scan, const std::vector<float>& ranges,
+                            const std::vector<char>& mask, const Neighbourhood& neighbours,
+                            const LowLevelOptions& options) {
+  std::vector<int> indices;
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    if (mask[i]) indices.push_back(static_cast<int>(i));
+  NormalEstimator estimator(scan, ranges, neighbours, options);
+  NormalField field;
+  estimator.compute(indices, &field);
+  return field;
 }
 
 }  // namespace fclass

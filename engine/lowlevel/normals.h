@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "engine/io/scan.h"
@@ -12,7 +13,7 @@ namespace fclass {
 
 struct NormalField {
   /// Per scan point: unit normal oriented toward the sensor origin (sensor frame), NaN
-  /// where not computed (outside the mask, holes, too few neighbours).
+  /// where not computed (not asked for, holes, too few neighbours).
   std::vector<Eigen::Vector3f> normals;
   /// Per scan point: surface variation λ0 / (λ0 + λ1 + λ2) of the neighbourhood
   /// covariance (0 on a plane, up to 1/3); NaN where no normal.
@@ -23,16 +24,43 @@ struct NormalField {
 /// organized scan (median over a subsample); 0 when it cannot be measured.
 double angularPitch(const Scan& scan);
 
-/// Estimates normals for the points with mask[i] != 0 by PCA of their neighbourhood
-/// (the neighbours may lie outside the mask).
+/// Normals by PCA of each point's neighbourhood (the neighbours may be any valid
+/// points). Build once per scan, then compute() for any sets of points.
 ///
 /// Organized scans: a square window whose radius (px) is normal_radius / (range ·
 /// pitch), clamped to [normal_min_window, normal_max_window]. Window sums of the 10
-/// moments come from integral images over the valid pixels, so holes just drop out;
-/// windows containing a depth jump (see markJumpEdges) are summed explicitly instead,
-/// over the pixels reachable from p inside the window through 4-neighbour links
-/// without a depth jump, so that normals do not bleed across occlusions.
-/// Unorganized scans: the normal_k nearest neighbours.
+/// moments come from integral images over the valid pixels, so holes just drop out.
+/// A window containing a depth jump (isDepthJump between 4-neighbours) is summed
+/// explicitly, over at most 6 px around p, keeping the pixels whose range is within
+/// the jump threshold of p's (the depth-relative window): normals do not mix surfaces
+/// across an occlusion. Unorganized scans: the normal_k nearest neighbours.
+/// The smallest eigenvector comes from a power iteration on the covariance's adjugate
+/// (closed form, no general eigensolver in the loop).
+class NormalEstimator {
+ public:
+  /// Keeps references to all arguments; they must outlive the estimator.
+  NormalEstimator(const Scan& scan, const std::vector<float>& ranges,
+                  const Neighbourhood& neighbours, const LowLevelOptions& options);
+
+  /// Fills `field` (resized to the scan on first use) for the points `indices`.
+  void compute(const std::vector<int>& indices, NormalField* field) const;
+
+ private:
+  bool computeOne(int i, Eigen::Vector3f* normal, float* curvature) const;
+
+  const Scan& scan_;
+  const std::vector<float>& ranges_;
+  const Neighbourhood& neighbours_;
+  const LowLevelOptions& options_;
+  // Organized scans: integral images over the box [u0_, u1_] × [v0_, v1_].
+  int u0_ = 0, u1_ = -1, v0_ = 0, v1_ = -1, bw_ = 0;
+  double pitch_ = 0;
+  Eigen::Vector3d ref_ = Eigen::Vector3d::Zero();  ///< moments are taken relative to it
+  std::unique_ptr<double[]> integral_;             ///< (bw+1)·(bh+1) cells of 10 moments
+  std::vector<int> jump_integral_;                 ///< (bw+1)·(bh+1) jump-pixel counts
+};
+
+/// Convenience: normals of the points with mask[i] != 0.
 NormalField estimateNormals(const Scan& scan, const std::vector<float>& ranges,
                             const std::vector<char>& mask, const Neighbourhood& neighbours,
                             const LowLevelOptions& options);

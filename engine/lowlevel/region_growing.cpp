@@ -112,8 +112,9 @@ std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& rang
     r.id = static_cast<int>(k);
     r.cluster = cluster_of[r.point_indices.front()];
     Eigen::Vector3d sum = Eigen::Vector3d::Zero(), nsum = Eigen::Vector3d::Zero();
+    Eigen::Vector3d core_nsum = Eigen::Vector3d::Zero();
     double csum = 0, rsum = 0;
-    int with_normal = 0;
+    int with_normal = 0, core = 0;
     for (int i : r.point_indices) {
       sum += scan.points[i].cast<double>();
       rsum += ranges[i];
@@ -121,6 +122,7 @@ std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& rang
         nsum += field.normals[i].cast<double>();
         csum += field.curvature[i];
         ++with_normal;
+        if (!flags[i]) core_nsum += field.normals[i].cast<double>(), ++core;
       }
       if (flags[i] & kJumpEdge) ++r.jump_edge_points;
       if (flags[i] & kCreaseEdge) ++r.crease_edge_points;
@@ -129,7 +131,8 @@ std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& rang
     r.centroid = sum / cnt;
     r.mean_range = rsum / cnt;
     if (with_normal > 0) {
-      r.mean_normal = nsum.normalized();
+      // Edge points' normals blend both sides of a crease: average the core when any.
+      r.mean_normal = core > 0 ? core_nsum.normalized() : nsum.normalized();
       r.mean_curvature = csum / with_normal;
     }
   }

@@ -65,7 +65,7 @@ struct Candidate {
   Plane plane;
   std::vector<int> inliers;
   int above = 0, below = 0;
-  int support = 0;  ///< inliers whose normals agree with the plane
+  int support = 0;  ///< subsample inliers whose normals agree with the plane
   double rms = 0;
   bool accepted = false;
   std::string why;
@@ -77,17 +77,31 @@ double planeBand(const LowLevelOptions& options, double range) {
   return depthThreshold(options.plane_threshold_base, options.plane_threshold_factor, range);
 }
 
+std::vector<int> planeSample(const Scan& scan, const LowLevelOptions& options) {
+  std::vector<int> valid;
+  valid.reserve(scan.points.size());
+  for (std::size_t i = 0; i < scan.points.size(); ++i)
+    if (!Scan::isHole(scan.points[i])) valid.push_back(static_cast<int>(i));
+  const std::size_t n_valid = valid.size();
+  const std::size_t m =
+      std::min<std::size_t>(n_valid, static_cast<std::size_t>(options.ransac_sample_points));
+  std::vector<int> sample(m);
+  for (std::size_t k = 0; k < m; ++k) sample[k] = valid[k * n_valid / m];
+  return sample;
+}
+
 SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges,
                               const std::vector<Eigen::Vector3f>* normals,
                               const LowLevelOptions& options) {
   const float cos_normal =
       static_cast<float>(std::cos(options.plane_normal_tolerance_deg * kPi / 180));
   // A point supports a plane hypothesis when it lies in the band and, if normals are
-  // known, its normal agrees with the plane's (either orientation).
-  auto agrees = [&](int i, const Eigen::Vector3d& n) {
+  // given, its normal agrees with the plane's (either orientation). Points without a
+  // normal count only when `unknown_ok` (least-squares refinement over all points).
+  auto agrees = [&](int i, const Eigen::Vector3d& n, bool unknown_ok = false) {
     if (!normals) return true;
     const Eigen::Vector3f& ni = (*normals)[i];
-    if (!std::isfinite(ni.x())) return false;
+    if (!std::isfinite(ni.x())) return unknown_ok;
     return std::abs(ni.dot(n.cast<float>())) >= cos_normal;
   };
   std::vector<int> valid;
@@ -104,10 +118,8 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
       (given ? options.given_up_tolerance_deg : options.max_tilt_from_expected_deg) * kPi / 180;
   const Eigen::Vector3d origin = scan.sensor_origin.cast<double>();
 
-  // Deterministic subsample for hypothesis scoring.
-  const std::size_t m = std::min<std::size_t>(n_valid, options.ransac_sample_points);
-  std::vector<int> sample(m);
-  for (std::size_t k = 0; k < m; ++k) sample[k] = valid[k * n_valid / m];
+  const std::vector<int> sample = planeSample(scan, options);
+  const std::size_t m = sample.size();
   std::vector<float> band(m);
   for (std::size_t k = 0; k < m; ++k)
     band[k] = static_cast<float>(planeBand(options, ranges[sample[k]]));
@@ -163,7 +175,7 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
       cand.inliers.clear();
       for (int i : valid)
         if (std::abs(cand.plane.height(scan.points[i])) <= planeBand(options, ranges[i]) &&
-            agrees(i, cand.plane.n))
+            agrees(i, cand.plane.n, true))
           cand.inliers.push_back(i);
       if (!fitPlane(scan, cand.inliers, &cand.plane, &cand.rms)) break;
     }
@@ -183,16 +195,18 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
       const double t = planeBand(options, ranges[i]);
       if (std::abs(h) <= t) {
         cand.inliers.push_back(i);
-        cand.support += agrees(i, cand.plane.n);
       } else if (h > t)
         ++cand.above;
       else if (h < -2 * t)
         ++cand.below;
     }
+    for (std::size_t k = 0; k < m; ++k)
+      cand.support += std::abs(cand.plane.height(scan.points[sample[k]])) <= band[k] &&
+                      agrees(sample[k], cand.plane.n);
     const double angle = std::acos(std::clamp(cand.plane.n.dot(reference), -1.0, 1.0));
     const double off_plane = static_cast<double>(n_valid - cand.inliers.size());
     std::ostringstream why;
-    if (cand.support < options.min_plane_fraction * static_cast<double>(n_valid))
+    if (cand.support < options.min_plane_fraction * static_cast<double>(m))
       why << "too few inliers (" << cand.support << ")";
     else if (angle > max_angle)
       why << "normal " << angle * 180 / kPi << " deg from the expected up";

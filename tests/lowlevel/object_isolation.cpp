@@ -1,0 +1,73 @@
+#include "engine/lowlevel/object_isolation.h"
+
+#include <catch2/catch.hpp>
+
+#include "engine/lowlevel/low_level.h"
+#include "tests/lowlevel/scenes.h"
+
+using fclass::LowLevelOptions;
+
+TEST_CASE("a box on the floor is isolated with its points", "[lowlevel]") {
+  auto scene = fclass::test::boxOnFloor();
+  const fclass::Scan scan = scene.render();
+  const auto r = fclass::runLowLevel(scan, LowLevelOptions{});
+  REQUIRE(r.clusters.size() == 1);
+  // Box pixels higher than the removed band (plane band + min height, ~1.7 cm here).
+  const Eigen::Matrix3d rot = scene.rotation();
+  std::size_t box_pixels = 0, box_high = 0;
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    if (scene.hit[i] != 1) continue;
+    ++box_pixels;
+    const double z = (rot * scan.points[i].cast<double>() + scene.eye).z();
+    box_high += z > 0.02;
+  }
+  int floor_in_object = 0;
+  for (int i : r.object_indices) floor_in_object += scene.hit[i] == 0;
+  CHECK(floor_in_object == 0);
+  CHECK(r.object_indices.size() >= box_high);
+  CHECK(r.object_indices.size() <= box_pixels);
+  CHECK(r.clusters[0].max_height == Approx(0.2).margin(0.01));
+  for (std::size_t i = 0; i < scan.points.size(); ++i)
+    if (r.cluster_of[i] == 0) REQUIRE(scene.hit[i] == 1);
+}
+
+TEST_CASE("two objects apart are two clusters, the larger first", "[lowlevel]") {
+  auto scene = fclass::test::boxOnFloor();
+  scene.cylinders.push_back({{0.3, 0.0}, 0.04, 0.0, 0.12});
+  const fclass::Scan scan = scene.render();
+  const auto r = fclass::runLowLevel(scan, LowLevelOptions{});
+  REQUIRE(r.clusters.size() == 2);
+  CHECK(r.clusters[0].point_indices.size() > r.clusters[1].point_indices.size());
+  CHECK(scene.hit[r.clusters[0].point_indices.front()] == 1);  // the box
+  CHECK(scene.hit[r.clusters[1].point_indices.front()] == 2);  // the cylinder (clutter)
+  CHECK(r.clusters[1].max_height == Approx(0.12).margin(0.01));
+  CHECK(r.object_indices == r.clusters[0].point_indices);
+}
+
+TEST_CASE("the inside bottom of an open container stays with the object", "[lowlevel]") {
+  // An open box (four 1 cm walls, no top) seen from above: its inside floor is at
+  // ground level but enclosed by the walls.
+  fclass::test::SyntheticScene s;
+  const double h = 0.12;
+  s.boxes.push_back({{-0.1, -0.1, 0}, {0.1, -0.09, h}});
+  s.boxes.push_back({{-0.1, 0.09, 0}, {0.1, 0.1, h}});
+  s.boxes.push_back({{-0.1, -0.1, 0}, {-0.09, 0.1, h}});
+  s.boxes.push_back({{0.09, -0.1, 0}, {0.1, 0.1, h}});
+  s.boxes.push_back({{-0.09, -0.09, 0}, {0.09, 0.09, 0.005}});  // its 5 mm thick bottom
+  s.eye = {0, -0.5, 0.7};
+  s.target = {0, 0, 0};
+  s.noise_k = 1.5e-3;
+  const fclass::Scan scan = s.render();
+  const auto r = fclass::runLowLevel(scan, LowLevelOptions{});
+  REQUIRE(r.ground.found);
+  int bottom = 0, bottom_in_object = 0;
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    if (s.hit[i] != 5) continue;
+    ++bottom;
+    bottom_in_object += r.cluster_of[i] == 0;
+  }
+  REQUIRE(bottom > 1000);
+  CHECK(bottom_in_object > 0.95 * bottom);
+  // ... and is no longer counted as ground.
+  for (int i : r.ground.inliers) REQUIRE(s.hit[i] != 5);
+}
