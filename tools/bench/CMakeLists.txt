@@ -5,8 +5,6 @@ endif()
 add_executable(fclass-lowlevel-sweep lowlevel_sweep.cpp)
 target_link_libraries(fclass-lowlevel-sweep PRIVATE fclass::lowlevel fclass::io fclass::report
   fclass_warnings)
-add_executable(fclass-segbench segmentation_bench.cpp)
-target_link_libraries(fclass-segbench PRIVATE fclass::parts fclass::report fclass::io fclass_warnings)
 
 # Our stages against PCL's organized normals + plane segmentation and region growing.
 add_executable(fclass-lowlevel-bench lowlevel_bench.cpp)
