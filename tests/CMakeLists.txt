@@ -21,3 +21,4 @@ add_test(NAME "model: bundled YAML validates against the JSON Schemas" COMMAND /
 fclass_add_test_suite(cli_check SOURCES cli/fclass_check.cpp DEPS fclass::core)
 add_dependencies(test_cli_check fclass-check fclass)
 add_test(NAME "install: a find_package(fclass) consumer builds and runs" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+fclass_add_test_suite(lowlevel SOURCES lowlevel/support_plane.cpp lowlevel/object_isolation.cpp lowlevel/object_frame.cpp lowlevel/normals.cpp lowlevel/region_growing.cpp lowlevel/region_graph.cpp lowlevel/low_level.cpp DEPS fclass::lowlevel fclass::io)
