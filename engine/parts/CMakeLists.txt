@@ -9,4 +9,6 @@ fclass_add_module(parts
     blobs.cpp
     containers.cpp
     space_oracle.cpp
-  PUBLIC_DEPS fclass::core Eigen3::Eigen)
+    segment_scan.cpp
+    segmentation_score.cpp
+  PUBLIC_DEPS fclass::lowlevel fclass::io fclass::core Eigen3::Eigen)

@@ -67,7 +67,13 @@ std::vector<Blob> findBlobs(const std::vector<PrimitivePart>& parts,
         }
     }
     std::sort(members.begin(), members.end());
-    if (members.size() == 1 && !(o.allow_single_deformed && parts[s].deformed)) continue;
+    // A single plate is a blob only when it is a curved closed-form surface (sphere or
+    // ellipsoid) of similar dimensions.
+    const QuadricType qt = parts[s].quadric.type;
+    if (members.size() == 1 &&
+        !(o.allow_single_deformed && parts[s].deformed &&
+          (qt == QuadricType::kSphere || qt == QuadricType::kEllipsoid)))
+      continue;
     std::vector<int> idx;
     for (int p : members)
       idx.insert(idx.end(), parts[p].point_indices.begin(), parts[p].point_indices.end());

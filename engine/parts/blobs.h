@@ -13,7 +13,8 @@ struct BlobOptions {
   /// A group is a blob when its smallest overall dimension is at least this fraction of
   /// its largest (dimensions: horizontal principal extents and the height).
   double min_dimension_ratio = 0.3;
-  /// A single deformed plate curved that much (all dimensions similar) is also a blob.
+  /// A single deformed plate whose best quadric is a sphere or an ellipsoid, curved that
+  /// much (all dimensions similar), is also a blob.
   bool allow_single_deformed = true;
 };
 

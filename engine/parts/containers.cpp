@@ -92,7 +92,9 @@ std::vector<Container> findContainers(const std::vector<PrimitivePart>& parts,
   std::set<int> used;
   // (a) Convex outer + concave inner deformed plates in occlusion.
   for (const PartRelation& r : relations) {
-    if (r.connection != Connection::kOccluded || r.min_distance > o.max_gap) continue;
+    // Paper: an occlusion relation. On real data the rim often joins the two surfaces
+    // without a depth jump, so adjacent (connected) pairs qualify too.
+    if (r.connection == Connection::kDisconnected || r.min_distance > o.max_gap) continue;
     for (int flip = 0; flip < 2; ++flip) {
       const int io = flip ? r.b : r.a, ii = flip ? r.a : r.b;
       const PrimitivePart& outer = parts[io];

@@ -1,5 +1,5 @@
 // Containers (paper section 4.2): concavities found as a convex (outer) and a concave
-// (inner) deformed surface in an occlusion relation (the inner one may be a crescent
+// (inner) deformed surface in an occlusion relation (or connected through the rim) (the inner one may be a crescent
 // that the elongation test calls a bent stick), or as a single upright cylindrical
 // part, with the aperture curve (a circle: centre, normal, radius) fitted to the rim.
 #pragma once

@@ -136,39 +136,20 @@ Eigen::Vector3d alongPath(const std::vector<Eigen::Vector3d>& path, double t) {
   return path.back();
 }
 
-}  // namespace
+struct Measures {
+  double area = 0, roughness = 0;
+  Geodesic geo;
+  std::vector<Eigen::Vector3d> voxel_normal;
+  std::vector<int> voxel_of;  // per local point
+};
 
-PrimitivePart fitPart(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& indices,
-                      const Eigen::Vector3d& sensor_origin, const PartFitOptions& o,
-                      const std::vector<Eigen::Vector3d>& normals,
-                      const std::vector<double>& point_area) {
-  PrimitivePart part;
-  part.point_indices = indices;
-  std::vector<Eigen::Vector3d> pts;
-  pts.reserve(indices.size());
-  for (int i : indices) pts.push_back(points[i]);
-  if (pts.empty()) return part;
-
-  // Principal frame and trimmed extents.
-  const Frame f = principalFrame(pts);
-  part.centroid = f.mean;
-  Eigen::Matrix3d axes = f.axes;
-  Eigen::Vector3d lo, hi;
-  for (int k = 0; k < 3; ++k) {
-    std::vector<double> proj;
-    proj.reserve(pts.size());
-    for (const auto& p : pts) proj.push_back((p - f.mean).dot(axes.col(k)));
-    std::tie(lo[k], hi[k]) = trimmedRange(proj, o.trim_fraction);
-  }
-  part.extents = hi - lo;
-  {
-    std::vector<double> z;
-    z.reserve(pts.size());
-    for (const auto& p : pts) z.push_back(p.z());
-    std::tie(part.min_z, part.max_z) = trimmedRange(z, o.trim_fraction);
-  }
-  const double e0 = std::max(part.extents[0], 1e-9), e1 = std::max(part.extents[1], 1e-9);
-
+/// Voxel-grid measurements of a surface patch `pts` whose two largest principal extents
+/// are e0 ≥ e1: local normals (toward the sensor), roughness, area, geodesic diameter.
+/// `local_area` (optional): m² per point of `pts`.
+Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
+                 const Eigen::Vector3d& sensor_origin, const PartFitOptions& o,
+                 const std::vector<double>& local_area) {
+  Measures out;
   // Voxel grid: local normals, roughness, area, geodesic length.
   const double spacing = std::sqrt(e0 * e1 / static_cast<double>(pts.size()));
   const double cell =
@@ -182,7 +163,8 @@ PrimitivePart fitPart(const std::vector<Eigen::Vector3d>& points, const std::vec
   const int nv = grid.voxelCount();
   std::vector<std::vector<int>> nbr(nv);
   for (int v = 0; v < nv; ++v) nbr[v] = grid.neighbourVoxels(v);
-  std::vector<Eigen::Vector3d> voxel_normal(nv, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d>& voxel_normal = out.voxel_normal;
+  voxel_normal.assign(nv, Eigen::Vector3d::Zero());
   std::vector<double> voxel_rough;
   for (int v = 0; v < nv; ++v) {
     Eigen::Vector3d m = Eigen::Vector3d::Zero();
@@ -208,11 +190,11 @@ PrimitivePart fitPart(const std::vector<Eigen::Vector3d>& points, const std::vec
   if (!voxel_rough.empty()) {
     std::nth_element(voxel_rough.begin(), voxel_rough.begin() + voxel_rough.size() / 2,
                      voxel_rough.end());
-    part.roughness = voxel_rough[voxel_rough.size() / 2];
+    out.roughness = voxel_rough[voxel_rough.size() / 2];
   }
 
-  if (!point_area.empty()) {
-    for (int i : indices) part.area += std::isfinite(point_area[i]) ? point_area[i] : 0.0;
+  if (!local_area.empty()) {
+    for (double a : local_area) out.area += std::isfinite(a) ? a : 0.0;
   } else {
     // Local density: points per m² in a tangent disc of radius 1.5 cells around each
     // voxel centroid (within one cell of the tangent plane). Boundary voxels (fewer than
@@ -248,12 +230,82 @@ PrimitivePart fitPart(const std::vector<Eigen::Vector3d>& points, const std::vec
     for (int v = 0; v < nv; ++v) {
       const double rho = interior[v] ? density[v] : median_density;
       const double count = static_cast<double>(grid.voxelPoints(v).size());
-      part.area +=
+      out.area +=
           rho > 0 ? count / rho : cell * cell / std::max(1.0, voxel_normal[v].cwiseAbs().sum());
     }
   }
 
-  const Geodesic geo = geodesicDiameter(grid, nbr);
+  out.geo = geodesicDiameter(grid, nbr);
+  out.voxel_of.assign(pts.size(), -1);
+  for (int v = 0; v < nv; ++v)
+    for (int i : grid.voxelPoints(v)) out.voxel_of[i] = v;
+  return out;
+}
+
+}  // namespace
+
+SurfaceShape measureShape(const std::vector<Eigen::Vector3d>& points,
+                          const std::vector<int>& indices, const Eigen::Vector3d& sensor_origin,
+                          const PartFitOptions& o) {
+  SurfaceShape sh;
+  std::vector<Eigen::Vector3d> pts;
+  for (int i : indices) pts.push_back(points[i]);
+  if (pts.size() < 3) return sh;
+  const Frame f = principalFrame(pts);
+  Eigen::Vector3d ext;
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double> proj;
+    for (const auto& p : pts) proj.push_back((p - f.mean).dot(f.axes.col(k)));
+    auto [lo, hi] = trimmedRange(proj, o.trim_fraction);
+    ext[k] = hi - lo;
+  }
+  const double e0 = std::max(ext[0], 1e-9), e1 = std::max(ext[1], 1e-9);
+  const Measures m = measure(pts, e0, e1, sensor_origin, o, {});
+  sh.area = m.area;
+  sh.length = std::max(m.geo.length, 1e-9);
+  sh.thickness = sh.area / sh.length;
+  sh.elongation = std::max(e0 / e1, sh.area > 0 ? sh.length * sh.length / sh.area : e0 / e1);
+  return sh;
+}
+
+PrimitivePart fitPart(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& indices,
+                      const Eigen::Vector3d& sensor_origin, const PartFitOptions& o,
+                      const std::vector<Eigen::Vector3d>& normals,
+                      const std::vector<double>& point_area) {
+  PrimitivePart part;
+  part.point_indices = indices;
+  std::vector<Eigen::Vector3d> pts;
+  pts.reserve(indices.size());
+  for (int i : indices) pts.push_back(points[i]);
+  if (pts.empty()) return part;
+
+  // Principal frame and trimmed extents.
+  const Frame f = principalFrame(pts);
+  part.centroid = f.mean;
+  Eigen::Matrix3d axes = f.axes;
+  Eigen::Vector3d lo, hi;
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double> proj;
+    proj.reserve(pts.size());
+    for (const auto& p : pts) proj.push_back((p - f.mean).dot(axes.col(k)));
+    std::tie(lo[k], hi[k]) = trimmedRange(proj, o.trim_fraction);
+  }
+  part.extents = hi - lo;
+  {
+    std::vector<double> z;
+    z.reserve(pts.size());
+    for (const auto& p : pts) z.push_back(p.z());
+    std::tie(part.min_z, part.max_z) = trimmedRange(z, o.trim_fraction);
+  }
+  const double e0 = std::max(part.extents[0], 1e-9), e1 = std::max(part.extents[1], 1e-9);
+
+  std::vector<double> local_area;
+  if (!point_area.empty())
+    for (int i : indices) local_area.push_back(point_area[i]);
+  const Measures ms = measure(pts, e0, e1, sensor_origin, o, local_area);
+  part.area = ms.area;
+  part.roughness = ms.roughness;
+  const Geodesic& geo = ms.geo;
   const double L = std::max(geo.length, 1e-9);
   part.elongation = std::max(e0 / e1, part.area > 0 ? L * L / part.area : e0 / e1);
   part.kind = part.elongation >= o.stick_elongation ? PartKind::kStick : PartKind::kPlate;
@@ -264,10 +316,7 @@ PrimitivePart fitPart(const std::vector<Eigen::Vector3d>& points, const std::vec
   if (!normals.empty()) {
     for (int i : indices) fit_normals.push_back(normals[i]);
   } else {
-    std::vector<int> voxel_of(pts.size(), -1);
-    for (int v = 0; v < nv; ++v)
-      for (int i : grid.voxelPoints(v)) voxel_of[i] = v;
-    for (size_t i = 0; i < pts.size(); ++i) fit_normals.push_back(voxel_normal[voxel_of[i]]);
+    for (size_t i = 0; i < pts.size(); ++i) fit_normals.push_back(ms.voxel_normal[ms.voxel_of[i]]);
   }
   part.quadric = fitBestQuadric(pts, fit_normals, o.quadric);
 

@@ -32,6 +32,16 @@ struct PartFitOptions {
   QuadricFitOptions quadric;
 };
 
+/// Size and elongation of a surface patch, as fitPart measures them: voxel-estimated
+/// area (m²), geodesic length over the surface (m), thickness = area / length (m) and
+/// elongation max(e0/e1, length²/area).
+struct SurfaceShape {
+  double area = 0, length = 0, thickness = 0, elongation = 1;
+};
+SurfaceShape measureShape(const std::vector<Eigen::Vector3d>& points,
+                          const std::vector<int>& indices, const Eigen::Vector3d& sensor_origin,
+                          const PartFitOptions& options = {});
+
 /// Fits a part to `points[i]` for i in `indices` (object frame, metres). `sensor_origin`
 /// (same frame) orients normals and decides convexity. `normals` (optional, one unit
 /// vector per entry of `points`, NaN allowed) feeds the cylinder axis estimate; when

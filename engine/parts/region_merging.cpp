@@ -1,11 +1,15 @@
 #include "engine/parts/region_merging.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 
+#include "engine/parts/part_fitting.h"
+#include "engine/parts/part_relations.h"
 #include "engine/parts/quadric_fit.h"
 
 namespace fclass {
@@ -90,6 +94,31 @@ bool twoSided(const Surface& s, const std::vector<Eigen::Vector3d>& points,
   return n > 0 && out >= o.two_sided_fraction * n && in >= o.two_sided_fraction * n;
 }
 
+SurfaceShape shapeOf(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& idx) {
+  const std::vector<int> sub = strided(idx, 2000);
+  SurfaceShape sh = measureShape(points, sub, Eigen::Vector3d::Zero());
+  sh.area *= static_cast<double>(idx.size()) / std::max<size_t>(1, sub.size());
+  sh.thickness = sh.area / std::max(sh.length, 1e-9);
+  sh.elongation = sh.area > 0 ? sh.length * sh.length / sh.area : 1;
+  return sh;
+}
+
+/// Principal direction of the points of `idx` within `r` of `c`; zero when < 5 points.
+Eigen::Vector3d localDirection(const std::vector<Eigen::Vector3d>& points,
+                               const std::vector<int>& idx, const Eigen::Vector3d& c, double r) {
+  std::vector<Eigen::Vector3d> near;
+  for (int i : idx)
+    if ((points[i] - c).norm() <= r) near.push_back(points[i]);
+  if (near.size() < 5) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d m = Eigen::Vector3d::Zero();
+  for (const auto& p : near) m += p;
+  m /= static_cast<double>(near.size());
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for (const auto& p : near) C += (p - m) * (p - m).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  return es.eigenvectors().col(2);
+}
+
 }  // namespace
 
 GroupLink linkBetween(const std::vector<int>& ga, const std::vector<int>& gb,
@@ -137,6 +166,33 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     }
     return adj;
   };
+  std::vector<std::optional<SurfaceShape>> shape(n);
+  std::vector<char> tube(n, 0);
+  auto shapeOfGroup = [&](int g) -> const SurfaceShape& {
+    if (!shape[g]) shape[g] = shapeOf(points, pts[g]);
+    return *shape[g];
+  };
+  // Bent-stick continuation test; returns its cost (≥ 1, after every smooth merge) or -1.
+  auto tubeCost = [&](int ga, int gb, const std::vector<int>& u) -> double {
+    if (pts[ga].size() < 8 || pts[gb].size() < 8) return -1;
+    const SurfaceShape& sa = shapeOfGroup(ga);
+    const SurfaceShape& sb = shapeOfGroup(gb);
+    const double tmax = std::max(sa.thickness, sb.thickness);
+    const double tmin = std::min(sa.thickness, sb.thickness);
+    if (!(tmin > 0) || tmax > o.tube_thickness_ratio * tmin) return -1;
+    const SurfaceShape su = shapeOf(points, u);
+    if (su.elongation < o.tube_elongation || su.thickness > o.tube_thickness_growth * tmax)
+      return -1;
+    const ClosestPair cp = closestPair(points, pts[ga], pts[gb], 300);
+    const Eigen::Vector3d c = (cp.a + cp.b) / 2;
+    const double r = std::max(1.5 * tmax, 0.01);
+    const Eigen::Vector3d da = localDirection(points, pts[ga], c, r);
+    const Eigen::Vector3d db = localDirection(points, pts[gb], c, r);
+    if (da.isZero() || db.isZero()) return -1;
+    const double angle = directionAngle(da, db);
+    if (angle > o.tube_junction_deg * M_PI / 180) return -1;
+    return 1.0 + 1e-6 + angle;
+  };
   // Cache of evaluated candidate unions: cost (< 0: rejected).
   std::map<std::pair<int, int>, std::pair<double, Surface>> cache;
   auto evaluate = [&](int ga, int gb) -> std::pair<double, Surface> {
@@ -149,7 +205,10 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     const double allowed =
         std::max(o.noise_rms, o.rms_growth * std::max(surf[ga].rms, surf[gb].rms));
     double cost = s.rms / std::max(allowed, 1e-12);
-    if (s.rms > allowed || twoSided(s, points, normals, u, o)) cost = -1;
+    if (twoSided(s, points, normals, u, o))
+      cost = -1;  // two sides of a wall: never one part
+    else if (s.rms > allowed)
+      cost = tubeCost(ga, gb, u);
     cache[{ga, gb}] = {cost, s};
     return {cost, s};
   };
@@ -177,6 +236,8 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     members[best_b].clear();
     pts[best_b].clear();
     surf[best_a] = best_s;
+    tube[best_a] = tube[best_a] || tube[best_b] || best_cost > 1;
+    shape[best_a].reset();
     for (auto it = cache.begin(); it != cache.end();) {
       const auto& k = it->first;
       if (k.first == best_a || k.second == best_a || k.first == best_b || k.second == best_b)

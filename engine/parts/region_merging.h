@@ -5,7 +5,9 @@
 // Two groups of regions merge only when a *connected* edge joins them and their union is
 // still one smooth surface seen from one side: a plane, sphere or cylinder fits the union
 // about as well as it fits each group, and the union's normals do not face both away
-// from and toward its axis (the two sides of a thin wall). Occluded and disconnected
+// from and toward its axis (the two sides of a thin wall) — or their union is one bent
+// stick: elongated, of the thickness of both pieces, which meet at a shallow angle (a
+// handle that region growing cut at its crease-like rim). Occluded and disconnected
 // edges are never merged across.
 #pragma once
 
@@ -38,6 +40,14 @@ struct MergeOptions {
   /// Groups with fewer points join their connected neighbour with the longest shared
   /// boundary (or are dropped when they have none).
   int min_part_points = 40;
+  /// Bent-stick continuation: the union's elongation (length²/area) must reach this...
+  double tube_elongation = 4.0;
+  /// ... the pieces' thicknesses (area / geodesic length) differ by at most this factor,
+  /// the union is at most `tube_thickness_growth` times thicker than the thicker piece...
+  double tube_thickness_ratio = 2.0;
+  double tube_thickness_growth = 1.3;
+  /// ... and the pieces' directions near their junction differ by at most this (deg).
+  double tube_junction_deg = 45;
 
   bool IsValid(std::string* why) const;
 };

@@ -3,3 +3,5 @@ fclass_add_module(report
   SOURCES image.cpp bitmap_font.cpp
   PUBLIC_DEPS fclass::core
   PRIVATE_DEPS PNG::PNG)
+target_sources(fclass_report PRIVATE part_colors.cpp segmentation_json.cpp segmentation_ply.cpp segmentation_png.cpp segmentation_table.cpp)
+target_link_libraries(fclass_report PUBLIC fclass::parts nlohmann_json::nlohmann_json)

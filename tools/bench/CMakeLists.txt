@@ -12,3 +12,5 @@ target_link_libraries(fclass-lowlevel-bench PRIVATE fclass::lowlevel fclass::io 
   fclass_warnings)
 target_include_directories(fclass-lowlevel-bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(fclass-lowlevel-bench PRIVATE ${PCL_DEFINITIONS})
+add_executable(fclass-segbench segmentation_bench.cpp)
+target_link_libraries(fclass-segbench PRIVATE fclass::parts fclass::report fclass::io fclass_warnings)

@@ -5,6 +5,7 @@ namespace fclass::cli {
 const std::vector<AddCommand>& commandManifest() {
   static const std::vector<AddCommand> manifest = {
       addCheckCommand,
+      addSegmentCommand,
   };
   return manifest;
 }

@@ -13,5 +13,6 @@ using AddCommand = void (*)(CLI::App& app);
 const std::vector<AddCommand>& commandManifest();
 
 void addCheckCommand(CLI::App& app);
+void addSegmentCommand(CLI::App& app);
 
 }  // namespace fclass::cli
