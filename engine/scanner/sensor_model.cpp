@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "engine/core/error.h"
 
@@ -85,6 +87,79 @@ SensorOptions SensorOptions::noiseless() const {
   o.quantization_m = 0.0;
   o.dropout_rate = 0.0;
   return o;
+}
+
+namespace {
+
+// The numeric fields, by name (one table instead of a chain of comparisons).
+const std::vector<std::pair<std::string, double SensorOptions::*>>& numericFields() {
+  static const std::vector<std::pair<std::string, double SensorOptions::*>> fields = {
+      {"fx", &SensorOptions::fx},
+      {"fy", &SensorOptions::fy},
+      {"cx", &SensorOptions::cx},
+      {"cy", &SensorOptions::cy},
+      {"fov_x_deg", &SensorOptions::fov_x_deg},
+      {"fov_y_deg", &SensorOptions::fov_y_deg},
+      {"noise_sigma_m", &SensorOptions::noise_sigma_m},
+      {"noise_sigma_per_m2", &SensorOptions::noise_sigma_per_m2},
+      {"quantization_m", &SensorOptions::quantization_m},
+      {"max_incidence_deg", &SensorOptions::max_incidence_deg},
+      {"dropout_rate", &SensorOptions::dropout_rate},
+      {"min_range_m", &SensorOptions::min_range_m},
+      {"max_range_m", &SensorOptions::max_range_m},
+  };
+  return fields;
+}
+
+}  // namespace
+
+std::vector<std::string> sensorFieldNames() {
+  std::vector<std::string> names = {"projection", "width", "height"};
+  for (const auto& [name, member] : numericFields()) names.push_back(name);
+  return names;
+}
+
+void setSensorField(SensorOptions& options, const std::string& name, const std::string& value) {
+  auto bad = [&](const std::string& what) {
+    return InputError("sensor field " + name + ": '" + value + "' is not " + what);
+  };
+  if (name == "projection") {
+    if (value == "pinhole") {
+      options.projection = Projection::kPinhole;
+    } else if (value == "angular_grid") {
+      options.projection = Projection::kAngularGrid;
+    } else {
+      throw bad("pinhole or angular_grid");
+    }
+    return;
+  }
+  if (name == "width" || name == "height") {
+    size_t used = 0;
+    int v = 0;
+    try {
+      v = std::stoi(value, &used);
+    } catch (const std::exception&) {
+      throw bad("an integer");
+    }
+    if (used != value.size()) throw bad("an integer");
+    (name == "width" ? options.width : options.height) = v;
+    return;
+  }
+  for (const auto& [field, member] : numericFields()) {
+    if (field != name) continue;
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(value, &used);
+    } catch (const std::exception&) {
+      throw bad("a number");
+    }
+    if (used != value.size()) throw bad("a number");
+    options.*member = v;
+    return;
+  }
+  throw InputError("unknown sensor field '" + name + "' (known: " + joinIds(sensorFieldNames()) +
+                   ")");
 }
 
 const Registry<SensorModel>& sensorModels() {

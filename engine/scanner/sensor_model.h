@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/core/registry.h"
 
@@ -53,6 +54,15 @@ struct SensorOptions {
   /// With every noise source, quantization and dropout switched off.
   SensorOptions noiseless() const;
 };
+
+/// Names of the SensorOptions fields settable by setSensorField, in declaration order.
+std::vector<std::string> sensorFieldNames();
+
+/// Sets field `name` of `options` from the text `value` ("projection" takes pinhole or
+/// angular_grid, width/height integers, the rest numbers). Throws fclass::InputError
+/// naming the field for an unknown field or an unparsable value; range checks are
+/// SensorOptions::IsValid's job.
+void setSensorField(SensorOptions& options, const std::string& name, const std::string& value);
 
 /// A named sensor with its default options.
 struct SensorModel {

@@ -1,0 +1,41 @@
+// Runs the built `fclass` program for end-to-end tests and captures what it printed.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace fclass::test {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Runs `FCLASS_BINARY_DIR/tools/fclass ARGS` through the shell (ARGS is shell text).
+inline RunResult runFclass(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path() / "fclass_test_cli_run";
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
+  const std::string cmd =
+      std::string(FCLASS_BINARY_DIR) + "/tools/fclass " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = readFile(out);
+  r.err = readFile(err);
+  return r;
+}
+
+}  // namespace fclass::test

@@ -1,0 +1,48 @@
+#include "engine/report/depth_image.h"
+
+#include <catch2/catch.hpp>
+#include <limits>
+
+TEST_CASE("depth colours run from warm near to dark blue far") {
+  const fclass::Rgb near = fclass::depthColor(0.0), far = fclass::depthColor(1.0);
+  CHECK(near.r == 255);
+  CHECK(near.g == 236);
+  CHECK(far.b == 110);
+  CHECK(far.r == 40);
+  CHECK(fclass::depthColor(-3).g == near.g);  // clamped
+  CHECK(fclass::depthColor(7).b == far.b);
+  const fclass::Rgb mid = fclass::depthColor(0.5);  // the third stop
+  CHECK(mid.r == 220);
+  CHECK(mid.g == 50);
+}
+
+TEST_CASE("a depth image shows the nearest return per block and black holes") {
+  fclass::Scan s;
+  s.width = 8;
+  s.height = 4;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int v = 0; v < 4; ++v) {
+    for (int u = 0; u < 8; ++u) s.points.emplace_back(0.f, 0.f, 1.0f + 0.1f * u);
+  }
+  for (int v = 0; v < 4; ++v) {
+    s.points[static_cast<size_t>(v) * 8 + 6] = {nan, nan, nan};
+    s.points[static_cast<size_t>(v) * 8 + 7] = {nan, nan, nan};
+  }
+  const fclass::RgbImage full = fclass::depthImage(s, 100);
+  REQUIRE(full.width == 8);
+  REQUIRE(full.height == 4);
+  CHECK(full.at(7, 0).r == 0);
+  CHECK(full.at(7, 0).b == 0);
+  CHECK(full.at(0, 0).r == 255);  // nearest depth
+  CHECK(full.at(5, 3).b == 110);  // farthest depth
+  const fclass::RgbImage half = fclass::depthImage(s, 4);
+  REQUIRE(half.width == 4);
+  REQUIRE(half.height == 2);
+  CHECK(half.at(3, 0).r == 0);    // block of holes
+  CHECK(half.at(0, 1).r == 255);  // the block's nearest return
+  fclass::Scan unorganized;
+  unorganized.points.emplace_back(0.f, 0.f, 1.f);
+  unorganized.width = 1;
+  unorganized.height = 1;
+  CHECK(fclass::depthImage(unorganized, 10).width == 1);
+}
