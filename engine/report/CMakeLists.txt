@@ -1,6 +1,6 @@
 find_package(PNG REQUIRED)
 fclass_add_module(report
-  SOURCES image.cpp bitmap_font.cpp
+  SOURCES image.cpp bitmap_font.cpp depth_image.cpp contact_sheet.cpp
   PUBLIC_DEPS fclass::core
   PRIVATE_DEPS PNG::PNG)
 target_sources(fclass_report PRIVATE part_colors.cpp segmentation_json.cpp segmentation_ply.cpp segmentation_png.cpp segmentation_table.cpp)

@@ -5,6 +5,8 @@ namespace fclass::cli {
 const std::vector<AddCommand>& commandManifest() {
   static const std::vector<AddCommand> manifest = {
       addCheckCommand,
+      addScanCommand,
+      addSynthCommand,
       addSegmentCommand,
   };
   return manifest;

@@ -13,6 +13,8 @@ using AddCommand = void (*)(CLI::App& app);
 const std::vector<AddCommand>& commandManifest();
 
 void addCheckCommand(CLI::App& app);
+void addScanCommand(CLI::App& app);
+void addSynthCommand(CLI::App& app);
 void addSegmentCommand(CLI::App& app);
 
 }  // namespace fclass::cli
