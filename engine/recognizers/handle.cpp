@@ -12,7 +12,8 @@
 // contacts; the quarters of H at either end of u are its ends.
 //  - two_sided: both ends have contacts; one_sided: exactly one end has contacts.
 //  - The middle half of H must not lie on the attachment (fewer than half of its points
-//    are contacts), and H must be smaller than the attachment.
+//    are closer than kOnAttachment × max_attachment_gap), and H must be smaller than
+//    the attachment.
 // Measured and graded: offset (largest distance of H from the attachment), grasp_length
 // (two_sided: the distance between the mean contact points of the two ends; one_sided:
 // H's length), grasp_thickness (sticks: their diameter; plates: area / centre-line
@@ -21,7 +22,8 @@
 //  - two_sided: the opening between the grip and the attachment must be at least
 //    finger_clearance wide (offset − grasp_thickness), and the box filling it (the middle
 //    half of the span, the part's width across, a margin of max(2 mm, 2 × roughness) from
-//    both surfaces) must hold scan points in at most max_occupied_fraction of its samples.
+//    both surfaces) may be blocked by scan points over at most max_occupied_fraction of
+//    its cross-section (columns along the direction the fingers pass through).
 //  - one_sided: the shell from the bar's surface out to finger_clearance around its
 //    distal half, tested the same way.
 //  Blocked space rejects; space the sensor did not see lowers the grade by at most half.
@@ -60,8 +62,8 @@ ComponentSpec handleSpec() {
                           "free space needed between handle and attachment for fingers; scan "
                           "points there make it ungraspable, unseen space is unknown"),
       ParamSpec::number("max_occupied_fraction", 0.05, 0.0, 1.0,
-                        "largest fraction of the finger space's samples that may hold scan "
-                        "points (stray returns at the handle's edges) before it is blocked"),
+                        "largest fraction of the finger space's cross-section that scan points "
+                        "may block (stray returns at the handle's edges) before it is blocked"),
       ParamSpec::quantity("max_attachment_gap", Dimension::kLength, 0.02,
                           "largest gap between a handle end and the attachment"),
   };
@@ -78,6 +80,9 @@ namespace {
 
 /// Most points of a candidate used for its measurements (evenly strided).
 constexpr size_t kMaxHandlePoints = 500;
+/// A point of the handle's middle lies on the attachment when it is closer than this
+/// fraction of max_attachment_gap.
+constexpr double kOnAttachment = 0.25;
 
 struct Attachment {
   std::vector<int> parts;
@@ -174,7 +179,7 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h, const
       if (contact) c2 += pts[i], ++n2;
     } else {
       ++mid;
-      mid_contacts += contact ? 1 : 0;
+      mid_contacts += d[i] <= kOnAttachment * gap ? 1 : 0;
     }
   }
   b.record("end_contacts", double((n1 > 0) + (n2 > 0)));
@@ -224,7 +229,10 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h, const
     box.extents = Eigen::Vector3d(std::max(inner - 2 * margin, 1e-3), std::max(0.5 * span, 1e-3),
                                   std::max(wmax - wmin, 0.005));
     const Eigen::Vector3d surface_point = m - w * offset;
-    box.center = surface_point + w * (inner / 2) + across * ((wmin + wmax) / 2);
+    // centred between the two attachment points along the handle
+    const Eigen::Vector3d between = (c1 / n1 + c2 / n2) / 2;
+    box.center = surface_point + w * (inner / 2) + across * ((wmin + wmax) / 2) +
+                 along * (between - m).dot(along);
     census = censusBox(scan, call.space, box, std::max(0.0015, std::min(clearance, inner) / 6));
   } else {
     // the distal half: from the centre to the end without contacts
@@ -244,7 +252,7 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h, const
                          return r >= r_in && r <= r_out;
                        });
   }
-  b.record("finger_space_occupied_fraction", census.occupiedFraction());
+  b.record("finger_space_blocked_fraction", census.blockedFraction());
   b.record("finger_space_unknown_fraction", census.unknownFraction());
   b.factor("finger_clearance", clearanceGrade(census, P.number("max_occupied_fraction")),
            "no room for fingers: " + describeCensus(census));

@@ -10,8 +10,8 @@
 // rectangle: a plate's extents 0 and 1, a group's principal extents), height_above_ground
 // (centre z), tilt (angle between the surface normal and up), and, when clearance_above
 // > 0, the free space above the surface: the box over 80% of its rectangle from
-// max(1 cm, 3 × roughness) above it up to clearance_above; more than
-// max_occupied_fraction of its samples holding scan points rejects the hypothesis,
+// max(1 cm, 3 × roughness) above it up to clearance_above; scan points blocking more
+// than max_occupied_fraction of its columns (of the surface) reject the hypothesis,
 // unseen samples lower the grade by at most half (free_space.h).
 // Cues read: attachment (the surface must be connected to those parts — gap ≤
 // max_attachment_gap or an occluded adjacency — and must not use them); support_top
@@ -61,8 +61,8 @@ ComponentSpec placeableSpec() {
                           "height above the surface that must be free of scan points (0: not "
                           "tested); unseen space counts as unknown, not free"),
       ParamSpec::number("max_occupied_fraction", 0.03, 0.0, 1.0,
-                        "largest fraction of the clearance volume's samples that may hold scan "
-                        "points (noise, stray returns) before the surface counts as covered"),
+                        "largest fraction of the surface over which scan points may stand within "
+                        "clearance_above (noise, stray returns) before it counts as covered"),
       ParamSpec::quantity("max_attachment_gap", Dimension::kLength, 0.03,
                           "largest gap to the attachment part given as a cue, and to the "
                           "contact points of a support given as a cue"),
@@ -122,7 +122,7 @@ Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
   b.measure("length", length, P.distribution("length"));
   b.measure("width", width, P.distribution("width"));
   b.measure("height_above_ground", s.centroid.z(), P.distribution("height_above_ground"));
-  b.measure("tilt", tiltFromUp(s.direction), P.distribution("tilt"));
+  b.measure("tilt", tiltFromUp(s.normal), P.distribution("tilt"));
   const double clearance = P.number("clearance_above");
   if (b.ok() && clearance > 0) {
     double roughness = 0;
@@ -130,7 +130,7 @@ Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
     const double margin = std::min(std::max(0.01, 3 * roughness), clearance / 2);
     const Box box = boxAboveSurface(s, clearance, margin, 0.8);
     const VolumeCensus c = censusBox(scan, call.space, box, std::max(0.005, clearance / 12));
-    b.record("clearance_occupied_fraction", c.occupiedFraction());
+    b.record("clearance_blocked_fraction", c.blockedFraction());
     b.record("clearance_unknown_fraction", c.unknownFraction());
     b.factor("clearance_above", clearanceGrade(c, P.number("max_occupied_fraction")),
              "covered: " + describeCensus(c) + " within " + formatSi(clearance, Dimension::kLength) +
@@ -139,13 +139,13 @@ Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
   Cue surface;
   surface.id = cues::kSupportedSurface;
   surface.point = s.centroid;
-  surface.direction = s.direction;
+  surface.direction = s.normal;
   surface.value = s.centroid.z();
   b.addCue(surface);
   Cue att;
   att.id = cues::kAttachment;
   att.point = s.centroid;
-  att.direction = s.direction;
+  att.direction = s.normal;
   b.addCue(att);
   return b.finish();
 }

@@ -31,8 +31,10 @@ RelationResult connectedSets(const SegmentedScan& scan, const std::vector<int>& 
   bool occluded = false;
   char buf[160];
   for (int i : a)
-    for (int j : b) {
+    for (int j : b)
       if (i == j) return holds(1.0, 0.0, "they share part " + std::to_string(i));
+  for (int i : a)
+    for (int j : b) {
       const PartRelation* r = scan.relation(i, j);
       if (r && r->connection == Connection::kConnected) {
         std::snprintf(buf, sizeof buf, "parts %d and %d are connected", i, j);

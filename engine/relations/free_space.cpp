@@ -34,15 +34,18 @@ VolumeCensus censusBox(const SegmentedScan& scan, const SpaceOracle* space,
     hit[(size_t(idx[0]) * n[1] + idx[1]) * n[2] + idx[2]] = 1;
   }
   for (int i = 0; i < n[0]; ++i)
-    for (int j = 0; j < n[1]; ++j)
+    for (int j = 0; j < n[1]; ++j) {
+      bool in_column = false, blocked = false;
       for (int k = 0; k < n[2]; ++k) {
         const Eigen::Vector3d q((i + 0.5) / n[0] * extents.x() - half.x(),
                                 (j + 0.5) / n[1] * extents.y() - half.y(),
                                 (k + 0.5) / n[2] * extents.z() - half.z());
         if (keep && !keep(q)) continue;
         ++c.samples;
+        in_column = true;
         if (hit[(size_t(i) * n[1] + j) * n[2] + k]) {
           ++c.occupied;
+          blocked = true;
           continue;
         }
         if (!space) {
@@ -54,25 +57,29 @@ VolumeCensus censusBox(const SegmentedScan& scan, const SpaceOracle* space,
         else
           ++c.unknown;
       }
+      c.columns += in_column ? 1 : 0;
+      c.blocked_columns += blocked ? 1 : 0;
+    }
   return c;
 }
 
-double clearanceGrade(const VolumeCensus& c, double max_occupied_fraction) {
+double clearanceGrade(const VolumeCensus& c, double max_blocked_fraction) {
   if (c.samples == 0) return 0.5;
-  if (c.occupiedFraction() > max_occupied_fraction) return 0.0;
+  if (c.blockedFraction() > max_blocked_fraction) return 0.0;
   return 1.0 - 0.5 * c.unknownFraction();
 }
 
 std::string describeCensus(const VolumeCensus& c) {
   char buf[128];
-  std::snprintf(buf, sizeof buf, "%d of %d samples hold scan points (%.1f%%), %.0f%% unseen",
-                c.occupied, c.samples, 100.0 * c.occupiedFraction(), 100.0 * c.unknownFraction());
+  std::snprintf(buf, sizeof buf, "scan points block %d of %d columns (%.1f%%), %.0f%% unseen",
+                c.blocked_columns, c.columns, 100.0 * c.blockedFraction(),
+                100.0 * c.unknownFraction());
   return buf;
 }
 
 Box boxAboveSurface(const PartSetShape& s, double height, double margin, double shrink) {
   Box b;
-  Eigen::Vector3d n = s.direction.normalized();
+  Eigen::Vector3d n = s.normal.normalized();
   Eigen::Vector3d u = s.axes.col(0) - s.axes.col(0).dot(n) * n;
   if (u.norm() < 1e-6) u = n.unitOrthogonal();
   u.normalize();

@@ -21,6 +21,11 @@ namespace fclass {
 struct VolumeCensus {
   int samples = 0, occupied = 0, free = 0, unknown = 0;
   int points_inside = 0;  ///< scan points inside the volume
+  /// Columns of samples along the box's third axis (e.g. the surface normal): a column
+  /// is blocked when any of its samples is occupied. The blocked fraction is the part of
+  /// the volume's cross-section that something stands in, whatever its thickness.
+  int columns = 0, blocked_columns = 0;
+  double blockedFraction() const { return columns ? double(blocked_columns) / columns : 0.0; }
   double occupiedFraction() const { return samples ? double(occupied) / samples : 0.0; }
   double freeFraction() const { return samples ? double(free) / samples : 0.0; }
   double unknownFraction() const { return samples ? double(unknown) / samples : 1.0; }
@@ -37,12 +42,12 @@ VolumeCensus censusBox(const SegmentedScan& scan, const SpaceOracle* space,
                        const Eigen::Vector3d& extents, double step,
                        const std::function<bool(const Eigen::Vector3d&)>& keep = nullptr);
 
-/// The grade of a volume that must be free: 0 when more than `max_occupied_fraction`
-/// of its samples hold scan points (blocked), else 1 − 0.5 × unknown fraction (space
-/// that could not be seen halves the confidence at most; it never fails the test).
-double clearanceGrade(const VolumeCensus& c, double max_occupied_fraction);
+/// The grade of a volume that must be free: 0 when more than `max_blocked_fraction` of
+/// its columns are blocked by scan points, else 1 − 0.5 × unknown fraction (space that
+/// could not be seen halves the confidence at most; it never fails the test).
+double clearanceGrade(const VolumeCensus& c, double max_blocked_fraction);
 
-/// "3 of 240 samples hold scan points (1.2%), 40% unseen" for messages.
+/// "scan points block 12 of 240 columns (5.0%), 40% unseen" for messages.
 std::string describeCensus(const VolumeCensus& c);
 
 /// An oriented box (object frame, m): centre, unit axes in columns, full side lengths.
@@ -54,7 +59,7 @@ struct Box {
 
 /// The box standing on a surface: its base is the surface's rectangle (principal axes
 /// 0 and 1 of `s`, both sides scaled by `shrink`), raised by `margin` (m) along the
-/// surface's upward normal (`s.direction`), and `height` − `margin` tall (m).
+/// surface's upward normal (`s.normal`), and `height` − `margin` tall (m).
 Box boxAboveSurface(const PartSetShape& s, double height, double margin, double shrink);
 
 /// `keep` (optional) restricts the volume to the cells of the box whose centre, in box

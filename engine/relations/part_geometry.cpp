@@ -129,18 +129,20 @@ PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& id
       }
     s.extents = hi - lo;
   }
+  s.normal = (ids.size() == 1 && scan.parts[ids[0]].kind == PartKind::kPlate)
+                 ? scan.parts[ids[0]].direction
+                 : Eigen::Vector3d(s.axes.col(2));
+  if (s.normal.z() < -1e-9) s.normal = -s.normal;
+  if (std::abs(s.normal.z()) < 0.1 && s.normal.dot(scan.sensor_origin - s.centroid) < 0 &&
+      !(ids.size() == 1 && scan.parts[ids[0]].kind == PartKind::kPlate))
+    s.normal = -s.normal;
   if (s.sticks_only) {
     s.direction = stick_dir.norm() > 0 ? Eigen::Vector3d(stick_dir.normalized())
                                        : Eigen::Vector3d::UnitZ();
-  } else if (ids.size() == 1) {
-    s.direction = scan.parts[ids[0]].direction;
+    if (s.direction.z() < -1e-9) s.direction = -s.direction;
   } else {
-    s.direction = s.axes.col(2);
+    s.direction = s.normal;
   }
-  if (s.direction.z() < -1e-9) s.direction = -s.direction;
-  if (!s.sticks_only && std::abs(s.direction.z()) < 0.1 &&
-      s.direction.dot(scan.sensor_origin - s.centroid) < 0 && ids.size() > 1)
-    s.direction = -s.direction;
   return s;
 }
 

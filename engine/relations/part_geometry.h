@@ -35,10 +35,12 @@ struct PartSetShape {
   /// Principal axes of all points (unit columns, largest spread first).
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
   Eigen::Vector3d extents = Eigen::Vector3d::Zero();  ///< m, full lengths along `axes`
-  /// The set's direction: for sticks only, their mean (upward) direction; otherwise the
-  /// surface normal (a single plate's `direction`, else the smallest principal axis),
-  /// oriented upward (+z ≥ 0), or toward the sensor for vertical surfaces.
+  /// The set's direction: for sticks only, their mean (upward) direction; otherwise
+  /// `normal`.
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
+  /// The surface normal of the set: a single plate's `direction`, else the smallest
+  /// principal axis, oriented upward (+z ≥ 0), or toward the sensor for vertical surfaces.
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   bool sticks_only = false;
   double area = 0;  ///< m², sum of the parts' areas
   double min_z = 0, max_z = 0;

@@ -25,7 +25,7 @@ struct RelationCall {
   const SpaceOracle* space = nullptr;
   /// Whole-object tests: the primitive parts of every other functional part of the
   /// mapping (not bound to a role).
-  std::vector<std::vector<int>> others;
+  std::vector<std::vector<int>> others = {};
 };
 
 struct RelationResult {

@@ -19,7 +19,8 @@ ComponentSpec roomForSitterSpec() {
       ParamSpec::quantity("leg_room", Dimension::kLength, 0.25,
                           "free depth needed below the seat's front edge for the legs"),
       ParamSpec::number("max_occupied_fraction", 0.02, 0.0, 1.0,
-                        "largest fraction of the tested volume's samples holding scan points"),
+                        "largest fraction of each tested volume's cross-section (columns along "
+                        "up) that scan points may block"),
   };
   s.roles = {{"seat", "the sitting surface", false},
              {"back", "the back support", true},
@@ -33,9 +34,9 @@ namespace {
 /// to body_clearance; with a back, the box is moved away from the back by 15% of the
 /// seat's depth and shortened as much. Leg room (only with a back, which defines the
 /// front): a box in front of the front edge, leg_room deep, 60% of the seat's width
-/// wide, from 10 cm above the ground to 5 cm under the seat. Each fails when more than
-/// max_occupied_fraction of its samples hold scan points; grade: the product of their
-/// clearanceGrades; value: the larger occupied fraction.
+/// wide, from 10 cm above the ground to 5 cm under the seat. Each fails when scan points
+/// block more than max_occupied_fraction of its columns (along up); grade: the product
+/// of their clearanceGrades; value: the larger blocked fraction.
 RelationResult evaluateRoomForSitter(const RelationCall& c) {
   const PartSetShape seat = describeParts(c.scan, c.roles.at(0));
   const bool has_back = c.roles.size() > 1 && !c.roles[1].empty();
@@ -58,8 +59,8 @@ RelationResult evaluateRoomForSitter(const RelationCall& c) {
   }
   const VolumeCensus above = censusBox(c.scan, c.space, box, std::max(0.01, body / 15));
   const double g_body = clearanceGrade(above, max_occ);
-  if (g_body <= 0) return fails(above.occupiedFraction(), "no room above the seat: " + describeCensus(above));
-  double grade = g_body, worst = above.occupiedFraction();
+  if (g_body <= 0) return fails(above.blockedFraction(), "no room above the seat: " + describeCensus(above));
+  double grade = g_body, worst = above.blockedFraction();
   if (front.norm() > 0) {
     const double seat_bottom = seat.min_z;
     const double lo = 0.10, hi = seat_bottom - 0.05;
@@ -81,9 +82,9 @@ RelationResult evaluateRoomForSitter(const RelationCall& c) {
       const VolumeCensus below = censusBox(c.scan, c.space, legs, std::max(0.01, depth / 12));
       const double g_legs = clearanceGrade(below, max_occ);
       if (g_legs <= 0)
-        return fails(below.occupiedFraction(), "no leg room in front of the seat: " + describeCensus(below));
+        return fails(below.blockedFraction(), "no leg room in front of the seat: " + describeCensus(below));
       grade *= g_legs;
-      worst = std::max(worst, below.occupiedFraction());
+      worst = std::max(worst, below.blockedFraction());
     }
   }
   return holds(grade, worst, "room above the seat: " + describeCensus(above));

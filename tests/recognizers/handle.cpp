@@ -1,0 +1,174 @@
+// handle on a constructed upright body with a loop, a blocked loop, a narrow loop and a
+// bar: sides, graspable dimensions and the free space for the fingers.
+#include "engine/recognizers/handle.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "engine/recognizers/cue_ids.h"
+#include "tests/recognizers/scene_builder.h"
+
+using Catch::Detail::Approx;
+using namespace fclass;
+using fclass::test::SceneBuilder;
+
+namespace {
+
+struct Fixture {
+  ComponentSpec spec = handleSpec();
+  ParamSet params = ParamSet::defaults(spec.params);
+  DesignPattern two, one;
+  std::vector<const DesignPattern*> patterns;
+  Fixture() {
+    test::setDistribution(params, "grasp_length",
+                          Distribution::trapezoid(0.025, 0.04, 0.12, 0.15, Dimension::kLength));
+    test::setDistribution(params, "grasp_thickness",
+                          Distribution::trapezoid(0.003, 0.005, 0.025, 0.035, Dimension::kLength));
+    test::setDistribution(params, "offset",
+                          Distribution::trapezoid(0.01, 0.015, 0.05, 0.07, Dimension::kLength));
+    test::setNumber(params, "finger_clearance", 0.012);
+    two = test::pattern("two_sided", "two_sided", 0.7, {});
+    one = test::pattern("one_sided", "one_sided", 0.3, {});
+    patterns = {&two, &one};
+  }
+  std::vector<Hypothesis> run(const SegmentedScan& scan, const CueSet& cues = {}) const {
+    RecognizerCall call{scan, params, patterns, cues};
+    return handleImpl().propose(call);
+  }
+};
+
+/// A C-shaped loop on the +x side of the body (radius 0.04 m): out by `reach` at
+/// heights 0.025 and 0.075 m, thickness 8 mm.
+int loop(SceneBuilder& s, double reach) {
+  const double r = 0.04;
+  return s.polyline({{r, 0, 0.075}, {r + reach, 0, 0.075}, {r + reach, 0, 0.025}, {r, 0, 0.025}},
+                    0.008);
+}
+
+const Hypothesis* find(const std::vector<Hypothesis>& hs, int part, const std::string& pattern) {
+  for (const Hypothesis& h : hs)
+    if (h.primitives == std::vector<int>{part} && h.pattern == pattern) return &h;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("handle: a loop attached at both ends is a two-sided handle") {
+  Fixture f;
+  SceneBuilder s;
+  const int body = s.cylinder({0, 0, 0}, 0.04, 0.1);
+  const int h = loop(s, 0.03);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  REQUIRE(!hs.empty());
+  const Hypothesis& best = hs.front();
+  CHECK(best.primitives == std::vector<int>{h});
+  CHECK(best.pattern == "two_sided");
+  CHECK(best.measurements.at("attachment_part") == body);
+  CHECK(best.measurements.at("offset") == Approx(0.034).margin(0.001));
+  CHECK(best.measurements.at("grasp_thickness") == Approx(0.008));
+  CHECK(best.measurements.at("opening") == Approx(0.026).margin(0.001));
+  CHECK(best.measurements.at("grasp_length") == Approx(0.05).margin(0.002));
+  // no space oracle: the empty opening is unseen, not free — the grade is halved there
+  CHECK(best.measurements.at("finger_space_blocked_fraction") == 0.0);
+  CHECK(best.grades.at("finger_clearance") == Approx(0.5));
+  CHECK(best.grade == Approx(std::pow(0.5, 0.25)));
+  const Hypothesis* one = find(hs, h, "one_sided");
+  REQUIRE(one != nullptr);
+  CHECK(one->rejection == "attached at both ends");
+}
+
+TEST_CASE("handle: a loop whose opening is filled is rejected") {
+  Fixture f;
+  SceneBuilder s;
+  s.cylinder({0, 0, 0}, 0.04, 0.1);
+  const int h = loop(s, 0.03);
+  s.plate({0.055, 0, 0.05}, Eigen::Vector3d::UnitZ(), 0.04, Eigen::Vector3d::UnitX(), 0.018, 0.002);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  const Hypothesis* two = find(hs, h, "two_sided");
+  REQUIRE(two != nullptr);
+  CHECK_FALSE(two->accepted());
+  CHECK(two->rejection.rfind("no room for fingers: ", 0) == 0);
+  for (const Hypothesis& x : hs) CHECK_FALSE(x.grade >= 0.5);
+}
+
+TEST_CASE("handle: stray points in the opening also block it, a few do not") {
+  Fixture f;
+  for (int n : {2, 60}) {
+    SceneBuilder s;
+    s.cylinder({0, 0, 0}, 0.04, 0.1);
+    const int h = loop(s, 0.03);
+    std::vector<Eigen::Vector3d> stray;
+    for (int i = 0; i < n; ++i)
+      stray.emplace_back(0.045 + 0.015 * (i % 10) / 10.0, 0.0, 0.04 + 0.02 * ((i / 10) % 6) / 6.0);
+    s.loosePoints(stray);
+    const std::vector<Hypothesis> hs = f.run(s.scan);
+    const Hypothesis* two = find(hs, h, "two_sided");
+    REQUIRE(two != nullptr);
+    CHECK(two->accepted() == (n == 2));
+  }
+}
+
+TEST_CASE("handle: a loop too close to the body leaves no room for fingers") {
+  Fixture f;
+  SceneBuilder s;
+  s.cylinder({0, 0, 0}, 0.04, 0.1);
+  const int h = loop(s, 0.015);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  const Hypothesis* two = find(hs, h, "two_sided");
+  REQUIRE(two != nullptr);
+  CHECK(two->rejection ==
+        "the opening between the handle and the part is 0.011 m (fingers need finger_clearance "
+        "0.012 m)");
+}
+
+TEST_CASE("handle: a bar attached at one end is a one-sided handle") {
+  Fixture f;
+  test::setDistribution(f.params, "offset", Distribution::uniform(0.0, 0.2, Dimension::kLength));
+  SceneBuilder s;
+  s.cylinder({0, 0, 0}, 0.04, 0.1);
+  const int bar = s.stick({0.04, 0, 0.05}, {0.14, 0, 0.05}, 0.02);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  const Hypothesis* one = find(hs, bar, "one_sided");
+  REQUIRE(one != nullptr);
+  CHECK(one->accepted());
+  CHECK(one->measurements.at("grasp_length") == Approx(0.1));
+  CHECK(one->grade == Approx(std::sqrt(0.3 / 0.7) * std::pow(0.5, 0.25)));
+  const Hypothesis* two = find(hs, bar, "two_sided");
+  REQUIRE(two != nullptr);
+  CHECK(two->rejection == "attached at one end only");
+}
+
+TEST_CASE("handle: the attachment cue restricts the handle to parts on that attachment") {
+  Fixture f;
+  SceneBuilder s;
+  const int body = s.cylinder({0, 0, 0}, 0.04, 0.1);
+  const int h = loop(s, 0.03);
+  const int other = s.cylinder({0.5, 0, 0}, 0.05, 0.12);
+  const int far_loop =
+      s.polyline({{0.55, 0, 0.09}, {0.59, 0, 0.09}, {0.59, 0, 0.03}, {0.55, 0, 0.03}}, 0.008);
+  CueSet cues;
+  Cue c;
+  c.id = cues::kAttachment;
+  c.parts = {body};
+  cues.add(c);
+  const std::vector<Hypothesis> cued = f.run(s.scan, cues);
+  REQUIRE(!cued.empty());
+  CHECK(cued.front().primitives == std::vector<int>{h});
+  const Hypothesis* far = find(cued, far_loop, "two_sided");
+  REQUIRE(far != nullptr);
+  CHECK(far->rejection == "no end within max_attachment_gap of the attachment");
+  for (const Hypothesis& x : cued)
+    if (x.primitives == std::vector<int>{other}) CHECK(x.rejection == "not smaller than the part it is attached to");
+  // without the cue both loops are handles (each of its own body)
+  int accepted = 0;
+  for (const Hypothesis& x : f.run(s.scan)) accepted += x.accepted() ? 1 : 0;
+  CHECK(accepted == 2);
+  // n_h: with the cue, parts recorded as adjacent to the body, times two patterns
+  s.relate(body, h, Connection::kConnected);
+  s.relate(other, far_loop, Connection::kConnected);
+  RecognizerCall call{s.scan, f.params, f.patterns, cues};
+  CHECK(handleImpl().estimateCount(call) == Approx(2));
+  CueSet none;
+  RecognizerCall uncued{s.scan, f.params, f.patterns, none};
+  CHECK(handleImpl().estimateCount(uncued) == Approx(4));
+}

@@ -1,0 +1,202 @@
+// placeable on constructed plates: dimensions, deformation, clearance against the scan,
+// side-by-side members, the attachment cue; and the seat height range read from YAML.
+#include "engine/recognizers/placeable.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "engine/model/bundled_paths.h"
+#include "engine/model/model_library.h"
+#include "engine/recognizers/builtin_catalog.h"
+#include "engine/recognizers/cue_ids.h"
+#include "tests/recognizers/scene_builder.h"
+
+using Catch::Detail::Approx;
+using namespace fclass;
+using fclass::test::SceneBuilder;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Fixture {
+  ComponentSpec spec = placeableSpec();
+  ParamSet params = ParamSet::defaults(spec.params);
+  DesignPattern single, plates, sticks;
+  std::vector<const DesignPattern*> patterns;
+  Fixture() {
+    const std::vector<ParamSpec>& side = spec.realization("side_by_side")->params;
+    single = test::pattern("single_plate", "single_plate", 0.8, {});
+    plates = test::pattern("side_by_side_plates", "side_by_side", 0.15, side);
+    sticks = test::pattern("side_by_side_sticks", "side_by_side", 0.05, side, {{"min_members", 3}});
+    ParamValue m = sticks.params.get("members");
+    m.text = "sticks";
+    sticks.params.set("members", m);
+    m.text = "plates";
+    plates.params.set("members", m);
+    patterns = {&single, &plates, &sticks};
+  }
+  std::vector<Hypothesis> run(const SegmentedScan& scan, const CueSet& cues = {}) const {
+    RecognizerCall call{scan, params, patterns, cues};
+    return placeableImpl().propose(call);
+  }
+};
+
+const Hypothesis* find(const std::vector<Hypothesis>& hs, const std::vector<int>& parts) {
+  for (const Hypothesis& h : hs)
+    if (h.primitives == parts) return &h;
+  return nullptr;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST_CASE("placeable: a horizontal plate is measured and publishes the supported surface") {
+  Fixture f;
+  SceneBuilder s;
+  const int seat = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.5, Eigen::Vector3d::UnitY(), 0.4);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  REQUIRE(hs.size() == 1);
+  const Hypothesis& h = hs[0];
+  CHECK(h.accepted());
+  CHECK(h.pattern == "single_plate");
+  CHECK(h.measurements.at("area") == Approx(0.2));
+  CHECK(h.measurements.at("length") == Approx(0.5));
+  CHECK(h.measurements.at("width") == Approx(0.4));
+  CHECK(h.measurements.at("height_above_ground") == Approx(0.45));
+  CHECK(h.measurements.at("tilt") == Approx(0.0).margin(1e-9));
+  CHECK(h.grade == Approx(1.0));
+  REQUIRE(h.cues_out.size() == 2);
+  CHECK(h.cues_out[0].id == cues::kSupportedSurface);
+  CHECK(h.cues_out[0].parts == std::vector<int>{seat});
+  CHECK(h.cues_out[0].value == Approx(0.45));
+  CHECK(h.cues_out[1].id == cues::kAttachment);
+}
+
+TEST_CASE("placeable: a deformed plate beyond max_deformation is rejected") {
+  Fixture f;
+  SceneBuilder s;
+  const int p = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.5, Eigen::Vector3d::UnitY(), 0.4);
+  s.part(p).deformation = 0.2;
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].rejection == "deformation 0.2 above max_deformation 0.05");
+}
+
+TEST_CASE("placeable: clearance above is tested against the scan's points") {
+  Fixture f;
+  test::setNumber(f.params, "clearance_above", 0.25);
+  SceneBuilder s;
+  const int seat = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  std::vector<Hypothesis> hs = f.run(s.scan);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].accepted());
+  // nothing above, but without a space oracle nothing is known to be free either
+  CHECK(hs[0].measurements.at("clearance_blocked_fraction") == 0.0);
+  CHECK(hs[0].measurements.at("clearance_unknown_fraction") == Approx(1.0));
+  CHECK(hs[0].grades.at("clearance_above") == Approx(0.5));
+  // a box standing on the seat covers it
+  s.plate({0, 0, 0.6}, Eigen::Vector3d::UnitX(), 0.3, Eigen::Vector3d::UnitY(), 0.3);
+  hs = f.run(s.scan);
+  const Hypothesis* h = find(hs, {seat});
+  REQUIRE(h != nullptr);
+  CHECK_FALSE(h->accepted());
+  CHECK(h->rejection.rfind("covered: ", 0) == 0);
+  CHECK(h->rejection.find("within 0.250 m above the surface") != std::string::npos);
+}
+
+TEST_CASE("placeable: sticks side by side form one surface") {
+  Fixture f;
+  SceneBuilder s;
+  std::vector<int> slats;
+  for (int i = 0; i < 4; ++i) {
+    const double y = -0.15 + 0.1 * i;
+    slats.push_back(s.stick({-0.25, y, 0.45}, {0.25, y, 0.45}, 0.08));
+  }
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  REQUIRE(!hs.empty());
+  CHECK(hs[0].accepted());
+  CHECK(hs[0].pattern == "side_by_side_sticks");
+  CHECK(hs[0].primitives == slats);
+  CHECK(hs[0].measurements.at("height_above_ground") == Approx(0.45));
+  CHECK(hs[0].measurements.at("tilt") == Approx(0.0).margin(0.01));
+  CHECK(hs[0].grade == Approx(std::sqrt(0.05 / 0.8)));
+}
+
+TEST_CASE("placeable: the attachment cue keeps only surfaces connected to it") {
+  Fixture f;
+  test::setDistribution(f.params, "tilt", Distribution::gaussian(M_PI / 2, 0.35, Dimension::kAngle));
+  SceneBuilder s;
+  const int seat = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int back = s.plate({0, 0.2, 0.7}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.45);
+  const int wall = s.plate({0, 1.2, 0.7}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.45);
+  CueSet cues;
+  Cue c;
+  c.id = cues::kAttachment;
+  c.parts = {seat};
+  cues.add(c);
+  const std::vector<Hypothesis> hs = f.run(s.scan, cues);
+  REQUIRE(!hs.empty());
+  CHECK(hs[0].primitives == std::vector<int>{back});
+  CHECK(hs[0].accepted());
+  const Hypothesis* w = find(hs, {wall});
+  REQUIRE(w != nullptr);
+  CHECK(w->rejection == "not connected to the attachment [0]: closest points 1.000 m apart (at most 0.030 m)");
+  const Hypothesis* self = find(hs, {seat});
+  REQUIRE(self != nullptr);
+  CHECK(self->rejection == "uses a part of the attachment [0]");
+}
+
+TEST_CASE("placeable: the seat height range in the class file decides which seats pass") {
+  // the bundled class file, and a copy whose seat height range is raised; loaded at run
+  // time, no rebuild
+  const std::string bundled = bundledClassesDir() + "/chair.yaml";
+  const std::string text = slurp(bundled);
+  const std::regex range("height_above_ground: \\{trapezoid: \\[0\\.25, 0\\.35, 0\\.62, 0\\.85\\]");
+  REQUIRE(std::regex_search(text, range));
+  const fs::path dir = fs::temp_directory_path() / "fclass_placeable_yaml";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream out(dir / "chair.yaml");
+    out << std::regex_replace(text, range, "height_above_ground: {trapezoid: [0.7, 0.8, 1.0, 1.1]",
+                              std::regex_constants::format_first_only);
+  }
+  SceneBuilder s;
+  const int low = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.42, Eigen::Vector3d::UnitY(), 0.4);
+  const int high = s.plate({2, 0, 0.9}, Eigen::Vector3d::UnitX(), 0.42, Eigen::Vector3d::UnitY(), 0.4);
+  auto seats = [&](const std::string& classes) {
+    const ModelLibrary lib = loadModelLibrary({classes, bundledPatternsDir()}, builtinCatalog());
+    const ClassModel* chair = lib.findClass("chair");
+    REQUIRE(chair != nullptr);
+    const PartModel* seat = chair->part("seat");
+    REQUIRE(seat != nullptr);
+    CueSet none;
+    RecognizerCall call{s.scan, seat->params,
+                        selectPatterns(*lib.patternsFor("placeable"), seat->design_patterns), none};
+    std::vector<int> passed;
+    std::string why_not;
+    for (const Hypothesis& h : placeableImpl().propose(call)) {
+      if (h.accepted()) passed.push_back(h.primitives.front());
+      else if (h.primitives == std::vector<int>{low} || h.primitives == std::vector<int>{high})
+        why_not = h.rejection;
+    }
+    return std::make_pair(passed, why_not);
+  };
+  const auto [bundled_pass, bundled_why] = seats(bundledClassesDir());
+  CHECK(bundled_pass == std::vector<int>{low});
+  CHECK(bundled_why == "height_above_ground = 0.900 m outside trapezoid[0.25, 0.35, 0.62, 0.85] m");
+  const auto [raised_pass, raised_why] = seats(dir.string());
+  CHECK(raised_pass == std::vector<int>{high});
+  CHECK(raised_why == "height_above_ground = 0.450 m outside trapezoid[0.7, 0.8, 1, 1.1] m");
+  fs::remove_all(dir);
+}

@@ -1,0 +1,228 @@
+// support_to_ground on constructed seats and legs: acceptance of four and three legs,
+// rejection of unstable supports, pattern priority, cue restriction and n_h.
+#include "engine/recognizers/support_to_ground.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "engine/recognizers/cue_ids.h"
+#include "engine/recognizers/leg.h"
+#include "tests/recognizers/scene_builder.h"
+
+using Catch::Detail::Approx;
+using namespace fclass;
+using fclass::test::SceneBuilder;
+
+namespace {
+
+struct Fixture {
+  ComponentSpec spec = supportToGroundSpec();
+  ParamSet params = ParamSet::defaults(spec.params);
+  DesignPattern four, three, base, blob;
+  std::vector<const DesignPattern*> patterns;
+  Fixture() {
+    test::setDistribution(params, "height",
+                          Distribution::trapezoid(0.25, 0.35, 0.62, 0.85, Dimension::kLength));
+    test::setDistribution(params, "leg_thickness",
+                          Distribution::uniform(0.008, 0.12, Dimension::kLength));
+    test::setNumber(params, "min_support_fraction", 0.4);
+    four = test::pattern("four_legs", "legs", 0.45, spec.realization("legs")->params, {{"count", 4}});
+    three = test::pattern("three_legs", "legs", 0.2, spec.realization("legs")->params, {{"count", 3}});
+    base = test::pattern("one_leg_with_base", "leg_with_base", 0.15,
+                         spec.realization("leg_with_base")->params);
+    blob = test::pattern("blob", "blob", 0.2, spec.realization("blob")->params);
+    patterns = {&four, &three, &base, &blob};
+  }
+  std::vector<Hypothesis> run(const SegmentedScan& scan, const CueSet& cues) const {
+    RecognizerCall call{scan, params, patterns, cues};
+    return supportToGroundImpl().propose(call);
+  }
+  double count(const SegmentedScan& scan, const CueSet& cues) const {
+    RecognizerCall call{scan, params, patterns, cues};
+    return supportToGroundImpl().estimateCount(call);
+  }
+};
+
+CueSet surfaceCue(int seat, double height) {
+  CueSet cues;
+  Cue c;
+  c.id = cues::kSupportedSurface;
+  c.parts = {seat};
+  c.value = height;
+  cues.add(c);
+  return cues;
+}
+
+int seatPlate(SceneBuilder& s, double side = 0.4) {
+  return s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), side, Eigen::Vector3d::UnitY(), side);
+}
+
+const Hypothesis* best(const std::vector<Hypothesis>& hs, const std::string& pattern) {
+  for (const Hypothesis& h : hs)
+    if (h.pattern == pattern && h.accepted()) return &h;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("support_to_ground: four legs under a seat are a stable four-legged support") {
+  Fixture f;
+  SceneBuilder s;
+  const int seat = seatPlate(s);
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) s.stick({x, y, 0}, {x, y, 0.44}, 0.03);
+  const std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  REQUIRE(!hs.empty());
+  const Hypothesis& h = hs.front();
+  CHECK(h.accepted());
+  CHECK(h.pattern == "four_legs");
+  CHECK(h.primitives == std::vector<int>{1, 2, 3, 4});
+  CHECK(h.grade == Approx(1.0));
+  CHECK(h.measurements.at("height") == Approx(0.45));
+  // 12 x 12 samples of the seat; the legs' square (0.34 m) holds 10 x 10 of them
+  CHECK(h.measurements.at("support_fraction") == Approx(100.0 / 144));
+  // the support_top cue: the four leg tops at 0.44 m
+  REQUIRE(h.cues_out.size() == 1);
+  CHECK(h.cues_out[0].id == cues::kSupportTop);
+  CHECK(h.cues_out[0].points.size() == 4);
+  CHECK(h.cues_out[0].value == Approx(0.44));
+  CHECK(h.cues_out[0].parts == std::vector<int>{1, 2, 3, 4});
+  // four legs before three: every accepted three-legged hypothesis grades lower
+  for (const Hypothesis& other : hs)
+    if (other.pattern == "three_legs" && other.accepted()) CHECK(other.grade < h.grade);
+}
+
+TEST_CASE("support_to_ground: three splayed legs are a stable three-legged support") {
+  Fixture f;
+  SceneBuilder s;
+  const int seat = seatPlate(s, 0.36);
+  for (int k = 0; k < 3; ++k) {
+    const double a = 2 * M_PI * k / 3 + 0.3;
+    s.stick({0.26 * std::cos(a), 0.26 * std::sin(a), 0},
+            {0.14 * std::cos(a), 0.14 * std::sin(a), 0.44}, 0.03);
+  }
+  const std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  REQUIRE(!hs.empty());
+  const Hypothesis& h = hs.front();
+  CHECK(h.accepted());
+  CHECK(h.pattern == "three_legs");
+  CHECK(h.primitives == std::vector<int>{1, 2, 3});
+  // relative prior 0.2 / 0.45, square-rooted, times full conformance
+  CHECK(h.grade == Approx(std::sqrt(0.2 / 0.45)));
+  CHECK(h.measurements.at("centre_margin") > 0.05);
+  CHECK(h.measurements.at("support_fraction") >= 0.4);
+  CHECK(best(hs, "four_legs") == nullptr);
+}
+
+TEST_CASE("support_to_ground: three legs in a line are unstable") {
+  Fixture f;
+  SceneBuilder s;
+  const int seat = seatPlate(s);
+  for (double x : {-0.15, 0.0, 0.15}) s.stick({x, 0, 0}, {x, 0, 0.44}, 0.03);
+  const std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  REQUIRE(!hs.empty());
+  for (const Hypothesis& h : hs) CHECK_FALSE(h.accepted());
+  const Hypothesis* legs = nullptr;
+  for (const Hypothesis& h : hs)
+    if (h.pattern == "three_legs") legs = &h;
+  REQUIRE(legs != nullptr);
+  CHECK(legs->grade == 0.0);
+  CHECK(legs->rejection == "unstable: the connection points are collinear: their polygon has no area");
+}
+
+TEST_CASE("support_to_ground: the seat's centre outside the legs' polygon is unstable") {
+  Fixture f;
+  SceneBuilder s;
+  const int seat = seatPlate(s);
+  for (double x : {0.06, 0.18})
+    for (double y : {-0.17, 0.17}) s.stick({x, y, 0}, {x, y, 0.44}, 0.03);
+  const std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  const Hypothesis* h = nullptr;
+  for (const Hypothesis& x : hs)
+    if (x.pattern == "four_legs") h = &x;
+  REQUIRE(h != nullptr);
+  CHECK_FALSE(h->accepted());
+  CHECK(h->rejection ==
+        "unstable: the supported centre lies 0.060 m outside the polygon of the connection points");
+}
+
+TEST_CASE("support_to_ground: legs bunched under the centre support too little of the seat") {
+  Fixture f;
+  SceneBuilder s;
+  const int seat = seatPlate(s);
+  for (double x : {-0.05, 0.05})
+    for (double y : {-0.05, 0.05}) s.stick({x, y, 0}, {x, y, 0.44}, 0.02);
+  const std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  const Hypothesis* h = nullptr;
+  for (const Hypothesis& x : hs)
+    if (x.pattern == "four_legs") h = &x;
+  REQUIRE(h != nullptr);
+  CHECK_FALSE(h->accepted());
+  CHECK(h->rejection.find("of the supported part's ground projection lies inside the support "
+                          "polygon (at least 40%)") != std::string::npos);
+  CHECK(h->measurements.at("support_fraction") == Approx(16.0 / 144));  // 4 x 4 of 12 x 12
+}
+
+TEST_CASE("support_to_ground: the supported surface cue restricts the legs and n_h") {
+  Fixture f;
+  SceneBuilder s;
+  const int seat = seatPlate(s);
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) s.stick({x, y, 0}, {x, y, 0.44}, 0.03);
+  const int far = s.stick({1.0, 1.0, 0}, {1.0, 1.0, 0.8}, 0.03);  // reaches nothing
+  const CueSet cued = surfaceCue(seat, 0.45);
+  for (const Hypothesis& h : f.run(s.scan, cued))
+    CHECK(std::find(h.primitives.begin(), h.primitives.end(), far) == h.primitives.end());
+  // n_h: 5 sticks on the ground without the cue: C(5,4) + C(5,3) + 5 (one leg) + 0 blobs;
+  // with the cue only the 4 reaching the seat's height: C(4,4) + C(4,3) + 4.
+  CHECK(f.count(s.scan, CueSet{}) == Approx(20));
+  CHECK(f.count(s.scan, cued) == Approx(9));
+  // W_r: the unknown supported surface doubles the work
+  CHECK(expectedWork(f.spec, CueSet{}) == Approx(6.0));
+  CHECK(expectedWork(f.spec, cued) == Approx(3.0));
+}
+
+TEST_CASE("support_to_ground: without a cue every plate the legs reach is tried") {
+  Fixture f;
+  SceneBuilder s;
+  seatPlate(s);
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) s.stick({x, y, 0}, {x, y, 0.44}, 0.03);
+  const std::vector<Hypothesis> hs = f.run(s.scan, CueSet{});
+  REQUIRE(!hs.empty());
+  CHECK(hs.front().pattern == "four_legs");
+  CHECK(hs.front().measurements.at("supported_part") == 0);
+}
+
+TEST_CASE("support_to_ground: one leg with a base, and a leg without one") {
+  Fixture f;
+  SceneBuilder s;
+  const int seat = seatPlate(s);
+  s.stick({0.01, 0, 0.03}, {0.01, 0, 0.44}, 0.05);
+  const int foot = s.plate({0, 0, 0.01}, Eigen::Vector3d::UnitX(), 0.45, Eigen::Vector3d::UnitY(), 0.45);
+  std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  const Hypothesis* h = best(hs, "one_leg_with_base");
+  REQUIRE(h != nullptr);
+  CHECK(h->primitives == std::vector<int>{1, foot});
+  CHECK(h->grade == Approx(std::sqrt(0.15 / 0.45)));
+
+  SceneBuilder bare;
+  const int seat2 = seatPlate(bare);
+  bare.stick({0.01, 0, 0.0}, {0.01, 0, 0.44}, 0.05);
+  hs = f.run(bare.scan, surfaceCue(seat2, 0.45));
+  REQUIRE(!hs.empty());
+  CHECK(best(hs, "one_leg_with_base") == nullptr);
+  CHECK(hs.front().rejection.find("unstable: only 0% of the supported part's ground projection") == 0);
+}
+
+TEST_CASE("support_to_ground: a seat outside the height range is rejected") {
+  Fixture f;
+  SceneBuilder s;
+  const int seat = s.plate({0, 0, 0.95}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) s.stick({x, y, 0}, {x, y, 0.94}, 0.03);
+  const std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.95));
+  REQUIRE(!hs.empty());
+  CHECK_FALSE(hs.front().accepted());
+  CHECK(hs.front().rejection == "height = 0.950 m outside trapezoid[0.25, 0.35, 0.62, 0.85] m");
+}

@@ -1,0 +1,46 @@
+// connected: shared parts, recorded connections, occlusion as a hypothesis, gaps.
+#include "engine/relations/connected.h"
+
+#include <catch2/catch.hpp>
+
+#include "engine/relations/relation.h"
+#include "tests/recognizers/scene_builder.h"
+
+using Catch::Detail::Approx;
+using namespace fclass;
+
+TEST_CASE("connected: recorded connection, occlusion, gap and disconnection") {
+  test::SceneBuilder s;
+  const int a = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int b = s.stick({0.15, 0.15, 0}, {0.15, 0.15, 0.44}, 0.03);  // 1 cm below the plate
+  const int c = s.stick({0.5, 0, 0}, {0.5, 0, 0.44}, 0.03);          // 0.3 m away
+  const ComponentSpec spec = connectedSpec();
+  ParamSet params = ParamSet::defaults(spec.params);
+  const RelationImpl impl = connectedImpl();
+  RelationResult r = impl.evaluate({s.scan, params, {{a}, {b}}});
+  CHECK(r.holds);
+  CHECK(r.value == Approx(0.01).margin(0.001));
+  CHECK(r.grade == Approx(1 - 0.5 * r.value / 0.02));
+  r = impl.evaluate({s.scan, params, {{a}, {c}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason == "closest points 0.285 m apart (at most 0.020 m)");
+  // the far leg hidden behind the seat: an occluded adjacency is a hypothesis of touching
+  s.relate(a, c, Connection::kOccluded, 0.285);
+  r = impl.evaluate({s.scan, params, {{a}, {c}}});
+  CHECK(r.holds);
+  CHECK(r.grade == Approx(0.8));
+  CHECK(r.reason == "occluded adjacency: assumed touching where unseen");
+  test::setNumber(params, "accept_occluded", 0);
+  r = impl.evaluate({s.scan, params, {{a}, {c}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason == "only an occluded adjacency, and occlusion is not accepted");
+  // a recorded adjacency across a real gap is not touching even when close
+  s.relate(a, b, Connection::kDisconnected, 0.01);
+  s.scan.relations[0].boundary_length = 12;
+  CHECK_FALSE(impl.evaluate({s.scan, params, {{a}, {b}}}).holds);
+  s.scan.relations[0].connection = Connection::kConnected;
+  r = impl.evaluate({s.scan, params, {{a}, {b, c}}});
+  CHECK(r.holds);
+  CHECK(r.reason == "parts 0 and 1 are connected");
+  CHECK(impl.evaluate({s.scan, params, {{a, b}, {b}}}).reason == "they share part 1");
+}

@@ -1,0 +1,59 @@
+// Convex hulls, polygons and part-set summaries.
+#include "engine/relations/part_geometry.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "tests/recognizers/scene_builder.h"
+
+using Catch::Detail::Approx;
+using namespace fclass;
+
+TEST_CASE("part_geometry: convex hull of a square with inner and collinear points") {
+  const std::vector<Eigen::Vector2d> hull = convexHull(
+      {{0, 0}, {1, 0}, {0.5, 0}, {1, 1}, {0, 1}, {0.5, 0.5}, {0.2, 0.7}, {0, 0}});
+  REQUIRE(hull.size() == 4);
+  CHECK(polygonArea(hull) == Approx(1.0));
+  CHECK(insideConvex(hull, {0.5, 0.5}));
+  CHECK(insideConvex(hull, {1.0, 0.5}));  // on the boundary
+  CHECK_FALSE(insideConvex(hull, {1.1, 0.5}));
+  CHECK(insideConvex(hull, {1.05, 0.5}, 0.06));
+  CHECK(signedDistanceConvex(hull, {0.5, 0.5}) == Approx(-0.5));
+  CHECK(signedDistanceConvex(hull, {2.0, 0.5}) == Approx(1.0));
+}
+
+TEST_CASE("part_geometry: collinear points give a degenerate polygon that contains nothing") {
+  const std::vector<Eigen::Vector2d> hull = convexHull({{0, 0}, {1, 0}, {2, 0}});
+  CHECK(hull.size() == 2);
+  CHECK(polygonArea(hull) == 0.0);
+  CHECK_FALSE(insideConvex(hull, {1, 0}));
+}
+
+TEST_CASE("part_geometry: a set of side-by-side sticks has a surface normal") {
+  test::SceneBuilder s;
+  const int a = s.stick({0, 0, 0.4}, {0.5, 0, 0.4}, 0.04);
+  const int b = s.stick({0, 0.1, 0.4}, {0.5, 0.1, 0.4}, 0.04);
+  const PartSetShape shape = describeParts(s.scan, {a, b});
+  CHECK(shape.sticks_only);
+  CHECK(std::abs(shape.direction.x()) == Approx(1.0));
+  CHECK(shape.normal.z() == Approx(1.0));
+  CHECK(shape.centroid.z() == Approx(0.4));
+  CHECK(shape.extents(0) == Approx(0.5).margin(0.01));
+  CHECK(tiltFromUp(shape.normal) == Approx(0.0).margin(1e-6));
+  CHECK(distanceToParts(s.scan, {0.25, 0.05, 0.4}, {a, b}) == Approx(0.03).margin(0.002));
+  CHECK(partGap(s.scan, a, b) == Approx(0.06).margin(0.002));
+}
+
+TEST_CASE("part_geometry: ground projection of a tilted plate and of a stick") {
+  test::SceneBuilder s;
+  const int p = s.plate({0, 0, 0.5}, Eigen::Vector3d(1, 0, 1).normalized(), std::sqrt(2.0),
+                        Eigen::Vector3d::UnitY(), 1.0);
+  const std::vector<Eigen::Vector2d> proj = groundProjection(s.scan, {p}, 10);
+  REQUIRE(proj.size() == 100);
+  double xmin = 1e9, xmax = -1e9;
+  for (const Eigen::Vector2d& q : proj) xmin = std::min(xmin, q.x()), xmax = std::max(xmax, q.x());
+  CHECK(xmax - xmin == Approx(0.9));  // 1 m wide in x, sampled at cell centres
+  const int st = s.stick({0, 0, 0}, {0, 0, 1}, 0.02);
+  CHECK(upperEnd(s.part(st)).z() == Approx(1.0));
+  CHECK(lowerEnd(s.part(st)).z() == Approx(0.0));
+}

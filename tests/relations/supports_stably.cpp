@@ -1,0 +1,35 @@
+// supports_stably: legs under a seat, a leg off to one side, legs too short.
+#include "engine/relations/supports_stably.h"
+
+#include <catch2/catch.hpp>
+
+#include "tests/recognizers/scene_builder.h"
+
+using Catch::Detail::Approx;
+using namespace fclass;
+
+TEST_CASE("supports_stably: four legs hold the seat, three in a line or short legs do not") {
+  test::SceneBuilder s;
+  const int seat = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  std::vector<int> legs;
+  for (double x : {-0.19, 0.19})
+    for (double y : {-0.19, 0.19}) legs.push_back(s.stick({x, y, 0}, {x, y, 0.44}, 0.03));
+  std::vector<int> line;
+  for (double x : {-0.15, 0.0, 0.15}) line.push_back(s.stick({x, 0.5, 0}, {x, 0.0, 0.44}, 0.03));
+  const int shorty = s.stick({0, 0, 0}, {0, 0, 0.3}, 0.03);
+  ParamSet params = ParamSet::defaults(supportsStablySpec().params);
+  const RelationImpl impl = supportsStablyImpl();
+  RelationResult r = impl.evaluate({s.scan, params, {legs, {seat}}});
+  CHECK(r.holds);
+  CHECK(r.value == Approx(1.0));
+  CHECK(r.grade == Approx(1.0));
+  r = impl.evaluate({s.scan, params, {{legs[0], legs[1]}, {seat}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason == "the connection points are collinear: their polygon has no area");
+  r = impl.evaluate({s.scan, params, {{shorty}, {seat}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason == "the support's top is 0.150 m from the supported part (at most 0.050 m)");
+  r = impl.evaluate({s.scan, params, {line, {seat}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason == "the connection points are collinear: their polygon has no area");
+}
