@@ -159,7 +159,8 @@ std::optional<Distribution> readDistribution(YamlReader& reader, const YAML::Nod
     // Report in the units the author wrote.
     std::vector<double> written = values;
     for (double& x : written) x /= scale;
-    const std::string message = kind.check(written);
+    std::string message = kind.check(written);
+    if (message.empty()) message = why;  // the units' scaling rounded the problem away
     // A message about one named parameter ("sigma must be > 0") points at that value.
     if (kind.form == DistributionForm::kMap)
       for (const std::string& pname : kind.param_names)

@@ -39,6 +39,8 @@ Json kindSchema(const DistributionKind& kind, Dimension d) {
     case DistributionForm::kMap: {
       Json props = Json::object();
       for (const std::string& n : kind.param_names) props[n] = {{"type", "number"}};
+      // The one per-parameter bound a schema can say (orderings such as min < max it cannot).
+      if (kind.id == "gaussian") props["sigma"]["exclusiveMinimum"] = 0;
       value = {{"type", "object"},
                {"additionalProperties", false},
                {"required", kind.param_names},

@@ -26,6 +26,8 @@ MUST_FAIL = [
     ("04_unknown_relation.yaml", "class", "relations.0.relation", "'glued_to' is not one of"),
     ("07_undeclared_parameter.yaml", "class", "parts.seat.params", "'colour' was unexpected"),
     ("09_unit_mismatch.yaml", "class", "parts.seat.params.height_above_ground", ""),
+    ("10_sigma_not_positive.yaml", "class", "parts.seat.params.tilt.gaussian.sigma",
+     "0 is less than or equal to the minimum of 0"),
     ("13_prior_out_of_range.yaml", "class", "prior", "1.5 is greater than the maximum of 1"),
     ("18_missing_required_key.yaml", "class", "", "'prior' is a required property"),
     ("21_unknown_unit.yaml", "class", "parts.seat.params.height_above_ground", ""),
