@@ -120,7 +120,11 @@ std::vector<Container> findContainers(const std::vector<PrimitivePart>& parts,
       } else if (q.type == QuadricType::kEllipsoid) {
         center = q.center;
         radius = q.semi_axes.maxCoeff();
+      } else {
+        continue;  // a flat-fitting outer surface wraps nothing
       }
+      // The inner surface spans a good part of the outer one (not a speck next to it).
+      if (inner.extents[0] < o.min_inner_extent_ratio * outer.extents[0]) continue;
       axis = orientAxis(axis.normalized(), inner.centroid - outer.centroid);
       Container c;
       c.parts = {io, ii};
@@ -129,6 +133,17 @@ std::vector<Container> findContainers(const std::vector<PrimitivePart>& parts,
       // Heights from the support plane when the axis is upright, else from the centre.
       Eigen::Vector3d origin = center;
       if (std::abs(axis.z()) >= 0.5) origin = center - (center.z() / axis.z()) * axis;
+      // Both surfaces reach the rim: their tops along the axis agree.
+      {
+        const double top_outer =
+            percentile(heights(gather(points, outer.point_indices), origin, axis), 0.99);
+        const double top_inner =
+            percentile(heights(gather(points, inner.point_indices), origin, axis), 0.99);
+        const double bottom = percentile(heights(gather(points, idx), origin, axis), 0.01);
+        const double tol = std::max(
+            o.rim_band_min, o.rim_top_tolerance * (std::max(top_outer, top_inner) - bottom));
+        if (std::abs(top_outer - top_inner) > tol) continue;
+      }
       fitAperture(c, gather(points, idx), origin, axis, radius, o);
       c.outer_radius = radius > 0 ? radius : c.aperture_radius;
       c.aperture_found = true;
@@ -144,6 +159,27 @@ std::vector<Container> findContainers(const std::vector<PrimitivePart>& parts,
     Eigen::Vector3d axis = p.quadric.axis.normalized();
     if (std::abs(axis.z()) < cos_tilt) continue;
     if (axis.z() < 0) axis = -axis;
+    // A tube, not a sliver of one: the points wrap at least `single_min_arc_deg` around
+    // the axis and span at least `single_min_height_radii` radii along it.
+    {
+      const Eigen::Vector3d t0 =
+          std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+      const Eigen::Vector3d u = axis.cross(t0).normalized(), v = axis.cross(u);
+      std::vector<char> bins(36, 0);
+      double hmin = INFINITY, hmax = -INFINITY;
+      for (int i : p.point_indices) {
+        const Eigen::Vector3d d = points[i] - p.quadric.center;
+        const double a = std::atan2(d.dot(v), d.dot(u));
+        bins[std::min(35, static_cast<int>((a + M_PI) / (2 * M_PI) * 36))] = 1;
+        hmin = std::min(hmin, d.dot(axis));
+        hmax = std::max(hmax, d.dot(axis));
+      }
+      int covered = 0;
+      for (char b : bins) covered += b;
+      if (covered * 10.0 < o.single_min_arc_deg ||
+          hmax - hmin < o.single_min_height_radii * p.quadric.radius)
+        continue;
+    }
     Container c;
     c.parts = {p.id};
     const Eigen::Vector3d origin = p.quadric.center - (p.quadric.center.z() / axis.z()) * axis;

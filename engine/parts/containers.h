@@ -1,7 +1,7 @@
 // Containers (paper section 4.2): concavities found as a convex (outer) and a concave
-// (inner) deformed surface in an occlusion relation (or connected through the rim) (the inner one may be a crescent
-// that the elongation test calls a bent stick), or as a single upright cylindrical
-// part, with the aperture curve (a circle: centre, normal, radius) fitted to the rim.
+// (inner) deformed surface in an occlusion relation (or connected through the rim) (the inner one
+// may be a crescent that the elongation test calls a bent stick), or as a single upright
+// cylindrical part, with the aperture curve (a circle: centre, normal, radius) fitted to the rim.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,12 +19,21 @@ struct ContainerOptions {
   double rim_band_min = 0.004;
   /// Outer and inner plates must be closer than this (m).
   double max_gap = 0.03;
-  /// The inner plate's points must lie within this factor of the outer's radius from the
-  /// outer's axis (or sphere centre).
+  /// The outer surface must fit a cylinder, cone, sphere or ellipsoid, and the inner
+  /// plate's points must lie within this factor of its radius from the axis (or centre).
   double inner_radius_factor = 1.15;
+  /// Both surfaces reach the rim: their highest points along the axis differ by at most
+  /// this fraction of the container's height (or rim_band_min).
+  double rim_top_tolerance = 0.15;
+  /// The inner surface's largest extent is at least this fraction of the outer's.
+  double min_inner_extent_ratio = 0.3;
   /// Single cylindrical parts are containers only when their axis is within this angle
   /// of the up direction (deg): an opening is looked for at the upper end.
   double single_max_tilt_deg = 35;
+  /// ... and only when they are a tube rather than a sliver of one: their points cover at
+  /// least this arc around the axis (deg, in 10° bins) and span this many radii along it.
+  double single_min_arc_deg = 100;
+  double single_min_height_radii = 1.0;
   /// Single cylindrical parts: the aperture is found (open top) when at least this
   /// fraction of the samples of a disc (0.7 · radius) just below the rim is free space
   /// (the sensor saw into the part through its top).

@@ -183,14 +183,38 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     const SurfaceShape su = shapeOf(points, u);
     if (su.elongation < o.tube_elongation || su.thickness > o.tube_thickness_growth * tmax)
       return -1;
+    // Junctions: points of a next to b, grouped by proximity (a ring cut in two meets
+    // itself twice); the straightest junction decides.
     const ClosestPair cp = closestPair(points, pts[ga], pts[gb], 300);
-    const Eigen::Vector3d c = (cp.a + cp.b) / 2;
+    const double reach = cp.distance + std::max(0.005, 0.5 * tmax);
+    const std::vector<int> sa_idx = strided(pts[ga], 400), sb_idx = strided(pts[gb], 400);
+    std::vector<Eigen::Vector3d> near;
+    for (int i : sa_idx)
+      for (int j : sb_idx)
+        if ((points[i] - points[j]).norm() <= reach) {
+          near.push_back((points[i] + points[j]) / 2);
+          break;
+        }
     const double r = std::max(1.5 * tmax, 0.01);
-    const Eigen::Vector3d da = localDirection(points, pts[ga], c, r);
-    const Eigen::Vector3d db = localDirection(points, pts[gb], c, r);
-    if (da.isZero() || db.isZero()) return -1;
-    const double angle = directionAngle(da, db);
-    if (angle > o.tube_junction_deg * M_PI / 180) return -1;
+    double angle = INFINITY;
+    std::vector<char> done(near.size(), 0);
+    for (size_t k = 0; k < near.size(); ++k) {
+      if (done[k]) continue;
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      int members_near = 0;
+      for (size_t m = k; m < near.size(); ++m)
+        if (!done[m] && (near[m] - near[k]).norm() <= r) {
+          done[m] = 1;
+          c += near[m];
+          ++members_near;
+        }
+      c /= members_near;
+      const Eigen::Vector3d da = localDirection(points, pts[ga], c, r);
+      const Eigen::Vector3d db = localDirection(points, pts[gb], c, r);
+      if (da.isZero() || db.isZero()) continue;
+      angle = std::min(angle, directionAngle(da, db));
+    }
+    if (!(angle <= o.tube_junction_deg * M_PI / 180)) return -1;
     return 1.0 + 1e-6 + angle;
   };
   // Cache of evaluated candidate unions: cost (< 0: rejected).

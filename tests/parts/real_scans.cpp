@@ -72,7 +72,7 @@ int objectPoints(const SegmentedScan& s) {
 }
 
 /// The handle test: the body is the largest part of the object cluster that is a deformed
-/// plate or in a container; some other object part (not in the body's container) lies
+/// plate or in a container; some other part (not in the body's container) lies
 /// outside the body's cylinder and within 1.5 cm of it.
 std::string handleProblem(const SegmentedScan& s) {
   auto containerOf = [&](int part) -> const Container* {
@@ -96,10 +96,9 @@ std::string handleProblem(const SegmentedScan& s) {
   const Eigen::Vector3d axis = axial ? b.quadric.axis.normalized() : Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d center = axial ? b.quadric.center : b.centroid;
   const double radius = axial ? b.quadric.radius : 0.5 * b.extents[1];
+  // Any cluster: a depth gap at the handle's roots may put it in a cluster of its own.
   for (const PrimitivePart& p : s.parts) {
-    if (s.part_cluster[p.id] != 0 ||
-        std::find(with_body.begin(), with_body.end(), p.id) != with_body.end())
-      continue;
+    if (std::find(with_body.begin(), with_body.end(), p.id) != with_body.end()) continue;
     Eigen::Vector3d d = p.centroid - center;
     d -= d.dot(axis) * axis;
     const PartRelation* r = s.relation(body, p.id);
