@@ -23,14 +23,19 @@ Rgb depthColor(double t) {
 
 namespace {
 
-// Unit normal at grid point (u, v) from its right and lower neighbours (or left/upper at
-// the border); nullopt-like zero vector when a neighbour is a hole.
-Eigen::Vector3f gridNormal(const Scan& scan, int u, int v) {
-  const int du = u + 1 < scan.width ? 1 : -1, dv = v + 1 < scan.height ? 1 : -1;
-  auto at = [&](int x, int y) { return scan.points[static_cast<size_t>(y) * scan.width + x]; };
-  const Eigen::Vector3f p = at(u, v), a = at(u + du, v), b = at(u, v + dv);
-  if (Scan::isHole(a) || Scan::isHole(b)) return Eigen::Vector3f::Zero();
-  const Eigen::Vector3f n = (a - p).cross(b - p);
+// Unit normal at grid point (u, v) from the points `k` pixels to either side (a wide
+// baseline averages out sensor noise); the zero vector when one of them is a hole.
+Eigen::Vector3f gridNormal(const Scan& scan, int u, int v, int k) {
+  auto at = [&](int x, int y) {
+    x = std::clamp(x, 0, scan.width - 1);
+    y = std::clamp(y, 0, scan.height - 1);
+    return scan.points[static_cast<size_t>(y) * scan.width + x];
+  };
+  const Eigen::Vector3f l = at(u - k, v), r = at(u + k, v), t = at(u, v - k), b = at(u, v + k);
+  if (Scan::isHole(l) || Scan::isHole(r) || Scan::isHole(t) || Scan::isHole(b)) {
+    return Eigen::Vector3f::Zero();
+  }
+  const Eigen::Vector3f n = (r - l).cross(b - t);
   const float len = n.norm();
   return len > 0 ? Eigen::Vector3f(n / len) : Eigen::Vector3f::Zero();
 }
@@ -79,10 +84,10 @@ RgbImage depthImage(const Scan& scan, int max_width) {
       if (!std::isfinite(best)) continue;
       const Rgb c = depthColor((best - lo) / (hi - lo));
       // Lambert-like shading with the light at the sensor: surfaces facing it are bright.
-      const Eigen::Vector3f n = gridNormal(scan, bu, bv);
+      const Eigen::Vector3f n = gridNormal(scan, bu, bv, 3 * step);
       const Eigen::Vector3f& p = scan.points[static_cast<size_t>(bv) * scan.width + bu];
-      const float facing = n.isZero() ? 1.0f : std::abs(n.dot(p.normalized()));
-      const float shade = 0.45f + 0.55f * facing;
+      const float facing = n.isZero() ? 0.5f : std::abs(n.dot(p.normalized()));
+      const float shade = 0.6f + 0.4f * facing;
       img.set(x, y, static_cast<std::uint8_t>(c.r * shade), static_cast<std::uint8_t>(c.g * shade),
               static_cast<std::uint8_t>(c.b * shade));
     }

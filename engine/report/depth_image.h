@@ -14,8 +14,8 @@ Rgb depthColor(double t);
 /// the full grid when max_width ≥ scan.width): each output pixel shows the nearest
 /// return in its block, coloured by depth (z) between the 1st and 99th percentile of the
 /// depths in the central half of the image (where the subject is), and darkened by up
-/// to 55 % where the surface turns away from the sensor (normal from the grid
-/// neighbours); holes are black. Unorganized or empty scans give a black 1×1 image.
+/// to 40 % where the surface turns away from the sensor (normal from the grid points
+/// 3 blocks to either side); holes are black. Unorganized or empty scans give a black 1×1 image.
 RgbImage depthImage(const Scan& scan, int max_width);
 
 }  // namespace fclass

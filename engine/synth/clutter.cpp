@@ -1,5 +1,6 @@
 #include "engine/synth/clutter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -55,8 +56,11 @@ Eigen::AlignedBox3d addClutterSticks(TriangleMesh& scene, const Eigen::AlignedBo
   Eigen::AlignedBox3d all;
   if (options.count <= 0) return all;
   const Eigen::Vector3d size = footprint.sizes();
-  const double ring =
-      options.ring_m > 0 ? options.ring_m : std::max(0.25, 0.6 * std::max(size.x(), size.y()));
+  // A band about half the object's size (8-40 cm), wider when many sticks must fit.
+  const double ring = options.ring_m > 0
+                          ? options.ring_m
+                          : std::max(std::clamp(0.5 * std::max(size.x(), size.y()), 0.08, 0.4),
+                                     0.04 * std::sqrt(static_cast<double>(options.count)));
   // Sample positions in the footprint grown by gap + ring; reject what comes too close.
   const double grow = options.min_gap_m + ring;
   std::vector<Stick> placed;

@@ -12,7 +12,9 @@ struct ClutterOptions {
   int count = 0;                   ///< number of sticks
   double deformed_fraction = 0.5;  ///< share of sticks bent along an arc
   double min_gap_m = 0.02;         ///< clearance to the object's footprint and between sticks
-  double ring_m = 0.0;             ///< width of the band they lie in (0: from the object's size)
+  /// Width of the band they lie in; 0: half the object's larger footprint side, clamped
+  /// to [0.08, 0.4] m, but at least 0.04·sqrt(count) m.
+  double ring_m = 0.0;
 };
 
 /// Adds `options.count` sticks — pencil-sized (0.13–0.19 m long, 3.5 mm radius, six

@@ -37,8 +37,13 @@ TriangleMesh build(const ParamSet& p) {
   const double x_tail = -0.5 * len + 0.6 * p.number("stabilizer_chord");
   const double sc = p.number("stabilizer_chord");
   if (p.flag("horizontal_stabilizer")) {
-    addBox(m, "stabilizer_h", {x_tail, 0, r + 0.3 * r},
-           {0.5 * sc, 0.5 * p.number("stabilizer_span"), 0.4 * wt});
+    // Two small wings, one each side of the tail (the paper's "set of two plates").
+    const double hs = 0.5 * p.number("stabilizer_span") - 0.5 * r;
+    for (int side = 0; side < 2; ++side) {
+      const double s = side == 0 ? 1.0 : -1.0;
+      addBox(m, side == 0 ? "stabilizer_h_left" : "stabilizer_h_right",
+             {x_tail, s * (0.5 * r + 0.5 * hs), r + 0.3 * r}, {0.5 * sc, 0.5 * hs, 0.4 * wt});
+    }
   }
   if (p.flag("vertical_stabilizer")) {
     const double vh = p.number("fin_height");

@@ -132,8 +132,10 @@ TEST_CASE("winged_fuselage: two wings and both stabilizers, either removable") {
   const Generator& g = gen("winged_fuselage");
   ParamSet p = defaults(g);
   auto plane = g.build(p);
-  CHECK(parts(plane) == std::set<std::string>{"fuselage", "wing_left", "wing_right", "stabilizer_h",
+  CHECK(parts(plane) == std::set<std::string>{"fuselage", "wing_left", "wing_right",
+                                              "stabilizer_h_left", "stabilizer_h_right",
                                               "stabilizer_v"});
+  CHECK(plane.partBounds(plane.partId("stabilizer_h_left")).max().y() == Approx(0.075));
   CHECK(plane.partBounds(plane.partId("wing_left")).max().y() > 0.15);
   CHECK(plane.partBounds(plane.partId("wing_right")).min().y() < -0.15);
   p.setFlag("vertical_stabilizer", false);
