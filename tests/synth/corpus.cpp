@@ -105,7 +105,17 @@ TEST_CASE("clutter sticks are added to every scan") {
   o.count = 1;
   o.clutter = 6;
   o.out_dir = freshDir("clutter");
+  // Labels 2..7 are the sticks (0 body, 1 handle, 8 floor): most must be in view.
+  int sticks_seen = 0;
+  o.on_scan = [&sticks_seen](const ManifestRow&, const fclass::Scan& scan) {
+    std::vector<int> hits(9, 0);
+    for (std::int32_t l : scan.labels) {
+      if (l >= 0 && l < 9) ++hits[static_cast<size_t>(l)];
+    }
+    for (int k = 2; k <= 7; ++k) sticks_seen += hits[static_cast<size_t>(k)] >= 10;
+  };
   const auto scans = generateCorpus({bundled("mug_cylindrical")}, o);
+  CHECK(sticks_seen >= 4);
   REQUIRE(scans.size() == 1);
   CHECK(scans[0].row.notes.find("clutter=6") != std::string::npos);
   CHECK(scans[0].row.notes.find(
