@@ -27,3 +27,5 @@ fclass_add_test_suite(synth SOURCES synth/distribution.cpp synth/primitives.cpp 
 target_include_directories(test_synth SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 fclass_add_test_suite(cli_scan SOURCES cli/scan.cpp cli/synth.cpp DEPS fclass::core)
 add_dependencies(test_cli_scan fclass)
+fclass_add_test_suite(cli_segment SOURCES cli/segment.cpp DEPS fclass::core nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_segment fclass)
