@@ -1,8 +1,8 @@
 #include "engine/lowlevel/low_level.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <iterator>
 #include <string>
 
@@ -20,11 +20,17 @@
 namespace fclass {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+/// CPU time of the calling thread (ms): the stages are single-threaded, and unlike
+/// wall time it does not depend on what else the machine runs.
+double threadCpuMs() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
 
-double msSince(Clock::time_point* t) {
-  const auto now = Clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(now - *t).count();
+double msSince(double* t) {
+  const double now = threadCpuMs();
+  const double ms = now - *t;
   *t = now;
   return ms;
 }
@@ -40,8 +46,8 @@ LowLevelResult runLowLevel(const Scan& scan, const LowLevelOptions& options) {
                                 " valid points: too few to find an object");
 
   LowLevelResult res;
-  const auto start = Clock::now();
-  auto t = start;
+  const double start = threadCpuMs();
+  double t = start;
   const std::vector<float> ranges = pointRanges(scan);
   const Neighbourhood neighbours =
       scan.organized() ? Neighbourhood::grid(scan)
@@ -50,9 +56,9 @@ LowLevelResult runLowLevel(const Scan& scan, const LowLevelOptions& options) {
   res.timing.neighbourhood_ms = msSince(&t);
 
   // Normals: first for the plane finder's subsample, later for the clusters.
-  const NormalEstimator normal_estimator(scan, ranges, neighbours, options);
+  NormalEstimator normal_estimator(scan, ranges, neighbours, options);
   NormalField field;
-  normal_estimator.compute(planeSample(scan, options), &field);
+  normal_estimator.computeSparse(planeSample(scan, options), &field);
   res.timing.normals_ms = msSince(&t);
 
   res.ground = findSupportPlane(scan, ranges, &field.normals, options);
@@ -60,6 +66,12 @@ LowLevelResult runLowLevel(const Scan& scan, const LowLevelOptions& options) {
   res.timing.support_plane_ms = msSince(&t);
 
   Isolation iso = isolateObjects(scan, ranges, res.ground, neighbours, options);
+  if (iso.clusters.empty() && res.ground.found && options.min_height_above_plane > 0) {
+    // A flat object lying on the support (a wire, a sheet): try the plane band alone.
+    LowLevelOptions lower = options;
+    lower.min_height_above_plane = 0;
+    iso = isolateObjects(scan, ranges, res.ground, neighbours, lower);
+  }
   if (iso.clusters.empty())
     throw InputError(where, "no object above the support plane (no cluster of at least " +
                                 std::to_string(options.min_cluster_points) + " points)");
@@ -98,7 +110,7 @@ LowLevelResult runLowLevel(const Scan& scan, const LowLevelOptions& options) {
 
   res.normals = std::move(field.normals);
   res.curvature = std::move(field.curvature);
-  res.timing.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  res.timing.total_ms = threadCpuMs() - start;
   return res;
 }
 

@@ -65,6 +65,9 @@ bool LowLevelOptions::IsValid(std::string* why) const {
                why) &&
          check(enclosed_ground_fraction > 0 && enclosed_ground_fraction <= 1,
                "enclosed_ground_fraction", enclosed_ground_fraction, "must be in (0, 1]", why) &&
+         check(enclosed_continuous_fraction >= 0 && enclosed_continuous_fraction <= 1,
+               "enclosed_continuous_fraction", enclosed_continuous_fraction, "must be in [0, 1]",
+               why) &&
          check(normal_radius > 0, "normal_radius", normal_radius, "must be > 0 m", why) &&
          check(normal_min_window >= 1, "normal_min_window", normal_min_window, "must be >= 1 px",
                why) &&

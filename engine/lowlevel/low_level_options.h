@@ -45,6 +45,8 @@ struct LowLevelOptions {
 
   // --- Object isolation -------------------------------------------------------------
   /// Points less than this above the plane (plus the inlier band) are removed with it.
+  /// (When no cluster clears it, isolation is retried with the band alone: flat
+  /// objects lying on the support.)
   double min_height_above_plane = 0.004;   ///< m
   double cluster_tolerance_base = 0.006;   ///< m, max gap between cluster neighbours
   double cluster_tolerance_factor = 0.01;  ///< 1/m, · range²
@@ -53,12 +55,15 @@ struct LowLevelOptions {
   /// Plane-level patches bounded mostly (this fraction) by object points belong to the
   /// object (a container's inside bottom); see Isolation::recovered.
   double enclosed_ground_fraction = 0.75;
+  /// ... and that continue into the object without a depth jump along at least this
+  /// fraction of that boundary (the floor seen through a frame is all jumps).
+  double enclosed_continuous_fraction = 0.25;
 
   // --- Normals ----------------------------------------------------------------------
   /// m, half-size of the neighbourhood on the surface; converted per pixel to a grid
   /// window radius using the scan's angular pixel pitch.
   double normal_radius = 0.015;
-  int normal_min_window = 2;   ///< px, window radius bounds on organized scans
+  int normal_min_window = 4;   ///< px, window radius bounds on organized scans
   int normal_max_window = 12;  ///< px
   int normal_k = 24;           ///< neighbours on unorganized scans
 

@@ -113,8 +113,8 @@ struct RegionAdjacency {
   double mean_jump = 0;
 };
 
-/// Wall-clock milliseconds per stage, for the benchmark and reports. Not part of the
-/// deterministic output.
+/// Milliseconds of thread CPU time per stage (the stages are single-threaded), for the
+/// benchmark and reports. Not part of the deterministic output.
 struct LowLevelTiming {
   double neighbourhood_ms = 0;  ///< k-NN graph (unorganized scans only)
   double support_plane_ms = 0;

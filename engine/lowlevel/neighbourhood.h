@@ -51,6 +51,32 @@ class Neighbourhood {
     }
   }
 
+  /// Like forEach, but on grids only the neighbours after i in raster order, so that
+  /// walking every point visits each unordered grid pair once. On k-NN graphs (not
+  /// symmetric) every neighbour is visited: each pair at least once.
+  template <typename F>
+  void forEachForward(int i, int window, F&& f) const {
+    if (!organized_) {
+      forEach(i, window, f);
+      return;
+    }
+    const int u = i % width_, v = i / width_;
+    const int u0 = u - window < 0 ? 0 : u - window;
+    const int u1 = u + window >= width_ ? width_ - 1 : u + window;
+    const int v1 = v + window >= height_ ? height_ - 1 : v + window;
+    for (int uu = u + 1; uu <= u1; ++uu)
+      if (valid_[i + uu - u]) f(i + uu - u, uu - u);
+    for (int vv = v + 1; vv <= v1; ++vv) {
+      const int dv = vv - v;
+      for (int uu = u0; uu <= u1; ++uu) {
+        const int j = vv * width_ + uu;
+        if (!valid_[j]) continue;
+        const int du = std::abs(uu - u);
+        f(j, du > dv ? du : dv);
+      }
+    }
+  }
+
   /// k-NN graphs only: the up to `k` nearest neighbours of i, nearest first.
   template <typename F>
   void forEachNearest(int i, int k, F&& f) const {

@@ -109,22 +109,19 @@ double angularPitch(const Scan& scan) {
 NormalEstimator::NormalEstimator(const Scan& scan, const std::vector<float>& ranges,
                                  const Neighbourhood& neighbours, const LowLevelOptions& options)
     : scan_(scan), ranges_(ranges), neighbours_(neighbours), options_(options) {
-  if (!neighbours.organized()) return;
+  if (neighbours.organized()) pitch_ = angularPitch(scan);
+}
+
+void NormalEstimator::buildIntegral(int u0, int u1, int v0, int v1) {
+  const Scan& scan = scan_;
+  const std::vector<float>& ranges = ranges_;
+  const LowLevelOptions& options = options_;
   const int w = scan.width, h = scan.height;
-  const auto& valid = neighbours.valid();
-  // Bounding box of the valid pixels.
-  int u0 = w, u1 = -1, v0 = h, v1 = -1;
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      if (!valid[v * w + u]) continue;
-      u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
-    }
-  }
-  if (u1 < 0) return;
+  const auto& valid = neighbours_.valid();
   u0_ = u0, u1_ = u1, v0_ = v0, v1_ = v1;
   const int bw = u1 - u0 + 1, bh = v1 - v0 + 1;
   bw_ = bw;
-  pitch_ = angularPitch(scan);
+  ref_ = Eigen::Vector3d::Zero();
   for (int v = v0; v <= v1 && ref_.isZero(); ++v) {
     for (int u = u0; u <= u1; ++u) {
       if (valid[v * w + u]) {
@@ -170,7 +167,8 @@ NormalEstimator::NormalEstimator(const Scan& scan, const std::vector<float>& ran
   }
 }
 
-bool NormalEstimator::computeOne(int i, Eigen::Vector3f* normal, float* curvature) const {
+bool NormalEstimator::computeOne(int i, bool integral, Eigen::Vector3f* normal,
+                                 float* curvature) const {
   const Eigen::Vector3f& p = scan_.points[i];
   if (Scan::isHole(p)) return false;
   if (!neighbours_.organized()) {
@@ -193,11 +191,20 @@ bool NormalEstimator::computeOne(int i, Eigen::Vector3f* normal, float* curvatur
     const double px = options_.normal_radius / (r * pitch_);
     win = px <= wmin ? wmin : px >= wmax ? wmax : static_cast<int>(px + 0.5);
   }
-  const int a0 = std::max(u0_, u - win) - u0_, a1 = std::min(u1_, u + win) - u0_ + 1;
-  const int b0 = std::max(v0_, v - win) - v0_, b1 = std::min(v1_, v + win) - v0_ + 1;
   const std::size_t stride = static_cast<std::size_t>(bw_ + 1);
   auto jat = [&](int bu, int bv) { return jump_integral_[bv * stride + bu]; };
-  const int jumps = jat(a1, b1) - jat(a0, b1) - jat(a1, b0) + jat(a0, b0);
+  // Next to a depth jump, shrink the window (down to half its size) until it holds no
+  // jump; only if that fails is the window summed explicitly.
+  int a0 = 0, a1 = 0, b0 = 0, b1 = 0, jumps = 1;
+  if (integral) {
+    const int smallest = std::max(wmin, (win + 1) / 2);
+    for (int rad = win; rad >= smallest; --rad) {
+      a0 = std::max(u0_, u - rad) - u0_, a1 = std::min(u1_, u + rad) - u0_ + 1;
+      b0 = std::max(v0_, v - rad) - v0_, b1 = std::min(v1_, v + rad) - v0_ + 1;
+      jumps = jat(a1, b1) - jat(a0, b1) - jat(a1, b0) + jat(a0, b0);
+      if (jumps == 0) break;
+    }
+  }
   double m[10];
   if (jumps == 0) {
     const double* p11 = integral_.get() + (b1 * stride + a1) * 10;
@@ -210,15 +217,16 @@ bool NormalEstimator::computeOne(int i, Eigen::Vector3f* normal, float* curvatur
     // of p's range (p's own surface; the far side of an occlusion is further away than
     // that by definition of a jump).
     Moments mo;
-    const int e = std::min(win, kMaxExplicitWindow);
+    const int e = std::min(integral ? (win + 1) / 2 : win, kMaxExplicitWindow);
     const double band =
         depthThreshold(options_.jump_threshold_base, options_.jump_threshold_factor, r);
     const auto& valid = neighbours_.valid();
-    for (int vv = std::max(v0_, v - e); vv <= std::min(v1_, v + e); ++vv) {
-      for (int uu = std::max(u0_, u - e); uu <= std::min(u1_, u + e); ++uu) {
+    const Eigen::Vector3d ref = p.cast<double>();
+    for (int vv = std::max(0, v - e); vv <= std::min(scan_.height - 1, v + e); ++vv) {
+      for (int uu = std::max(0, u - e); uu <= std::min(w - 1, u + e); ++uu) {
         const int j = vv * w + uu;
         if (!valid[j] || std::abs(ranges_[j] - r) > band) continue;
-        const Eigen::Vector3d q = scan_.points[j].cast<double>() - ref_;
+        const Eigen::Vector3d q = scan_.points[j].cast<double>() - ref;
         mo.add(q.x(), q.y(), q.z());
       }
     }
@@ -229,7 +237,28 @@ bool NormalEstimator::computeOne(int i, Eigen::Vector3f* normal, float* curvatur
   return true;
 }
 
-void NormalEstimator::compute(const std::vector<int>& indices, NormalField* field) const {
+void NormalEstimator::compute(const std::vector<int>& indices, NormalField* field) {
+  if (neighbours_.organized() && !indices.empty()) {
+    // Integral images over the bounding box of the points, grown by the largest window.
+    const int w = scan_.width, h = scan_.height;
+    int u0 = w, u1 = -1, v0 = h, v1 = -1;
+    for (int i : indices) {
+      const int u = i % w, v = i / w;
+      u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+    }
+    const int g = options_.normal_max_window + 1;
+    buildIntegral(std::max(0, u0 - g), std::min(w - 1, u1 + g), std::max(0, v0 - g),
+                  std::min(h - 1, v1 + g));
+  }
+  fill(indices, true, field);
+}
+
+void NormalEstimator::computeSparse(const std::vector<int>& indices, NormalField* field) const {
+  fill(indices, false, field);
+}
+
+void NormalEstimator::fill(const std::vector<int>& indices, bool integral,
+                           NormalField* field) const {
   const std::size_t n = scan_.points.size();
   const float nan = std::numeric_limits<float>::quiet_NaN();
   if (field->normals.size() != n) field->normals.assign(n, Eigen::Vector3f::Constant(nan));
@@ -237,7 +266,7 @@ void NormalEstimator::compute(const std::vector<int>& indices, NormalField* fiel
   for (int i : indices) {
     Eigen::Vector3f normal;
     float curvature;
-    if (computeOne(i, &normal, &curvature)) {
+    if (computeOne(i, integral, &normal, &curvature)) {
       field->normals[i] = normal;
       field->curvature[i] = curvature;
     }

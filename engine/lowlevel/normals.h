@@ -25,15 +25,16 @@ struct NormalField {
 double angularPitch(const Scan& scan);
 
 /// Normals by PCA of each point's neighbourhood (the neighbours may be any valid
-/// points). Build once per scan, then compute() for any sets of points.
+/// points). Build once per scan, then compute() or computeSparse() for sets of points.
 ///
 /// Organized scans: a square window whose radius (px) is normal_radius / (range ·
 /// pitch), clamped to [normal_min_window, normal_max_window]. Window sums of the 10
 /// moments come from integral images over the valid pixels, so holes just drop out.
-/// A window containing a depth jump (isDepthJump between 4-neighbours) is summed
-/// explicitly, over at most 6 px around p, keeping the pixels whose range is within
-/// the jump threshold of p's (the depth-relative window): normals do not mix surfaces
-/// across an occlusion. Unorganized scans: the normal_k nearest neighbours.
+/// A window containing a depth jump (isDepthJump between 4-neighbours) shrinks, down
+/// to half its radius, until it holds none; failing that, half the window (at most
+/// 6 px) is summed explicitly, keeping the pixels whose range is within the jump
+/// threshold of p's (the depth-relative window): normals do not mix surfaces across an
+/// occlusion. Unorganized scans: the normal_k nearest neighbours.
 /// The smallest eigenvector comes from a power iteration on the covariance's adjugate
 /// (closed form, no general eigensolver in the loop).
 class NormalEstimator {
@@ -42,11 +43,18 @@ class NormalEstimator {
   NormalEstimator(const Scan& scan, const std::vector<float>& ranges,
                   const Neighbourhood& neighbours, const LowLevelOptions& options);
 
-  /// Fills `field` (resized to the scan on first use) for the points `indices`.
-  void compute(const std::vector<int>& indices, NormalField* field) const;
+  /// Fills `field` (resized to the scan on first use) for the points `indices`, with
+  /// integral images over their bounding box (grown by normal_max_window).
+  void compute(const std::vector<int>& indices, NormalField* field);
+
+  /// Same for a few scattered points: every window is summed explicitly (at most
+  /// 6 px, depth band), with no integral image.
+  void computeSparse(const std::vector<int>& indices, NormalField* field) const;
 
  private:
-  bool computeOne(int i, Eigen::Vector3f* normal, float* curvature) const;
+  void buildIntegral(int u0, int u1, int v0, int v1);
+  void fill(const std::vector<int>& indices, bool integral, NormalField* field) const;
+  bool computeOne(int i, bool integral, Eigen::Vector3f* normal, float* curvature) const;
 
   const Scan& scan_;
   const std::vector<float>& ranges_;

@@ -18,47 +18,68 @@ int findRoot(std::vector<int>& parent, int i) {
 }
 
 /// Grid components of low (plane-level) points whose boundary is mostly above-plane
-/// points: the inside bottom of a container, a floor patch seen through a frame. They
-/// belong to the object around them; they are added to `keep` and returned.
+/// points that they continue into without a depth jump: the inside bottom of a
+/// container. (The floor seen through a frame is bounded by jumps only and stays
+/// ground.) They belong to the object around them; they are added to `keep` and
+/// returned.
 std::vector<int> recoverEnclosed(const Scan& scan, const std::vector<float>& ranges,
                                  const Neighbourhood& neighbours, const LowLevelOptions& options,
                                  std::vector<char>* keep_io) {
   std::vector<char>& keep = *keep_io;
   const int w = scan.width, h = scan.height, n = w * h;
   const auto& valid = neighbours.valid();
-  std::vector<int> comp(n, -1);
-  std::vector<int> members, recovered;
-  int next = 0;
-  for (int s = 0; s < n; ++s) {
-    if (!valid[s] || keep[s] || comp[s] >= 0) continue;
-    members.clear();
-    members.push_back(s);
-    comp[s] = next;
-    long above = 0, other = 0;
-    for (std::size_t head = 0; head < members.size(); ++head) {
-      const int i = members[head];
-      const int u = i % w, v = i / w;
-      const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
-      for (int k = 0; k < 4; ++k) {
-        const int uu = u + du[k], vv = v + dv[k];
-        if (uu < 0 || vv < 0 || uu >= w || vv >= h) {
-          ++other;
-          continue;
-        }
-        const int j = vv * w + uu;
-        if (keep[j]) {
-          ++above;
-        } else if (!valid[j] || isDepthJump(options, ranges[i], ranges[j])) {
-          ++other;
-        } else if (comp[j] < 0) {
-          comp[j] = next;
-          members.push_back(j);
+  // Only patches inside the bounding box of the above-plane points can be enclosed by
+  // them; a patch reaching past the box is open ground.
+  int bu0 = w, bu1 = -1, bv0 = h, bv1 = -1;
+  for (int i = 0; i < n; ++i) {
+    if (!keep[i]) continue;
+    const int u = i % w, v = i / w;
+    bu0 = std::min(bu0, u), bu1 = std::max(bu1, u), bv0 = std::min(bv0, v), bv1 = std::max(bv1, v);
+  }
+  std::vector<int> recovered;
+  if (bu1 < 0) return recovered;
+  const int bw = bu1 - bu0 + 1;
+  auto local = [&](int i) { return (i / w - bv0) * bw + (i % w - bu0); };
+  std::vector<char> seen(static_cast<std::size_t>(bw) * (bv1 - bv0 + 1), 0);
+  std::vector<int> members;
+  for (int sv = bv0; sv <= bv1; ++sv) {
+    for (int su = bu0; su <= bu1; ++su) {
+      const int s = sv * w + su;
+      if (!valid[s] || keep[s] || seen[local(s)]) continue;
+      members.clear();
+      members.push_back(s);
+      seen[local(s)] = 1;
+      long above = 0, other = 0, above_continuous = 0;
+      bool open = false;
+      for (std::size_t head = 0; head < members.size(); ++head) {
+        const int i = members[head];
+        const int u = i % w, v = i / w;
+        const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+        for (int k = 0; k < 4; ++k) {
+          const int uu = u + du[k], vv = v + dv[k];
+          if (uu < 0 || vv < 0 || uu >= w || vv >= h) {
+            ++other;
+            continue;
+          }
+          const int j = vv * w + uu;
+          if (keep[j]) {
+            ++above;
+            above_continuous += !isDepthJump(options, ranges[i], ranges[j]);
+          } else if (!valid[j] || isDepthJump(options, ranges[i], ranges[j])) {
+            ++other;
+          } else if (uu < bu0 || uu > bu1 || vv < bv0 || vv > bv1) {
+            open = true;  // continues outside the box: open ground
+          } else if (!seen[local(j)]) {
+            seen[local(j)] = 1;
+            members.push_back(j);
+          }
         }
       }
+      if (!open && above > 0 &&
+          above >= options.enclosed_ground_fraction * static_cast<double>(above + other) &&
+          above_continuous >= options.enclosed_continuous_fraction * static_cast<double>(above))
+        recovered.insert(recovered.end(), members.begin(), members.end());
     }
-    ++next;
-    if (above > 0 && above >= options.enclosed_ground_fraction * static_cast<double>(above + other))
-      recovered.insert(recovered.end(), members.begin(), members.end());
   }
   for (int i : recovered) keep[i] = 1;
   std::sort(recovered.begin(), recovered.end());
@@ -92,8 +113,8 @@ Isolation isolateObjects(const Scan& scan, const std::vector<float>& ranges,
     const double tol =
         std::max(min_gap, depthThreshold(options.cluster_tolerance_base,
                                          options.cluster_tolerance_factor, ranges[i]));
-    neighbours.forEach(i, options.cluster_window, [&](int j, int steps) {
-      if (j < i || !keep[j]) return;
+    neighbours.forEachForward(i, options.cluster_window, [&](int j, int steps) {
+      if (!keep[j]) return;
       if ((scan.points[i] - scan.points[j]).norm() > tol * steps) return;
       const int a = findRoot(parent, i), b = findRoot(parent, j);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);

@@ -16,9 +16,10 @@ struct Isolation {
   std::vector<Cluster> clusters;
   std::vector<int> cluster_of;  ///< per scan point: index in `clusters` or -1
   /// Plane-level points given back to the objects (organized scans): grid components
-  /// of points within the plane band whose boundary is at least
-  /// enclosed_ground_fraction above-plane points — the inside bottom of a container,
-  /// the floor seen through a frame. Ascending.
+  /// of points within the plane band, inside the bounding box of the above-plane
+  /// points, whose boundary is at least enclosed_ground_fraction above-plane points,
+  /// at least enclosed_continuous_fraction of them without a depth jump — the inside
+  /// bottom of a container (not the floor seen through a chair's frame). Ascending.
   std::vector<int> recovered;
 };
 

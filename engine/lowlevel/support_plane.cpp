@@ -40,32 +40,38 @@ struct Plane {
 /// Least-squares plane through the points `idx` (PCA: normal = smallest eigenvector).
 bool fitPlane(const Scan& scan, const std::vector<int>& idx, Plane* plane, double* rms) {
   if (idx.size() < 3) return false;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (int i : idx) mean += scan.points[i].cast<double>();
-  mean /= static_cast<double>(idx.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  // One pass: moments relative to the first point (well conditioned).
+  const Eigen::Vector3d ref = scan.points[idx.front()].cast<double>();
+  double m[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
   for (int i : idx) {
-    const Eigen::Vector3d q = scan.points[i].cast<double>() - mean;
-    cov += q * q.transpose();
+    const Eigen::Vector3f& p = scan.points[i];
+    const double x = p.x() - ref.x(), y = p.y() - ref.y(), z = p.z() - ref.z();
+    m[0] += x, m[1] += y, m[2] += z;
+    m[3] += x * x, m[4] += x * y, m[5] += x * z, m[6] += y * y, m[7] += y * z, m[8] += z * z;
   }
+  const double n = static_cast<double>(idx.size());
+  const Eigen::Vector3d mean(m[0] / n, m[1] / n, m[2] / n);
+  Eigen::Matrix3d cov;
+  cov(0, 0) = m[3] / n - mean.x() * mean.x();
+  cov(0, 1) = cov(1, 0) = m[4] / n - mean.x() * mean.y();
+  cov(0, 2) = cov(2, 0) = m[5] / n - mean.x() * mean.z();
+  cov(1, 1) = m[6] / n - mean.y() * mean.y();
+  cov(1, 2) = cov(2, 1) = m[7] / n - mean.y() * mean.z();
+  cov(2, 2) = m[8] / n - mean.z() * mean.z();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
   if (es.info() != Eigen::Success) return false;
-  const Eigen::Vector3d n = es.eigenvectors().col(0).normalized();
-  if (plane->n.dot(n) < 0) {
-    plane->n = -n;
-  } else {
-    plane->n = n;
-  }
-  plane->d = -plane->n.dot(mean);
-  if (rms) *rms = std::sqrt(std::max(0.0, es.eigenvalues()(0)) / static_cast<double>(idx.size()));
+  const Eigen::Vector3d normal = es.eigenvectors().col(0).normalized();
+  plane->n = plane->n.dot(normal) < 0 ? Eigen::Vector3d(-normal) : normal;
+  plane->d = -plane->n.dot(mean + ref);
+  if (rms) *rms = std::sqrt(std::max(0.0, es.eigenvalues()(0)));
   return true;
 }
 
 struct Candidate {
   Plane plane;
-  std::vector<int> inliers;
   int above = 0, below = 0;
   int support = 0;  ///< subsample inliers whose normals agree with the plane
+  // above / below: subsample points off the plane on either side.
   double rms = 0;
   bool accepted = false;
   std::string why;
@@ -163,21 +169,17 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
       }
     }
     if (best_count < 3) break;
-    // Refine on the subsample inliers, then on every valid point, twice.
+    // Refine by least squares on the subsample's supporting points, twice.
     Candidate cand;
     cand.plane = best;
     std::vector<int> inl;
-    for (int k : remaining)
-      if (std::abs(best.height(scan.points[sample[k]])) <= band[k] && agrees(sample[k], best.n))
-        inl.push_back(sample[k]);
-    fitPlane(scan, inl, &cand.plane, &cand.rms);
     for (int pass = 0; pass < 2; ++pass) {
-      cand.inliers.clear();
-      for (int i : valid)
-        if (std::abs(cand.plane.height(scan.points[i])) <= planeBand(options, ranges[i]) &&
-            agrees(i, cand.plane.n, true))
-          cand.inliers.push_back(i);
-      if (!fitPlane(scan, cand.inliers, &cand.plane, &cand.rms)) break;
+      inl.clear();
+      for (std::size_t k = 0; k < m; ++k)
+        if (std::abs(cand.plane.height(scan.points[sample[k]])) <= band[k] &&
+            agrees(sample[k], cand.plane.n))
+          inl.push_back(sample[k]);
+      if (!fitPlane(scan, inl, &cand.plane, &cand.rms)) break;
     }
     for (int k : remaining)
       if (std::abs(cand.plane.height(scan.points[sample[k]])) <= band[k]) used[k] = 1;
@@ -189,32 +191,33 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
       cand.plane.n = -cand.plane.n;
       cand.plane.d = -cand.plane.d;
     }
-    cand.inliers.clear();
-    for (int i : valid) {
-      const double h = cand.plane.height(scan.points[i]);
-      const double t = planeBand(options, ranges[i]);
+    // Judge the candidate on the subsample (scale-free ratios; counts scaled up).
+    int in_band = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      const double h = cand.plane.height(scan.points[sample[k]]);
+      const double t = band[k];
       if (std::abs(h) <= t) {
-        cand.inliers.push_back(i);
-      } else if (h > t)
+        ++in_band;
+        cand.support += agrees(sample[k], cand.plane.n);
+      } else if (h > t) {
         ++cand.above;
-      else if (h < -2 * t)
+      } else if (h < -2 * t) {
         ++cand.below;
+      }
     }
-    for (std::size_t k = 0; k < m; ++k)
-      cand.support += std::abs(cand.plane.height(scan.points[sample[k]])) <= band[k] &&
-                      agrees(sample[k], cand.plane.n);
+    const double scale = static_cast<double>(n_valid) / static_cast<double>(m);
     const double angle = std::acos(std::clamp(cand.plane.n.dot(reference), -1.0, 1.0));
-    const double off_plane = static_cast<double>(n_valid - cand.inliers.size());
+    const double off_plane = static_cast<double>(m - in_band);
     std::ostringstream why;
     if (cand.support < options.min_plane_fraction * static_cast<double>(m))
-      why << "too few inliers (" << cand.support << ")";
+      why << "too few inliers (" << cand.support << " of " << m << " sampled)";
     else if (angle > max_angle)
       why << "normal " << angle * 180 / kPi << " deg from the expected up";
-    else if (cand.above < options.min_cluster_points)
-      why << "only " << cand.above << " points above it";
+    else if (cand.above * scale < options.min_cluster_points)
+      why << "only ~" << cand.above * scale << " points above it";
     else if (cand.below > options.max_below_fraction * off_plane &&
              cand.below > options.max_below_to_above * cand.above)
-      why << cand.below << " points below it";
+      why << "~" << cand.below * scale << " points below it";
     cand.why = why.str();
     cand.accepted = cand.why.empty();
     candidates.push_back(std::move(cand));
@@ -225,13 +228,26 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
   for (const Candidate& c : candidates)
     if (c.accepted && (!chosen || c.support > chosen->support)) chosen = &c;
   if (chosen) {
+    // Final least squares on every valid point in the band (whose normal, if known,
+    // agrees), then the inliers: every valid point in the band.
+    Plane plane = chosen->plane;
+    double rms = chosen->rms;
+    std::vector<int> inliers;
+    for (int pass = 0; pass < 2; ++pass) {
+      inliers.clear();
+      for (int i : valid)
+        if (std::abs(plane.height(scan.points[i])) <= planeBand(options, ranges[i]) &&
+            (pass == 1 || agrees(i, plane.n, true)))
+          inliers.push_back(i);
+      if (pass == 0 && !fitPlane(scan, inliers, &plane, &rms)) break;
+    }
     out.found = true;
     out.source = given ? UpSource::kGivenPlane : UpSource::kSupportPlane;
-    out.normal = chosen->plane.n;
-    out.offset = chosen->plane.d;
-    out.inliers = chosen->inliers;
-    out.inlier_count = static_cast<int>(chosen->inliers.size());
-    out.rms = chosen->rms;
+    out.normal = plane.n;
+    out.offset = plane.d;
+    out.inlier_count = static_cast<int>(inliers.size());
+    out.inliers = std::move(inliers);
+    out.rms = rms;
     return out;
   }
   // Synthetic ground: normal = up through the lowest points.

@@ -71,3 +71,45 @@ TEST_CASE("the inside bottom of an open container stays with the object", "[lowl
   // ... and is no longer counted as ground.
   for (int i : r.ground.inliers) REQUIRE(s.hit[i] != 5);
 }
+
+TEST_CASE("the floor seen through a raised frame stays ground", "[lowlevel]") {
+  // A square ring of 2 cm bars on four legs, 10 cm above the floor, seen from above:
+  // the floor inside the ring is enclosed by the bars but only across depth jumps.
+  fclass::test::SyntheticScene s;
+  const double a = 0.15, t = 0.02, z0 = 0.10, z1 = 0.12;
+  s.boxes.push_back({{-a, -a, z0}, {a, -a + t, z1}});
+  s.boxes.push_back({{-a, a - t, z0}, {a, a, z1}});
+  s.boxes.push_back({{-a, -a, z0}, {-a + t, a, z1}});
+  s.boxes.push_back({{a - t, -a, z0}, {a, a, z1}});
+  for (double x : {-a, a - t})
+    for (double y : {-a, a - t}) s.boxes.push_back({{x, y, 0}, {x + t, y + t, z0}});
+  s.eye = {0, -0.3, 0.9};
+  s.target = {0, 0, 0};
+  s.noise_k = 1.5e-3;
+  const fclass::Scan scan = s.render();
+  const auto r = fclass::runLowLevel(scan, LowLevelOptions{});
+  REQUIRE(r.ground.found);
+  const Eigen::Matrix3d rot = s.rotation();
+  int inside = 0, inside_object = 0;
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    if (s.hit[i] != 0) continue;
+    const Eigen::Vector3d pw = rot * scan.points[i].cast<double>() + s.eye;
+    if (std::abs(pw.x()) > a - t - 0.01 || std::abs(pw.y()) > a - t - 0.01) continue;
+    ++inside;
+    inside_object += r.cluster_of[i] >= 0;
+  }
+  REQUIRE(inside > 1000);
+  CHECK(inside_object == 0);
+  // Without the continuity requirement the patch would be taken for a container bottom.
+  LowLevelOptions loose;
+  loose.enclosed_continuous_fraction = 0;
+  const auto l = fclass::runLowLevel(scan, loose);
+  int loose_object = 0;
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    if (s.hit[i] != 0) continue;
+    const Eigen::Vector3d pw = rot * scan.points[i].cast<double>() + s.eye;
+    if (std::abs(pw.x()) > a - t - 0.01 || std::abs(pw.y()) > a - t - 0.01) continue;
+    loose_object += l.cluster_of[i] >= 0;
+  }
+  CHECK(loose_object > 0.9 * inside);
+}

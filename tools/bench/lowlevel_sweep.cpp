@@ -54,7 +54,7 @@ void picture(const fclass::Scan& scan, const fclass::LowLevelResult& r, const st
     if (r.cluster_of[i] > 0) img.set(x, y, 120, 60, 20);
     const int reg = r.region_of[i];
     if (reg >= 0) {
-      const unsigned h = static_cast<unsigned>(reg) * 2654435761u;
+      const unsigned h = static_cast<unsigned>(reg + 1) * 2654435761u;
       img.set(x, y, static_cast<std::uint8_t>(60 + (h >> 8) % 196),
               static_cast<std::uint8_t>(60 + (h >> 16) % 196),
               static_cast<std::uint8_t>(60 + (h >> 24) % 196));
@@ -86,6 +86,8 @@ int main(int argc, char** argv) {
   const std::regex table_re(
       R"((table_n|floor_n)=\(([-0-9.]+) ([-0-9.]+) ([-0-9.]+)\)( d=([-0-9.]+))?)");
   const std::regex pts_re(R"(object_pts=(\d+))");
+  // Renders give the camera elevation (no roll): up = (0, -cos e, -sin e) in the sensor frame.
+  const std::regex elevation_re(R"(elevation=([-0-9.]+))");
   std::printf("%-34s %7s %6s %7s %7s %7s %7s %6s %4s %5s %12s %7s\n", "file", "valid", "ground",
               "ang°", "d_err", "obj", "ref", "ratio", "clu", "reg", "con/occ/dis", "ms");
   int n = 0, found = 0, failed = 0, angle_bad = 0;
@@ -117,6 +119,11 @@ int main(int argc, char** argv) {
         angle =
             std::acos(std::min(1.0, std::abs(ref.normalized().dot(r.ground.normal)))) * 180 / M_PI;
         if (m[6].matched) derr = std::abs(std::stod(m[6])) - std::abs(r.ground.offset);
+        if (angle > 5) ++angle_bad;
+      } else if (std::regex_search(notes, m, elevation_re)) {
+        const double e = std::stod(m[1]) * M_PI / 180;
+        const Eigen::Vector3d ref(0, -std::cos(e), -std::sin(e));
+        angle = std::acos(std::min(1.0, ref.dot(r.ground.normal))) * 180 / M_PI;
         if (angle > 5) ++angle_bad;
       }
       long ref_pts = -1;
