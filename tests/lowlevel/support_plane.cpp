@@ -57,7 +57,7 @@ TEST_CASE("a box top is not a support plane: nothing stands on it", "[lowlevel]"
   CHECK(r.ground.inliers.empty());
 }
 
-TEST_CASE("--up without a visible plane: synthetic ground through the lowest points",
+TEST_CASE("a given up without a visible plane: synthetic ground through the lowest points",
           "[lowlevel]") {
   auto scene = fclass::test::boxOnFloor();
   scene.ground = false;
@@ -74,7 +74,7 @@ TEST_CASE("--up without a visible plane: synthetic ground through the lowest poi
   CHECK(r.object_indices.size() >= 0.99 * scan.validCount());
 }
 
-TEST_CASE("--up with a visible floor uses the floor", "[lowlevel]") {
+TEST_CASE("a given up with a visible floor uses the floor", "[lowlevel]") {
   auto scene = fclass::test::boxOnFloor();
   const fclass::Scan scan = scene.render();
   LowLevelOptions opt;
