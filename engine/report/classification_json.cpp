@@ -1,0 +1,116 @@
+#include "engine/report/classification_json.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "engine/report/segmentation_json.h"
+
+namespace fclass {
+
+namespace {
+
+double round6(double v) { return std::round(v * 1e6) / 1e6; }
+
+nlohmann::json statsToJson(const SearchStats& s) {
+  return {{"expansions", s.expansions},
+          {"recognizer_calls", s.recognizer_calls},
+          {"memo_hits", s.memo_hits},
+          {"hypotheses", s.hypotheses},
+          {"relation_checks", s.relation_checks},
+          {"whole_object_tests", s.whole_object_tests}};
+}
+
+}  // namespace
+
+nlohmann::json classResultToJson(const ClassResult& r) {
+  nlohmann::json j = {{"class", r.class_name},
+                      {"verdict", verdictName(r.verdict)},
+                      {"grade", round6(r.grade)},
+                      {"posterior", round6(r.posterior)},
+                      {"threshold", round6(r.threshold)}};
+  nlohmann::json parts = nlohmann::json::object();
+  for (const PartAssignment& a : r.parts) {
+    if (!a.found) {
+      parts[a.part] = nullptr;
+      continue;
+    }
+    parts[a.part] = {{"primitives", a.hypothesis.primitives},
+                     {"pattern", a.hypothesis.pattern},
+                     {"grade", round6(a.hypothesis.grade)}};
+  }
+  j["parts"] = parts;
+  j["explored_order"] = r.explored_order;
+  if (r.verdict != Verdict::kAccepted) j["reason"] = r.reason;
+  j["search"] = statsToJson(r.stats);
+  return j;
+}
+
+nlohmann::json classificationToJson(const Classification& c, const SegmentedScan& seg) {
+  nlohmann::json j;
+  j["scan"] = seg.source;
+  j["classification"] = c.best.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.best);
+  double grade = 0;
+  nlohmann::json classes = nlohmann::json::array();
+  for (const ClassResult& r : c.classes) {
+    if (r.class_name == c.best) grade = r.grade;
+    classes.push_back(classResultToJson(r));
+  }
+  j["grade"] = round6(grade);
+  j["classes"] = classes;
+  nlohmann::json primitives = nlohmann::json::array();
+  for (const PrimitivePart& p : seg.parts)
+    primitives.push_back(partToJson(
+        p, p.id < static_cast<int>(seg.part_cluster.size()) ? seg.part_cluster[p.id] : 0));
+  j["primitives"] = primitives;
+  j["search"] = statsToJson(c.stats);
+  return j;
+}
+
+nlohmann::json traceToJson(const Classification& c) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const ClassResult& r : c.classes) {
+    nlohmann::json steps = nlohmann::json::array();
+    for (const TraceStep& s : r.trace)
+      steps.push_back({{"depth", s.depth},
+                       {"part", s.part},
+                       {"pattern", s.pattern},
+                       {"primitives", s.primitives},
+                       {"grade", round6(s.hypothesis_grade)},
+                       {"posterior", round6(s.posterior)},
+                       {"utility", round6(s.utility)},
+                       {"outcome", s.outcome}});
+    j[r.class_name] = {
+        {"verdict", verdictName(r.verdict)}, {"steps", steps}, {"truncated", r.trace_truncated}};
+  }
+  return j;
+}
+
+std::string traceToDot(const Classification& c) {
+  std::string out = "digraph verification {\n  rankdir=LR;\n  node [shape=box, fontsize=10];\n";
+  int node = 0;
+  for (const ClassResult& r : c.classes) {
+    const std::string root = "n" + std::to_string(node++);
+    out += "  subgraph cluster_" + r.class_name + " {\n    label=\"" + r.class_name + ": " +
+           verdictName(r.verdict) + "\";\n";
+    out += "    " + root + " [label=\"" + r.class_name + "\", shape=ellipse];\n";
+    std::vector<std::string> stack = {root};  // parent at each depth
+    for (const TraceStep& s : r.trace) {
+      const std::string id = "n" + std::to_string(node++);
+      char label[256];
+      std::string prims;
+      for (int p : s.primitives) prims += (prims.empty() ? "" : ",") + std::to_string(p);
+      std::snprintf(label, sizeof label, "%s: %s [%s]\\ngrade %.2f  P+ %.3f\\n%s", s.part.c_str(),
+                    s.pattern.c_str(), prims.c_str(), s.hypothesis_grade, s.posterior,
+                    s.outcome.c_str());
+      const size_t depth = static_cast<size_t>(s.depth);
+      if (stack.size() > depth + 1) stack.resize(depth + 1);
+      const std::string parent = stack.back();
+      out += "    " + id + " [label=\"" + label + "\"];\n    " + parent + " -> " + id + ";\n";
+      stack.push_back(id);
+    }
+    out += "  }\n";
+  }
+  return out + "}\n";
+}
+
+}  // namespace fclass

@@ -1,0 +1,28 @@
+// The JSON form of a classification (`fclass classify --json`, DESIGN.md contract) and
+// of a verification trace (`--trace FILE.json`).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "engine/parts/segmented_scan.h"
+#include "engine/search/classifier.h"
+
+namespace fclass {
+
+/// One class's result: {"class", "verdict", "grade", "posterior", "threshold",
+/// "parts": {name: {"primitives", "pattern", "grade"} | null for an optional part left
+/// out}, "explored_order", "reason" (when not accepted), "search": {counts}}.
+nlohmann::json classResultToJson(const ClassResult& r);
+
+/// {"scan", "classification" (null when none), "grade", "classes", "primitives",
+/// "search"}; the caller adds "timing_ms". Deterministic: grades rounded to 1e-6.
+nlohmann::json classificationToJson(const Classification& c, const SegmentedScan& seg);
+
+/// {"class": {"steps": [{depth, part, pattern, primitives, grade, posterior, utility,
+/// outcome}], "truncated"}} for every class.
+nlohmann::json traceToJson(const Classification& c);
+
+/// The verification trees as Graphviz DOT, one cluster per class.
+std::string traceToDot(const Classification& c);
+
+}  // namespace fclass

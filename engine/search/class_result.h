@@ -1,0 +1,67 @@
+// What verifying one class against one scan found (the search's result; reporting is
+// the caller's).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "engine/recognizers/recognizer.h"
+
+namespace fclass {
+
+enum class Verdict {
+  kAccepted,   ///< a mapping of every required part passed relations and whole-object tests
+  kRejected,   ///< the search ended without such a mapping
+  kUndecided,  ///< the expansion budget ran out first
+};
+
+/// "accepted", "rejected" or "undecided".
+const char* verdictName(Verdict v);
+
+/// Work done by a search, counted so that orderings compare by work, not by clocks.
+struct SearchStats {
+  std::size_t expansions = 0;        ///< nodes of the verification tree visited
+  std::size_t recognizer_calls = 0;  ///< propose() calls actually run
+  std::size_t memo_hits = 0;         ///< propose() results served by the repository
+  std::size_t hypotheses = 0;        ///< hypotheses returned by those calls
+  std::size_t relation_checks = 0;   ///< relation evaluations
+  std::size_t whole_object_tests = 0;
+
+  SearchStats& operator+=(const SearchStats& o);
+};
+
+/// The functional part of the class and what realizes it in the accepted mapping.
+struct PartAssignment {
+  std::string part;       ///< functional part name
+  bool found = false;     ///< false: an optional part left out
+  Hypothesis hypothesis;  ///< meaningful when found
+};
+
+/// One step of the verification tree, for --trace.
+struct TraceStep {
+  int depth = 0;        ///< 0 = the root's children
+  std::string part;     ///< functional part tried
+  std::string pattern;  ///< "(absent)" for an optional part left out
+  std::vector<int> primitives;
+  double hypothesis_grade = 0;
+  double posterior = 0;  ///< P+ after adding the hypothesis
+  double utility = 0;    ///< U of the part when it was chosen
+  std::string outcome;   ///< "explored", "accepted leaf", "pruned: …", "failed: …"
+};
+
+struct ClassResult {
+  std::string class_name;
+  Verdict verdict = Verdict::kRejected;
+  double grade = 0;                         ///< the best leaf grade found, [0, 1]
+  double posterior = 0;                     ///< P+ of the accepted (or best) mapping
+  double threshold = 0;                     ///< the class's grade threshold
+  std::vector<PartAssignment> parts;        ///< class-file order; filled when accepted
+  std::vector<std::string> explored_order;  ///< functional parts in the order the path chose them
+  std::string reason;                       ///< why rejected or undecided; empty when accepted
+  SearchStats stats;
+  std::vector<TraceStep> trace;
+  bool trace_truncated = false;
+};
+
+}  // namespace fclass

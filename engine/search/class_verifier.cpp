@@ -1,0 +1,377 @@
+#include "engine/search/class_verifier.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "engine/relations/relation.h"
+#include "engine/search/knowledge_repository.h"
+#include "engine/search/probability.h"
+#include "engine/search/utility.h"
+
+namespace fclass {
+
+namespace {
+
+std::string fmt3(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+std::string relationLabel(const RelationModel& r) {
+  std::string out = r.relation + "(";
+  for (size_t i = 0; i < r.parts.size(); ++i) out += (i ? ", " : "") + r.parts[i];
+  return out + ")";
+}
+
+/// One way to extend the mapping by one part.
+struct Candidate {
+  const Hypothesis* hypothesis = nullptr;  ///< nullptr: optional part left out
+  Likelihoods likelihoods;
+  double posterior = 0;
+  std::vector<double> relation_grades;  ///< of the relations this candidate completes
+};
+
+class Verifier {
+ public:
+  Verifier(const ClassModel& model, const ModelLibrary& library, const Catalog& catalog,
+           const SegmentedScan& scan, const SpaceOracle* space, const SearchOptions& options)
+      : model_(model),
+        library_(library),
+        catalog_(catalog),
+        scan_(scan),
+        space_(space),
+        options_(options),
+        repository_(model),
+        assigned_(model.parts.size(), nullptr),
+        explored_(model.parts.size(), false) {
+    for (const RelationModel& r : model.relations) {
+      std::vector<size_t> idx;
+      for (const std::string& name : r.parts) idx.push_back(partIndex(name));
+      relation_parts_.push_back(idx);
+    }
+    result_.class_name = model.name;
+    result_.threshold = model.threshold;
+  }
+
+  ClassResult run() {
+    const double grade = verify(Likelihoods{}, 0, {});
+    result_.grade = std::max(result_.grade, grade);
+    if (accepted_) {
+      result_.verdict = Verdict::kAccepted;
+      result_.reason.clear();
+    } else if (budget_exhausted_) {
+      result_.verdict = Verdict::kUndecided;
+      result_.reason =
+          "search budget of " + std::to_string(options_.max_expansions) + " expansions exhausted";
+    } else {
+      result_.verdict = Verdict::kRejected;
+      result_.reason = failure_.empty() ? "no mapping of the functional parts" : failure_;
+    }
+    return std::move(result_);
+  }
+
+ private:
+  size_t partIndex(const std::string& name) const {
+    for (size_t i = 0; i < model_.parts.size(); ++i)
+      if (model_.parts[i].name == name) return i;
+    return model_.parts.size();
+  }
+
+  /// Remembers why a branch failed; the deepest failure explains the verdict best.
+  void fail(int depth, const std::string& why) {
+    if (depth > failure_depth_ || failure_.empty()) {
+      failure_depth_ = depth;
+      failure_ = why;
+    }
+  }
+
+  void trace(TraceStep step) {
+    if (result_.trace.size() >= options_.max_trace_steps) {
+      result_.trace_truncated = true;
+      return;
+    }
+    result_.trace.push_back(std::move(step));
+  }
+
+  std::vector<const DesignPattern*> patternsOf(const PartModel& part) const {
+    const DesignPatternSet* set = library_.patternsFor(part.recognizer);
+    if (!set) return {};
+    return selectPatterns(*set, part.design_patterns);
+  }
+
+  /// Algorithm 2, line 1–3 for the part choice: the unexplored part of highest utility.
+  size_t choosePart(double p_plus, double* utility_out) {
+    size_t best = model_.parts.size();
+    double best_u = -1;
+    for (size_t i = 0; i < model_.parts.size(); ++i) {
+      if (explored_[i]) continue;
+      if (options_.ordering == PartOrdering::kArbitrary) {
+        *utility_out = 0;
+        return i;
+      }
+      const PartModel& part = model_.parts[i];
+      const RecognizerImpl* impl = recognizerImpls().find(part.recognizer);
+      const ComponentSpec* spec = catalog_.recognizers.find(part.recognizer);
+      const CueSet cues = repository_.cuesFor(i, assigned_);
+      const std::vector<const DesignPattern*> patterns = patternsOf(part);
+      RecognizerCall call{scan_, part.params, patterns, cues, space_};
+      const double n_h = impl ? impl->estimateCount(call) : 0.0;
+      const double w_r = spec ? expectedWork(*spec, cues) : 1.0;
+      const double u = utility(p_plus, w_r, n_h);
+      if (u > best_u) {  // ties keep class-file order
+        best_u = u;
+        best = i;
+      }
+    }
+    *utility_out = best_u;
+    return best;
+  }
+
+  const std::vector<Hypothesis>& hypothesesOf(size_t part) {
+    const std::string key = repository_.cueKey(part, assigned_);
+    if (const std::vector<Hypothesis>* known = repository_.recall(part, key)) {
+      ++result_.stats.memo_hits;
+      return *known;
+    }
+    const PartModel& p = model_.parts[part];
+    const RecognizerImpl* impl = recognizerImpls().find(p.recognizer);
+    std::vector<Hypothesis> hyps;
+    if (impl) {
+      const CueSet cues = repository_.cuesFor(part, assigned_);
+      const std::vector<const DesignPattern*> patterns = patternsOf(p);
+      RecognizerCall call{scan_, p.params, patterns, cues, space_};
+      hyps = impl->propose(call);
+      ++result_.stats.recognizer_calls;
+      result_.stats.hypotheses += hyps.size();
+    }
+    return repository_.remember(part, key, std::move(hyps));
+  }
+
+  RelationResult evaluateRelation(size_t r) {
+    const RelationModel& rel = model_.relations[r];
+    RelationCall call{scan_, rel.params, {}, space_, {}};
+    for (size_t idx : relation_parts_[r])
+      call.roles.push_back(assigned_[idx] ? assigned_[idx]->primitives : std::vector<int>{});
+    ++result_.stats.relation_checks;
+    const RelationImpl* impl = relationImpls().find(rel.relation);
+    if (!impl) return fails(0, "relation '" + rel.relation + "' is not implemented");
+    return impl->evaluate(call);
+  }
+
+  /// Relations completed when `part` is explored: all their parts explored, and every
+  /// one realized (a relation with a part left out is not tested).
+  std::vector<size_t> relationsCompletedBy(size_t part) const {
+    std::vector<size_t> out;
+    for (size_t r = 0; r < relation_parts_.size(); ++r) {
+      const auto& idx = relation_parts_[r];
+      if (std::find(idx.begin(), idx.end(), part) == idx.end()) continue;
+      bool complete = true;
+      for (size_t i : idx) complete = complete && (i == part || explored_[i]);
+      if (complete) out.push_back(r);
+    }
+    return out;
+  }
+
+  bool overlapsMapping(const Hypothesis& h) const {
+    for (const Hypothesis* a : assigned_) {
+      if (!a) continue;
+      for (int p : h.primitives)
+        if (std::binary_search(a->primitives.begin(), a->primitives.end(), p)) return true;
+    }
+    return false;
+  }
+
+  /// The leaf grade, or 0 with a failure recorded.
+  double leaf(const std::vector<double>& relation_grades, int depth) {
+    double log_sum = 0;
+    int n = 0;
+    auto add = [&](double g) {
+      log_sum += std::log(std::max(g, 1e-12));
+      ++n;
+    };
+    for (const Hypothesis* h : assigned_)
+      if (h) add(h->grade);
+    for (double g : relation_grades) add(g);
+    if (options_.whole_object_tests) {
+      for (const WholeObjectTestModel& t : model_.whole_object_tests) {
+        RelationCall call{scan_, t.params, {}, space_, {}};
+        std::set<size_t> bound;
+        for (const std::string& name : t.parts) {
+          const size_t idx = partIndex(name);
+          bound.insert(idx);
+          call.roles.push_back(assigned_[idx] ? assigned_[idx]->primitives : std::vector<int>{});
+        }
+        for (size_t i = 0; i < assigned_.size(); ++i)
+          if (assigned_[i] && !bound.count(i)) call.others.push_back(assigned_[i]->primitives);
+        ++result_.stats.whole_object_tests;
+        const RelationImpl* impl = wholeObjectTestImpls().find(t.test);
+        const RelationResult r =
+            impl ? impl->evaluate(call) : fails(0, "test '" + t.test + "' is not implemented");
+        if (!r.holds) {
+          fail(depth + 1, "whole-object test " + t.test + " failed: " + r.reason);
+          return 0.0;
+        }
+        add(r.grade);
+      }
+    }
+    return n ? std::exp(log_sum / n) : 0.0;
+  }
+
+  /// Algorithm 1. `relation_grades`: grades of the relations checked on this path.
+  double verify(const Likelihoods& l, int depth, const std::vector<double>& relation_grades) {
+    if (++result_.stats.expansions > options_.max_expansions) {
+      budget_exhausted_ = true;
+      return 0.0;
+    }
+    const double p_plus = posterior(l, model_.prior);
+    if (std::all_of(explored_.begin(), explored_.end(), [](bool e) { return e; })) {
+      const double g = leaf(relation_grades, depth);
+      if (g > 0 && g <= model_.threshold)
+        fail(depth + 1, "best mapping grades " + fmt3(g) + ", not above the threshold " +
+                            fmt3(model_.threshold));
+      if (g > result_.grade || (g > 0 && g == result_.grade && !accepted_)) {
+        result_.grade = g;
+        result_.posterior = p_plus;
+        result_.parts.clear();
+        for (size_t i = 0; i < model_.parts.size(); ++i) {
+          PartAssignment a;
+          a.part = model_.parts[i].name;
+          a.found = assigned_[i] != nullptr;
+          if (a.found) a.hypothesis = *assigned_[i];
+          result_.parts.push_back(std::move(a));
+        }
+        result_.explored_order = path_;
+      }
+      if (g > model_.threshold) accepted_ = true;
+      return g;
+    }
+
+    // Algorithm 2: the part of highest utility, its hypotheses in decreasing P+.
+    double u = 0;
+    const size_t part = choosePart(p_plus, &u);
+    const PartModel& pm = model_.parts[part];
+    const std::vector<Hypothesis>& hyps = hypothesesOf(part);
+    explored_[part] = true;
+    const std::vector<size_t> completed = relationsCompletedBy(part);
+
+    std::vector<Candidate> candidates;
+    std::string first_drop;
+    size_t accepted_count = 0;
+    for (const Hypothesis& h : hyps) {
+      if (!h.accepted()) continue;
+      ++accepted_count;
+      if (overlapsMapping(h)) {
+        if (first_drop.empty()) first_drop = "its hypotheses reuse primitive parts already mapped";
+        continue;
+      }
+      Candidate c;
+      c.hypothesis = &h;
+      c.likelihoods = l.with(h.grade, pm.p_given_not_class);
+      assigned_[part] = &h;
+      bool ok = true;
+      for (size_t r : completed) {
+        const RelationModel& rel = model_.relations[r];
+        const RelationResult rr = evaluateRelation(r);
+        if (!rr.holds) {
+          if (first_drop.empty())
+            first_drop = "relation " + relationLabel(rel) + " does not hold: " + rr.reason;
+          ok = false;
+          break;
+        }
+        c.likelihoods = c.likelihoods.with(rel.p_given_class, rel.p_given_not_class);
+        c.relation_grades.push_back(rr.grade);
+      }
+      assigned_[part] = nullptr;
+      if (!ok) continue;
+      c.posterior = posterior(c.likelihoods, model_.prior);
+      if (c.posterior < options_.min_posterior) {
+        if (first_drop.empty())
+          first_drop = "P+ " + fmt3(c.posterior) + " below " + fmt3(options_.min_posterior);
+        continue;
+      }
+      candidates.push_back(std::move(c));
+    }
+    std::stable_sort(
+        candidates.begin(), candidates.end(),
+        [](const Candidate& a, const Candidate& b) { return a.posterior > b.posterior; });
+    if (pm.optional) {
+      Candidate skip;
+      skip.likelihoods = l;
+      skip.posterior = p_plus;
+      candidates.push_back(skip);
+    }
+    if (candidates.empty()) {
+      std::string why = pm.name + ": ";
+      if (accepted_count == 0) {
+        why += "no hypothesis";
+        for (const Hypothesis& h : hyps)
+          if (!h.accepted()) {
+            why += " (best rejected: " + h.rejection + ")";
+            break;
+          }
+      } else {
+        why += std::to_string(accepted_count) + " hypotheses, none fits the mapping: " + first_drop;
+      }
+      fail(depth, why);
+      trace({depth, pm.name, "", {}, 0, p_plus, u, "failed: " + why});
+    }
+
+    double best = 0;
+    path_.push_back(pm.name);
+    for (const Candidate& c : candidates) {
+      assigned_[part] = c.hypothesis;
+      std::vector<double> grades = relation_grades;
+      grades.insert(grades.end(), c.relation_grades.begin(), c.relation_grades.end());
+      TraceStep step{depth,
+                     pm.name,
+                     c.hypothesis ? c.hypothesis->pattern : "(absent)",
+                     c.hypothesis ? c.hypothesis->primitives : std::vector<int>{},
+                     c.hypothesis ? c.hypothesis->grade : 0.0,
+                     c.posterior,
+                     u,
+                     "explored"};
+      const size_t step_index = result_.trace.size();
+      trace(step);
+      const double g = verify(c.likelihoods, depth + 1, grades);
+      if (step_index < result_.trace.size())
+        result_.trace[step_index].outcome =
+            g > model_.threshold ? "accepted leaf below" : "explored";
+      best = std::max(best, g);
+      assigned_[part] = nullptr;
+      if (best > model_.threshold || budget_exhausted_) break;
+    }
+    path_.pop_back();
+    explored_[part] = false;
+    return best;
+  }
+
+  const ClassModel& model_;
+  const ModelLibrary& library_;
+  const Catalog& catalog_;
+  const SegmentedScan& scan_;
+  const SpaceOracle* space_;
+  const SearchOptions& options_;
+  KnowledgeRepository repository_;
+  std::vector<std::vector<size_t>> relation_parts_;
+  std::vector<const Hypothesis*> assigned_;
+  std::vector<bool> explored_;
+  std::vector<std::string> path_;
+  ClassResult result_;
+  bool accepted_ = false;
+  bool budget_exhausted_ = false;
+  std::string failure_;
+  int failure_depth_ = -1;
+};
+
+}  // namespace
+
+ClassResult verifyClass(const ClassModel& model, const ModelLibrary& library,
+                        const Catalog& catalog, const SegmentedScan& scan, const SpaceOracle* space,
+                        const SearchOptions& options) {
+  return Verifier(model, library, catalog, scan, space, options).run();
+}
+
+}  // namespace fclass

@@ -1,0 +1,29 @@
+// Classification of one segmented scan against every known class (or some).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/model/component_spec.h"
+#include "engine/model/model_library.h"
+#include "engine/search/class_verifier.h"
+
+namespace fclass {
+
+struct Classification {
+  /// One result per verified class, in class-name order.
+  std::vector<ClassResult> classes;
+  /// The accepted class that explains the object best, or empty when none is accepted:
+  /// the one realizing the most functional parts (a handled container is a better
+  /// explanation than a container alone), then the highest grade, then the name.
+  std::string best;
+  SearchStats stats;  ///< summed over the classes
+};
+
+/// Verifies each class of `library` in turn (only those named in `only`, when given:
+/// unknown names are an InputError listing the known classes).
+Classification classify(const ModelLibrary& library, const Catalog& catalog,
+                        const SegmentedScan& scan, const SpaceOracle* space,
+                        const SearchOptions& options, const std::vector<std::string>& only = {});
+
+}  // namespace fclass

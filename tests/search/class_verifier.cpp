@@ -1,0 +1,130 @@
+#include "engine/search/class_verifier.h"
+
+#include <catch2/catch.hpp>
+
+#include "engine/model/bundled_paths.h"
+#include "engine/recognizers/builtin_catalog.h"
+#include "tests/recognizers/scene_builder.h"
+
+using Eigen::Vector3d;
+using fclass::Connection;
+
+namespace {
+
+const fclass::ModelLibrary& bundledLibrary() {
+  static const fclass::ModelLibrary lib = fclass::loadModelLibrary(
+      {fclass::bundledClassesDir(), fclass::bundledPatternsDir()}, fclass::builtinCatalog());
+  return lib;
+}
+
+/// A chair in the object frame: a 0.42 × 0.40 m seat at 0.45 m, legs 3 cm thick at its
+/// corners (`legs` of the four: 0 front-left, 1 front-right, 2 back-right, 3 back-left),
+/// and a back support standing on the seat's rear edge. Returns the builder.
+fclass::test::SceneBuilder chairScene(const std::vector<int>& legs, bool back = true) {
+  fclass::test::SceneBuilder b;
+  const double h = 0.45, hx = 0.19, hy = 0.18;
+  const int seat = b.plate({0, 0, h}, Vector3d::UnitX(), 0.42, Vector3d::UnitY(), 0.40);
+  const Vector3d corners[4] = {{-hx, -hy, 0}, {hx, -hy, 0}, {hx, hy, 0}, {-hx, hy, 0}};
+  for (int l : legs) {
+    const int leg = b.stick(corners[l], corners[l] + Vector3d(0, 0, h - 0.01), 0.03);
+    b.relate(seat, leg, l >= 2 ? Connection::kOccluded : Connection::kConnected);
+  }
+  if (back) {
+    const int back_id =
+        b.plate({0, 0.2, h + 0.22}, Vector3d::UnitX(), 0.40, Vector3d::UnitZ(), 0.40);
+    b.relate(seat, back_id, Connection::kConnected);
+  }
+  return b;
+}
+
+fclass::ClassResult verify(const std::string& cls, const fclass::SegmentedScan& scan,
+                           fclass::SearchOptions options = {}) {
+  const fclass::ClassModel* model = bundledLibrary().findClass(cls);
+  REQUIRE(model != nullptr);
+  return fclass::verifyClass(*model, bundledLibrary(), fclass::builtinCatalog(), scan, nullptr,
+                             options);
+}
+
+const fclass::PartAssignment& assignment(const fclass::ClassResult& r, const std::string& part) {
+  for (const auto& a : r.parts)
+    if (a.part == part) return a;
+  FAIL("no part " << part);
+  return r.parts.front();
+}
+
+}  // namespace
+
+TEST_CASE("a four-legged chair with a back is verified as a chair, part by part") {
+  auto b = chairScene({0, 1, 2, 3});
+  const fclass::ClassResult r = verify("chair", b.scan);
+  INFO(r.reason);
+  REQUIRE(r.verdict == fclass::Verdict::kAccepted);
+  CHECK(r.grade > r.threshold);
+  CHECK(assignment(r, "seat").hypothesis.primitives == std::vector<int>{0});
+  CHECK(assignment(r, "support_to_ground").hypothesis.primitives == std::vector<int>{1, 2, 3, 4});
+  CHECK(assignment(r, "support_to_ground").hypothesis.pattern == "four_legs");
+  CHECK(assignment(r, "back_support").found);
+  CHECK(assignment(r, "back_support").hypothesis.primitives == std::vector<int>{5});
+  CHECK(r.posterior > 0.9);
+  CHECK(r.stats.recognizer_calls >= 3);
+}
+
+TEST_CASE("a chair missing a leg is not a chair: no stable support for the seat") {
+  auto b = chairScene({0, 1, 2});
+  const fclass::ClassResult r = verify("chair", b.scan);
+  CHECK(r.verdict == fclass::Verdict::kRejected);
+  CHECK(r.grade == 0.0);
+  INFO(r.reason);
+  CHECK(r.reason.rfind("support_to_ground: ", 0) == 0);
+}
+
+TEST_CASE("a stool (three legs under a round seat, no back) is a chair") {
+  fclass::test::SceneBuilder b;
+  const double h = 0.5;
+  const int seat = b.plate({0, 0, h}, Vector3d::UnitX(), 0.35, Vector3d::UnitY(), 0.35);
+  for (int k = 0; k < 3; ++k) {
+    const double a = 2 * M_PI * k / 3 + 0.3;
+    const Vector3d foot(0.14 * std::cos(a), 0.14 * std::sin(a), 0);
+    b.relate(seat, b.stick(foot, foot + Vector3d(0, 0, h - 0.01), 0.03), Connection::kConnected);
+  }
+  const fclass::ClassResult r = verify("chair", b.scan);
+  INFO(r.reason);
+  REQUIRE(r.verdict == fclass::Verdict::kAccepted);
+  CHECK(assignment(r, "support_to_ground").hypothesis.pattern == "three_legs");
+  CHECK_FALSE(assignment(r, "back_support").found);
+}
+
+TEST_CASE("clutter sticks on the floor do not change the verdict, and the repository memoizes") {
+  auto b = chairScene({0, 1, 2, 3});
+  for (int k = 0; k < 5; ++k) {
+    const Vector3d a(0.8 + 0.1 * k, -0.5, 0.01);
+    b.stick(a, a + Vector3d(0.15, 0.05, 0), 0.008);
+  }
+  const fclass::ClassResult r = verify("chair", b.scan);
+  INFO(r.reason);
+  REQUIRE(r.verdict == fclass::Verdict::kAccepted);
+  CHECK(assignment(r, "support_to_ground").hypothesis.primitives == std::vector<int>{1, 2, 3, 4});
+}
+
+TEST_CASE("both part orderings find the chair; the budget makes the verdict undecided") {
+  auto b = chairScene({0, 1, 2, 3});
+  fclass::SearchOptions arbitrary;
+  arbitrary.ordering = fclass::PartOrdering::kArbitrary;
+  const fclass::ClassResult a = verify("chair", b.scan, arbitrary);
+  CHECK(a.verdict == fclass::Verdict::kAccepted);
+  CHECK(a.explored_order == std::vector<std::string>{"seat", "back_support", "support_to_ground"});
+
+  fclass::SearchOptions tiny;
+  tiny.max_expansions = 2;
+  const fclass::ClassResult u = verify("chair", b.scan, tiny);
+  CHECK(u.verdict == fclass::Verdict::kUndecided);
+  CHECK(u.reason == "search budget of 2 expansions exhausted");
+}
+
+TEST_CASE("a chair scene is no mug: no container") {
+  auto b = chairScene({0, 1, 2, 3});
+  const fclass::ClassResult r = verify("mug", b.scan);
+  CHECK(r.verdict == fclass::Verdict::kRejected);
+  INFO(r.reason);
+  CHECK(r.reason.rfind("container: no hypothesis", 0) == 0);
+}

@@ -1,0 +1,136 @@
+// `fclass classify SCAN [--json] [--units m|cm|mm] [--up ground|X,Y,Z] [--classes DIR]
+// [--patterns DIR] [--only CLASS,…] [--order probabilistic|arbitrary]
+// [--no-whole-object-test] [--trace FILE] [--max-expansions N] [--no-timing]`:
+// the main job (DESIGN.md, command line).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "engine/core/error.h"
+#include "engine/io/scan_reader.h"
+#include "engine/model/bundled_paths.h"
+#include "engine/model/model_library.h"
+#include "engine/parts/segment_scan.h"
+#include "engine/recognizers/builtin_catalog.h"
+#include "engine/report/classification_json.h"
+#include "engine/report/classification_table.h"
+#include "engine/search/classifier.h"
+#include "tools/fclass/commands.h"
+
+namespace fclass::cli {
+namespace {
+
+struct ClassifyArgs {
+  std::string scan;
+  bool json = false;
+  std::string units = "m";
+  std::string up = "ground";
+  std::string classes_dir, patterns_dir;
+  std::vector<std::string> only;
+  std::string order = "probabilistic";
+  bool no_whole_object_test = false;
+  std::string trace;
+  std::size_t max_expansions = SearchOptions{}.max_expansions;
+  bool no_timing = false;
+};
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double round1(double v) { return std::round(v * 10) / 10; }
+
+void runClassify(const ClassifyArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Catalog& catalog = builtinCatalog();
+  const ModelLibrary library =
+      loadModelLibrary({a.classes_dir.empty() ? bundledClassesDir() : a.classes_dir,
+                        a.patterns_dir.empty() ? bundledPatternsDir() : a.patterns_dir},
+                       catalog);
+  std::vector<Diagnostic> unbuilt;
+  for (const ClassModel& c : library.classes) {
+    if (!a.only.empty() && std::find(a.only.begin(), a.only.end(), c.name) == a.only.end())
+      continue;
+    for (Diagnostic& d : unimplementedComponents(c, catalog)) unbuilt.push_back(std::move(d));
+  }
+  if (!unbuilt.empty()) throw InputError(std::move(unbuilt));
+
+  ReadOptions ro;
+  ro.units = a.units;
+  const Scan scan = readScan(a.scan, ro);
+  const double load_ms = msSince(t0);
+
+  const auto t1 = std::chrono::steady_clock::now();
+  SegmentOptions so;
+  so.lowlevel.up = parseUpVector(a.up);
+  SegmentedScan seg = segmentScan(scan, so);
+  if (seg.source.empty()) seg.source = a.scan;
+  const SpaceOracle space(scan, seg.sensor_to_object, so.oracle);
+  const double segment_ms = msSince(t1);
+
+  const auto t2 = std::chrono::steady_clock::now();
+  SearchOptions options;
+  options.ordering =
+      a.order == "arbitrary" ? PartOrdering::kArbitrary : PartOrdering::kProbabilistic;
+  options.whole_object_tests = !a.no_whole_object_test;
+  options.max_expansions = a.max_expansions;
+  const Classification result = classify(library, catalog, seg, &space, options, a.only);
+  const double classify_ms = msSince(t2);
+
+  if (!a.trace.empty()) {
+    std::ofstream out(a.trace, std::ios::binary);
+    const bool dot = a.trace.size() > 4 && a.trace.substr(a.trace.size() - 4) == ".dot";
+    out << (dot ? traceToDot(result) : traceToJson(result).dump(2) + "\n");
+    if (!out) throw InputError(SourceLocation{a.trace, 0, 0}, "cannot write the trace");
+  }
+  if (a.json) {
+    nlohmann::json j = classificationToJson(result, seg);
+    if (!a.no_timing)
+      j["timing_ms"] = {{"load", round1(load_ms)},
+                        {"segment", round1(segment_ms)},
+                        {"classify", round1(classify_ms)},
+                        {"total", round1(msSince(t0))}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << classificationTable(result, seg);
+    if (!a.no_timing)
+      std::printf("time: load %.1f ms, segment %.1f ms, classify %.1f ms\n", load_ms, segment_ms,
+                  classify_ms);
+  }
+}
+
+}  // namespace
+
+void addClassifyCommand(CLI::App& app) {
+  auto args = std::make_shared<ClassifyArgs>();
+  CLI::App* cmd = app.add_subcommand("classify", "classify the object in a scan by its function");
+  cmd->add_option("SCAN", args->scan, "scan file (.pcd, .ply, .xyz)")->required();
+  cmd->add_flag("--json", args->json, "print the result as JSON");
+  cmd->add_option("--units", args->units, "length unit of the scan file")
+      ->check(CLI::IsMember({"m", "cm", "mm"}));
+  cmd->add_option("--up", args->up,
+                  "'ground' (find the support plane) or X,Y,Z in the sensor frame");
+  cmd->add_option("--classes", args->classes_dir, "folder of class files (default: bundled)");
+  cmd->add_option("--patterns", args->patterns_dir,
+                  "folder of design-pattern files (default: bundled)");
+  cmd->add_option("--only", args->only, "verify only these classes")->delimiter(',');
+  cmd->add_option("--order", args->order, "how the search orders functional parts")
+      ->check(CLI::IsMember({"probabilistic", "arbitrary"}));
+  cmd->add_flag("--no-whole-object-test", args->no_whole_object_test,
+                "skip the whole-object tests at the leaves");
+  cmd->add_option("--trace", args->trace,
+                  "write the verification trees (JSON, or Graphviz DOT for *.dot)");
+  cmd->add_option("--max-expansions", args->max_expansions,
+                  "search budget per class; past it the verdict is undecided")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}));
+  cmd->add_flag("--no-timing", args->no_timing,
+                "leave out timings, so that the output is byte-for-byte reproducible");
+  cmd->callback([args] { runClassify(*args); });
+}
+
+}  // namespace fclass::cli
