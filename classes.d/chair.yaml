@@ -38,13 +38,14 @@ parts:
     params:
       height: {trapezoid: [0.25, 0.35, 0.62, 0.85], units: m}
       leg_thickness: {uniform: [0.008, 0.12], units: m}
-      min_support_fraction: 0.6
+      min_support_fraction: 0.2
 relations:
   - {relation: perpendicular, parts: [seat, back_support], params: {tolerance: {value: 25, units: deg}},
      p_given_class: 0.95, p_given_not_class: 0.3}
   - {relation: connected, parts: [seat, back_support], p_given_class: 0.9, p_given_not_class: 0.4}
   - {relation: connected, parts: [support_to_ground, seat], p_given_class: 0.95, p_given_not_class: 0.5}
-  - {relation: supports_stably, parts: [support_to_ground, seat], p_given_class: 0.95, p_given_not_class: 0.3}
+  - {relation: supports_stably, parts: [support_to_ground, seat], params: {min_support_fraction: 0.2},
+     p_given_class: 0.95, p_given_not_class: 0.3}
 cues:
   - {from: seat, give: supported_surface, to: [support_to_ground]}
   - {from: seat, give: attachment, to: [back_support]}

@@ -10,6 +10,7 @@ add_subdirectory(report)
 add_subdirectory(parts)
 add_subdirectory(scanner)
 add_subdirectory(synth)
+add_subdirectory(search)
 
 # fclass::engine: everything, for consumers of find_package(fclass).
 add_library(fclass_engine INTERFACE)
@@ -22,4 +23,5 @@ target_link_libraries(fclass_engine INTERFACE fclass_lowlevel)
 target_link_libraries(fclass_engine INTERFACE fclass_scanner)
 target_link_libraries(fclass_engine INTERFACE fclass_synth)
 target_link_libraries(fclass_engine INTERFACE fclass_parts)
+target_link_libraries(fclass_engine INTERFACE fclass_search)
 install(TARGETS fclass_engine EXPORT fclassTargets)

@@ -59,6 +59,9 @@ ComponentSpec supportToGroundSpec() {
                               Distribution::uniform(0.0, 1.0, Dimension::kLength)),
       ParamSpec::quantity("max_leg_tilt", Dimension::kAngle, 0.5236,
                           "largest angle between a leg and up"),
+      ParamSpec::quantity("min_centre_margin", Dimension::kLength, 0.03,
+                          "how far inside the polygon of three or more connection points the "
+                          "supported part's centre must lie (first stability test)"),
       ParamSpec::number("min_support_fraction", 0.6, 0.0, 1.0,
                         "smallest fraction of the supported part's ground projection that "
                         "must lie inside the support polygon (second stability test)"),
@@ -157,6 +160,14 @@ void gradeSupport(HypothesisBuilder& b, const RecognizerCall& call, const Surfac
   b.record("support_fraction", st.support_fraction);
   b.record("centre_margin", st.centre_margin);
   b.require(st.stable, "unstable: " + st.reason);
+  // A centre on the edge of the legs' polygon (a four-legged layout missing one leg
+  // puts it on the diagonal) tips over: it must lie inside by a margin.
+  const double margin = call.params.number("min_centre_margin");
+  if (g.connections.size() >= 3)
+    b.require(st.centre_margin >= margin,
+              "unstable: the supported centre lies " + formatSi(st.centre_margin, Dimension::kLength) +
+                  " inside the connection polygon (at least " +
+                  formatSi(margin, Dimension::kLength) + ")");
   Cue top;
   top.id = cues::kSupportTop;
   top.points = g.tops;

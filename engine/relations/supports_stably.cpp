@@ -15,6 +15,9 @@ ComponentSpec supportsStablySpec() {
   s.kind = ComponentKind::kRelation;
   s.doc = "the support holds the supported part with its centre over the support polygon";
   s.params = {
+      ParamSpec::quantity("min_centre_margin", Dimension::kLength, 0.03,
+                          "how far inside the polygon of three or more connection points the "
+                          "supported part's centre must lie"),
       ParamSpec::number("min_support_fraction", 0.6, 0.0, 1.0,
                         "smallest fraction of the supported part's ground projection inside "
                         "the support polygon"),
@@ -51,6 +54,14 @@ RelationResult evaluateSupportsStably(const RelationCall& c) {
       g.connections, g.footprint, held.centroid.head<2>(), groundProjection(c.scan, supported),
       c.params.number("max_centre_offset"), c.params.number("min_support_fraction"));
   if (!r.stable) return fails(r.support_fraction, r.reason);
+  const double margin = c.params.number("min_centre_margin");
+  if (g.connections.size() >= 3 && r.centre_margin < margin) {
+    std::snprintf(buf, sizeof buf,
+                  "the supported centre lies %.1f cm inside the connection polygon (at least %.1f "
+                  "cm)",
+                  100 * r.centre_margin, 100 * margin);
+    return fails(r.support_fraction, buf);
+  }
   std::snprintf(buf, sizeof buf, "%.0f%% of the projection inside the support polygon",
                 100 * r.support_fraction);
   return holds(0.5 + 0.5 * r.support_fraction, r.support_fraction, buf);

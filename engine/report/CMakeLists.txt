@@ -5,3 +5,5 @@ fclass_add_module(report
   PRIVATE_DEPS PNG::PNG)
 target_sources(fclass_report PRIVATE part_colors.cpp segmentation_json.cpp segmentation_ply.cpp segmentation_png.cpp segmentation_table.cpp)
 target_link_libraries(fclass_report PUBLIC fclass::parts nlohmann_json::nlohmann_json)
+target_sources(fclass_report PRIVATE classification_json.cpp classification_table.cpp)
+target_link_libraries(fclass_report PUBLIC fclass::search)
