@@ -6,7 +6,8 @@
 //
 // Usage: fclass-segbench [SCAN ...] [--manifest MANIFEST.csv] [--png DIR] [--ply DIR]
 //                        [--tolerance T] [--json OUT.json]
-// Manifest columns used: file (relative to the manifest), units, up (ground | X,Y,Z).
+// Manifest columns used: file (relative to the manifest), units, up (ground | X,Y,Z),
+// notes (labels named "floor" in `parts=` are no object part and are not scored).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,8 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,6 +32,7 @@ namespace {
 
 struct Job {
   std::string path, units = "m", up = "ground";
+  std::set<int> ignored_labels;  ///< truth labels that are no object part (the floor)
 };
 
 std::vector<std::string> splitCsv(const std::string& line) {
@@ -66,7 +70,14 @@ std::vector<Job> readManifest(const std::string& path) {
     auto get = [&](const char* k, const char* def) {
       return col.count(k) && col[k] < f.size() && !f[col[k]].empty() ? f[col[k]] : std::string(def);
     };
-    jobs.push_back({(dir / get("file", "")).string(), get("units", "m"), get("up", "ground")});
+    Job job{(dir / get("file", "")).string(), get("units", "m"), get("up", "ground"), {}};
+    // `fclass synth` notes list the label names: "parts=0:seat 1:leg ... 6:floor".
+    const std::string notes = get("notes", "");
+    static const std::regex floor_label("([0-9]+):floor\\b");
+    for (auto it = std::sregex_iterator(notes.begin(), notes.end(), floor_label);
+         it != std::sregex_iterator(); ++it)
+      job.ignored_labels.insert(std::stoi((*it)[1]));
+    jobs.push_back(job);
   }
   return jobs;
 }
@@ -97,7 +108,7 @@ int main(int argc, char** argv) {
       } else if (!a.empty() && a[0] == '-') {
         throw fclass::InputError("unknown option " + a);
       } else {
-        jobs.push_back({a});
+        jobs.push_back({a, "m", "ground", {}});
       }
     }
     if (jobs.empty())
@@ -143,7 +154,8 @@ int main(int argc, char** argv) {
       std::string score_txt = "    -    -    -    -    -";
       if (!scan.labels.empty()) {
         std::vector<std::int32_t> truth;
-        for (int i : seg.scan_index) truth.push_back(scan.labels[i]);
+        for (int i : seg.scan_index)
+          truth.push_back(job.ignored_labels.count(scan.labels[i]) ? -1 : scan.labels[i]);
         const fclass::SegmentationScore s =
             fclass::scoreSegmentation(truth, seg.point_part, score_opt);
         char buf[80];
