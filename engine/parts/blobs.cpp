@@ -70,9 +70,8 @@ std::vector<Blob> findBlobs(const std::vector<PrimitivePart>& parts,
     // A single plate is a blob only when it is a curved closed-form surface (sphere or
     // ellipsoid) of similar dimensions.
     const QuadricType qt = parts[s].quadric.type;
-    if (members.size() == 1 &&
-        !(o.allow_single_deformed && parts[s].deformed &&
-          (qt == QuadricType::kSphere || qt == QuadricType::kEllipsoid)))
+    if (members.size() == 1 && !(o.allow_single_deformed && parts[s].deformed &&
+                                 (qt == QuadricType::kSphere || qt == QuadricType::kEllipsoid)))
       continue;
     std::vector<int> idx;
     for (int p : members)
