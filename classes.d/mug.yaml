@@ -12,7 +12,7 @@ parts:
     params:
       height: {trapezoid: [0.05, 0.07, 0.15, 0.2], units: m}
       diameter: {trapezoid: [0.05, 0.065, 0.12, 0.15], units: m}
-      capacity: {trapezoid: [80, 150, 600, 1000], units: ml}
+      capacity: {trapezoid: [80, 150, 900, 1600], units: ml}
       aperture_tilt: {gaussian: {mean: 0, sigma: 20}, units: deg}
   handle:
     recognizer: handle

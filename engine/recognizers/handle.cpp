@@ -27,6 +27,9 @@
 //  - one_sided: the shell from the bar's surface out to finger_clearance around its
 //    distal half, tested the same way.
 //  Blocked space rejects; space the sensor did not see lowers the grade by at most half.
+//  With a space oracle, at least min_free_fraction of the finger space must have been
+//  seen free (evidence that there is an opening at all, not just unseen space behind a
+//  surface).
 // Cue read: attachment. Cues written: none.
 #include "engine/recognizers/handle.h"
 
@@ -66,6 +69,10 @@ ComponentSpec handleSpec() {
                         "may block (stray returns at the handle's edges) before it is blocked"),
       ParamSpec::quantity("max_attachment_gap", Dimension::kLength, 0.02,
                           "largest gap between a handle end and the attachment"),
+      ParamSpec::number("min_free_fraction", 0.1, 0.0, 1.0,
+                        "with a space oracle, the smallest fraction of the finger space the "
+                        "sensor must have seen free: some evidence of an opening (0: none "
+                        "needed); without an oracle nothing is seen and this is not tested"),
   };
   s.realizations = {
       {"two_sided", "a loop connected to the attachment at both ends", {}},
@@ -254,6 +261,11 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h, const
   }
   b.record("finger_space_blocked_fraction", census.blockedFraction());
   b.record("finger_space_unknown_fraction", census.unknownFraction());
+  b.record("finger_space_free_fraction", census.freeFraction());
+  if (call.space && census.samples > 0 &&
+      !b.require(census.freeFraction() >= P.number("min_free_fraction"),
+                 "no opening seen for the fingers: " + describeCensus(census)))
+    return b.finish();
   b.factor("finger_clearance", clearanceGrade(census, P.number("max_occupied_fraction")),
            "no room for fingers: " + describeCensus(census));
   return b.finish();

@@ -8,6 +8,7 @@ const std::vector<AddCommand>& commandManifest() {
       addScanCommand,
       addSynthCommand,
       addSegmentCommand,
+      addHypothesesCommand,
   };
   return manifest;
 }

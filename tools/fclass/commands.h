@@ -16,5 +16,6 @@ void addCheckCommand(CLI::App& app);
 void addScanCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
 void addSegmentCommand(CLI::App& app);
+void addHypothesesCommand(CLI::App& app);
 
 }  // namespace fclass::cli
