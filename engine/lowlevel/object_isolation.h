@@ -19,7 +19,7 @@ struct Isolation {
   /// of points within the plane band, inside the bounding box of the above-plane
   /// points, whose boundary is at least enclosed_ground_fraction above-plane points,
   /// at least enclosed_continuous_fraction of them without a depth jump — the inside
-  /// bottom of a container (not the floor seen through a chair's frame). Ascending.
+  /// bottom of a container (not the floor seen through a frame). Ascending.
   std::vector<int> recovered;
 };
 
