@@ -88,8 +88,10 @@ RgbImage depthImage(const Scan& scan, int max_width) {
       const Eigen::Vector3f& p = scan.points[static_cast<size_t>(bv) * scan.width + bu];
       const float facing = n.isZero() ? 0.5f : std::abs(n.dot(p.normalized()));
       const float shade = 0.6f + 0.4f * facing;
-      img.set(x, y, static_cast<std::uint8_t>(c.r * shade), static_cast<std::uint8_t>(c.g * shade),
-              static_cast<std::uint8_t>(c.b * shade));
+      auto dim = [shade](std::uint8_t v) {
+        return static_cast<std::uint8_t>(std::lround(v * shade));
+      };
+      img.set(x, y, dim(c.r), dim(c.g), dim(c.b));
     }
   }
   return img;
