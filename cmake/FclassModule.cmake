@@ -8,6 +8,11 @@ target_compile_options(fclass_warnings INTERFACE -Wall -Wextra -Wpedantic -Werro
   # GCC 12 reports false maybe-uninitialized positives inside libstdc++ at -O2/-O3
   # (GCC bugs 105562, 107138); the sanitizer build catches real uninitialized reads.
   $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+if(FCLASS_FUZZ)
+  # The clang fuzz build hunts crashes; the GCC build is the warnings gate (clang's
+  # -Wpedantic also flags GNU extensions such as anonymous structs elsewhere in the engine).
+  target_compile_options(fclass_warnings INTERFACE -Wno-error)
+endif()
 install(TARGETS fclass_warnings EXPORT fclassTargets)
 
 add_library(fclass_sanitizers INTERFACE)
