@@ -153,7 +153,24 @@ RgbImage renderSegmentation(const SegmentedScan& seg, const Scan& scan,
   const int cw = x1 - x0 + 1, ch = y1 - y0 + 1;
   const int scale = std::clamp(o.target_width / std::max(1, cw), 1, 6);
   const int text_scale = cw * scale >= 480 ? 2 : 1;
-  const int bar = 12 * text_scale + 6;
+  // Title: file name and counts on one line, or on two when that is too wide.
+  int sticks = 0, plates = 0, deformed = 0;
+  for (const PrimitivePart& p : seg.parts) {
+    if (p.kind == PartKind::kStick)
+      ++sticks;
+    else
+      ++plates;
+    if (p.deformed) ++deformed;
+  }
+  std::ostringstream counts;
+  counts << seg.parts.size() << " parts: " << sticks << " stick " << plates << " plate ("
+         << deformed << " deformed), " << seg.containers.size() << " container " << seg.blobs.size()
+         << " blob" << (seg.ground.found ? "" : "  NO GROUND");
+  std::string title = o.title.empty() ? counts.str() : o.title + "  " + counts.str();
+  if (!o.title.empty() && textWidth(title, text_scale) + 6 > cw * scale)
+    title = o.title + "\n" + counts.str();
+  const int title_lines = title.find('\n') == std::string::npos ? 1 : 2;
+  const int bar = 9 * text_scale * title_lines + 6;
   RgbImage img(cw * scale, ch * scale + bar, {0, 0, 0});
   for (int y = 0; y < ch; ++y)
     for (int x = 0; x < cw; ++x)
@@ -182,13 +199,7 @@ RgbImage renderSegmentation(const SegmentedScan& seg, const Scan& scan,
   }
 
   // 4. Labels at the parts' mean picture positions.
-  int sticks = 0, plates = 0, deformed = 0;
   for (const PrimitivePart& p : seg.parts) {
-    if (p.kind == PartKind::kStick)
-      ++sticks;
-    else
-      ++plates;
-    if (p.deformed) ++deformed;
     Eigen::Vector2d m = Eigen::Vector2d::Zero();
     int n = 0;
     for (int i : p.point_indices)
@@ -202,11 +213,7 @@ RgbImage renderSegmentation(const SegmentedScan& seg, const Scan& scan,
     outlinedText(img, static_cast<int>(q.x()) - textWidth(label, text_scale) / 2,
                  static_cast<int>(q.y()) - 4 * text_scale, label, text_scale);
   }
-  std::ostringstream title;
-  title << o.title << (o.title.empty() ? "" : "  ") << seg.parts.size() << " parts: " << sticks
-        << " stick " << plates << " plate (" << deformed << " deformed), " << seg.containers.size()
-        << " container " << seg.blobs.size() << " blob" << (seg.ground.found ? "" : "  NO GROUND");
-  img.drawText(3, 3, title.str(), {255, 255, 255}, text_scale);
+  img.drawText(3, 3, title, {255, 255, 255}, text_scale);
   return img;
 }
 
