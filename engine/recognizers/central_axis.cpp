@@ -76,7 +76,8 @@ std::vector<Hypothesis> proposeCentralAxis(const RecognizerCall& call) {
     if (pat.realization == "deformed_stick")
       b.require(p.deformation <= P.number("max_deformation"),
                 "deformation " + formatSi(p.deformation, Dimension::kNone) +
-                    " above max_deformation " + formatSi(P.number("max_deformation"), Dimension::kNone));
+                    " above max_deformation " +
+                    formatSi(P.number("max_deformation"), Dimension::kNone));
     b.measure("length", a.length, P.distribution("length"));
     b.measure("thickness", a.thickness, P.distribution("thickness"));
     b.measure("tilt", tiltFromUp(a.axis), P.distribution("tilt"));
@@ -91,8 +92,9 @@ std::vector<Hypothesis> proposeCentralAxis(const RecognizerCall& call) {
   for (const PrimitivePart& p : call.scan.parts) {
     const AxisShape a = axisShape(p);
     if (!a.ok) continue;
-    forPatterns(call, a.deformed ? "deformed_stick" : "straight_stick",
-                [&](const DesignPattern& pat, int rank, double prior) { grade(p, a, pat, rank, prior); });
+    forPatterns(
+        call, a.deformed ? "deformed_stick" : "straight_stick",
+        [&](const DesignPattern& pat, int rank, double prior) { grade(p, a, pat, rank, prior); });
   }
   return finishHypotheses(std::move(out));
 }

@@ -73,8 +73,7 @@ Hypothesis gradeContainer(const RecognizerCall& call, const Container& c, const 
     b.measure("capacity", c.capacity, P.distribution("capacity"));
   if (c.aperture_found) {
     b.measure("aperture_diameter", 2 * c.aperture_radius, P.distribution("aperture_diameter"));
-    const double tilt =
-        std::acos(std::clamp(c.aperture_normal.normalized().z(), -1.0, 1.0));
+    const double tilt = std::acos(std::clamp(c.aperture_normal.normalized().z(), -1.0, 1.0));
     b.measure("aperture_tilt", tilt, P.distribution("aperture_tilt"));
   }
   Cue att;

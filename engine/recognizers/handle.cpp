@@ -126,7 +126,8 @@ Attachment makeAttachment(const SegmentedScan& scan, const std::vector<int>& par
   for (int id : parts) {
     const PrimitivePart& p = scan.parts.at(id);
     a.area += p.area;
-    const bool cyl = p.quadric.type == QuadricType::kCylinder || p.quadric.type == QuadricType::kCone;
+    const bool cyl =
+        p.quadric.type == QuadricType::kCylinder || p.quadric.type == QuadricType::kCone;
     if (cyl && p.quadric.radius > 0 && p.area > best) {
       best = p.area;
       a.cylinder = true;
@@ -158,7 +159,8 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h, const
   const bool two = pat.realization == "two_sided";
   HypothesisBuilder b({h.id}, pat, rank, prior);
   b.record("attachment_part", att.parts.empty() ? -1 : att.parts.front());
-  if (!b.require(h.area < att.area, "not smaller than the part it is attached to")) return b.finish();
+  if (!b.require(h.area < att.area, "not smaller than the part it is attached to"))
+    return b.finish();
   const double gap = P.number("max_attachment_gap");
   const Eigen::Vector3d u = h.axes.col(0);
   const size_t stride = std::max<size_t>(1, h.point_indices.size() / kMaxHandlePoints);
@@ -199,7 +201,8 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h, const
   const double offset = d[far];
   double thickness = h.thickness;
   if (h.kind == PartKind::kPlate) {
-    const double centre_line = std::max(h.extents(0), std::sqrt(std::max(h.elongation, 1.0) * h.area));
+    const double centre_line =
+        std::max(h.extents(0), std::sqrt(std::max(h.elongation, 1.0) * h.area));
     thickness = centre_line > 0 ? h.area / centre_line : h.extents(1);
   }
   double span = h.length;

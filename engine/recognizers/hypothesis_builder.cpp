@@ -49,8 +49,7 @@ bool HypothesisBuilder::require(bool ok_, const std::string& why) {
 
 Hypothesis HypothesisBuilder::finish() {
   std::sort(h_.primitives.begin(), h_.primitives.end());
-  h_.primitives.erase(std::unique(h_.primitives.begin(), h_.primitives.end()),
-                      h_.primitives.end());
+  h_.primitives.erase(std::unique(h_.primitives.begin(), h_.primitives.end()), h_.primitives.end());
   if (!ok()) {
     h_.conformance = 0;
     h_.grade = 0;

@@ -63,7 +63,8 @@ std::optional<LegShape> legShape(const PrimitivePart& p) {
     l.length = p.length;
     l.thickness = p.thickness;
   } else if (p.quadric.type == QuadricType::kCylinder || p.quadric.type == QuadricType::kCone) {
-    const Eigen::Vector3d a = p.quadric.axis.z() >= 0 ? p.quadric.axis : Eigen::Vector3d(-p.quadric.axis);
+    const Eigen::Vector3d a =
+        p.quadric.axis.z() >= 0 ? p.quadric.axis : Eigen::Vector3d(-p.quadric.axis);
     if (a.z() < 1e-6) return std::nullopt;
     // the axis line through the fit's centre, cut at the part's height range
     const Eigen::Vector3d c = p.quadric.center;

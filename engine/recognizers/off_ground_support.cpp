@@ -59,7 +59,8 @@ std::vector<Hypothesis> proposeOffGroundSupport(const RecognizerCall& call) {
   const std::vector<int> attachment = att ? att->parts : std::vector<int>{};
   std::vector<int> wings;
   for (const PrimitivePart& p : scan.parts)
-    if (wingObstacle(scan, p, attachment, kWingMaxDeformation, P.number("max_attachment_gap")).empty())
+    if (wingObstacle(scan, p, attachment, kWingMaxDeformation, P.number("max_attachment_gap"))
+            .empty())
       wings.push_back(p.id);
   std::vector<Hypothesis> out;
   forPatterns(call, "wing_pair", [&](const DesignPattern& pat, int rank, double prior) {
@@ -74,8 +75,8 @@ std::vector<Hypothesis> proposeOffGroundSupport(const RecognizerCall& call) {
         b.record("normal_angle", angle);
         b.require(ratio <= P.number("max_size_ratio"),
                   "wing areas differ by a factor " + formatSi(ratio, Dimension::kNone) +
-                      " (at most max_size_ratio " + formatSi(P.number("max_size_ratio"), Dimension::kNone) +
-                      ")");
+                      " (at most max_size_ratio " +
+                      formatSi(P.number("max_size_ratio"), Dimension::kNone) + ")");
         b.require(angle <= P.number("max_normal_angle"),
                   "wing normals " + formatSi(angle, Dimension::kAngle) + " apart (at most " +
                       formatSi(P.number("max_normal_angle"), Dimension::kAngle) + ")");
@@ -90,7 +91,8 @@ std::vector<Hypothesis> proposeOffGroundSupport(const RecognizerCall& call) {
         b.measure("wing_area_2", c.area, P.distribution("wing_area"));
         b.measure("wing_span", a.extents(0), P.distribution("wing_span"));
         b.measure("wing_span_2", c.extents(0), P.distribution("wing_span"));
-        Eigen::Vector3d n = a.direction + (a.direction.dot(c.direction) >= 0 ? 1.0 : -1.0) * c.direction;
+        Eigen::Vector3d n =
+            a.direction + (a.direction.dot(c.direction) >= 0 ? 1.0 : -1.0) * c.direction;
         if (n.z() < 0) n = -n;
         Cue wn;
         wn.id = cues::kWingNormal;

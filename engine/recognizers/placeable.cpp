@@ -99,7 +99,8 @@ Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
   const PartSetShape s = describeParts(scan, ids);
   const double gap = P.number("max_attachment_gap");
   if (const Cue* att = call.cues.find(cues::kAttachment)) {
-    if (!b.require(!sharesPart(ids, att->parts), "uses a part of the attachment " + idList(att->parts)))
+    if (!b.require(!sharesPart(ids, att->parts),
+                   "uses a part of the attachment " + idList(att->parts)))
       return b.finish();
     const RelationResult r = connectedSets(scan, ids, att->parts, gap, true);
     b.require(r.holds, "not connected to the attachment " + idList(att->parts) + ": " + r.reason);
@@ -107,9 +108,9 @@ Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
   if (const Cue* top = call.cues.find(cues::kSupportTop)) {
     for (const Eigen::Vector3d& q : top->points) {
       const double d = distanceToParts(scan, q, ids);
-      if (!b.require(d <= gap, "a contact point of the support is " + formatSi(d, Dimension::kLength) +
-                                   " from the surface (at most " + formatSi(gap, Dimension::kLength) +
-                                   ")"))
+      if (!b.require(d <= gap, "a contact point of the support is " +
+                                   formatSi(d, Dimension::kLength) + " from the surface (at most " +
+                                   formatSi(gap, Dimension::kLength) + ")"))
         break;
     }
   }
@@ -133,8 +134,8 @@ Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
     b.record("clearance_blocked_fraction", c.blockedFraction());
     b.record("clearance_unknown_fraction", c.unknownFraction());
     b.factor("clearance_above", clearanceGrade(c, P.number("max_occupied_fraction")),
-             "covered: " + describeCensus(c) + " within " + formatSi(clearance, Dimension::kLength) +
-                 " above the surface");
+             "covered: " + describeCensus(c) + " within " +
+                 formatSi(clearance, Dimension::kLength) + " above the surface");
   }
   Cue surface;
   surface.id = cues::kSupportedSurface;

@@ -34,8 +34,7 @@ template <typename Fn>
 void forPatterns(const RecognizerCall& call, const std::string& realization, Fn&& fn) {
   const std::vector<double> priors = relativePriors(call.patterns);
   for (size_t r = 0; r < call.patterns.size(); ++r)
-    if (call.patterns[r]->realization == realization)
-      fn(*call.patterns[r], int(r), priors[r]);
+    if (call.patterns[r]->realization == realization) fn(*call.patterns[r], int(r), priors[r]);
 }
 
 /// Whether any of the call's patterns uses `realization`.

@@ -60,7 +60,8 @@ std::vector<Hypothesis> proposeStabilizer(const RecognizerCall& call) {
   std::vector<int> fins;
   for (const PrimitivePart& p : scan.parts) {
     if (wing && contains(wing->parts, p.id)) continue;
-    if (wingObstacle(scan, p, attachment, kFinMaxDeformation, P.number("max_attachment_gap")).empty())
+    if (wingObstacle(scan, p, attachment, kFinMaxDeformation, P.number("max_attachment_gap"))
+            .empty())
       fins.push_back(p.id);
   }
   std::vector<Hypothesis> out;

@@ -5,7 +5,11 @@
 // recognizer then proposes supports "for any part", as the paper describes the uncued
 // search). Candidate legs are leg shapes (leg.h) whose lower end is within ground_gap of
 // the ground, whose axis is within max_leg_tilt of up, whose thickness grades above
-// zero under leg_thickness, and whose upper end is within max_top_gap of the surface.
+// zero under leg_thickness, and whose upper end is within max_top_gap of the surface —
+// or, when the leg and the surface are in an occluded adjacency (the leg passes behind
+// the surface, paper 4.1), whose axis extended up to the surface's underside meets it
+// within max_top_gap of its ground projection (the extended top is then the leg's
+// connection point).
 //
 // Realizations:
 //  - legs (count N): every N-subset of the surface's candidate legs (at most
@@ -125,10 +129,26 @@ std::vector<LegShape> legCandidates(const RecognizerCall& call, bool need_ground
 std::vector<Candidate> legsReaching(const RecognizerCall& call, const Surface& surface,
                                     const std::vector<LegShape>& legs) {
   std::vector<Candidate> out;
+  const double max_gap = call.params.number("max_top_gap");
+  const std::vector<Eigen::Vector2d> under = convexHull(groundProjection(call.scan, surface.parts));
   for (const LegShape& l : legs) {
     if (contains(surface.parts, l.part)) continue;
     const double d = distanceToParts(call.scan, l.top, surface.parts);
-    if (d <= call.params.number("max_top_gap")) out.push_back({l, d});
+    if (d <= max_gap) {
+      out.push_back({l, d});
+      continue;
+    }
+    // An occluded adjacency is the hypothesis that the leg goes on, unseen behind the
+    // surface, up to it: the leg is extended along its axis to the surface's underside.
+    bool occluded = false;
+    for (int s : surface.parts)
+      occluded |= partConnection(call.scan, l.part, s) == Connection::kOccluded;
+    const Eigen::Vector3d axis = l.top - l.bottom;
+    if (!occluded || axis.z() <= 1e-6 || l.top.z() > surface.shape.min_z) continue;
+    LegShape extended = l;
+    extended.top = l.top + axis * ((surface.shape.min_z - l.top.z()) / axis.z());
+    if (!insideConvex(under, extended.top.head<2>(), max_gap)) continue;
+    out.push_back({extended, distanceToParts(call.scan, extended.top, surface.parts)});
   }
   std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
     return a.top_gap != b.top_gap ? a.top_gap < b.top_gap : a.leg.part < b.leg.part;
@@ -164,10 +184,10 @@ void gradeSupport(HypothesisBuilder& b, const RecognizerCall& call, const Surfac
   // puts it on the diagonal) tips over: it must lie inside by a margin.
   const double margin = call.params.number("min_centre_margin");
   if (g.connections.size() >= 3)
-    b.require(st.centre_margin >= margin,
-              "unstable: the supported centre lies " + formatSi(st.centre_margin, Dimension::kLength) +
-                  " inside the connection polygon (at least " +
-                  formatSi(margin, Dimension::kLength) + ")");
+    b.require(st.centre_margin >= margin, "unstable: the supported centre lies " +
+                                              formatSi(st.centre_margin, Dimension::kLength) +
+                                              " inside the connection polygon (at least " +
+                                              formatSi(margin, Dimension::kLength) + ")");
   Cue top;
   top.id = cues::kSupportTop;
   top.points = g.tops;
@@ -216,8 +236,14 @@ void proposeLegs(const RecognizerCall& call, const std::vector<Surface>& surfs,
         }
         if (b.ok()) {
           b.measure("leg_thickness", worst_thickness, call.params.distribution("leg_thickness"));
-          gradeSupport(b, call, s, supportGeometry(call.scan, ids), 0.0,
-                       call.params.number("min_support_fraction"));
+          SupportGeometry g;
+          for (const LegShape& l : chosen) {
+            g.tops.push_back(l.top);
+            g.connections.push_back(l.top.head<2>());
+            g.footprint.push_back(l.top.head<2>());
+            g.footprint.push_back(l.bottom.head<2>());
+          }
+          gradeSupport(b, call, s, g, 0.0, call.params.number("min_support_fraction"));
         }
         b.record("supported_part", s.parts.front());
         out.push_back(b.finish());
@@ -277,16 +303,17 @@ void proposeBlob(const RecognizerCall& call, const std::vector<Surface>& surfs,
         for (int id : blob.parts)
           if (!contains(s.parts, id)) support.push_back(id);
         if (support.empty()) continue;
-        const RelationResult touch = connectedSets(call.scan, support, s.parts, P.number("max_top_gap"), true);
+        const RelationResult touch =
+            connectedSets(call.scan, support, s.parts, P.number("max_top_gap"), true);
         if (!touch.holds && !sharesPart(blob.parts, s.parts)) continue;
         HypothesisBuilder b(support, pat, rank, prior);
         b.record("supported_part", s.parts.front());
         b.record("blob", blob.id);
         double bottom = 1e9;
         for (int id : support) bottom = std::min(bottom, call.scan.parts[id].min_z);
-        if (b.require(bottom <= P.number("ground_gap"),
-                      "the blob's lowest point is " + formatSi(bottom, Dimension::kLength) +
-                          " above the ground"))
+        if (b.require(bottom <= P.number("ground_gap"), "the blob's lowest point is " +
+                                                            formatSi(bottom, Dimension::kLength) +
+                                                            " above the ground"))
           gradeSupport(b, call, s, supportGeometry(call.scan, support), 0.0,
                        pat.params.number("min_footprint_fraction"));
         out.push_back(b.finish());

@@ -35,7 +35,8 @@ RelationResult evaluateAllConnectedTo(const RelationCall& c) {
                                            c.params.boolean("accept_occluded"));
     std::string ids;
     for (int id : other) ids += (ids.empty() ? "" : ",") + std::to_string(id);
-    if (!r.holds) return fails(checked, "parts [" + ids + "] are not connected to the hub: " + r.reason);
+    if (!r.holds)
+      return fails(checked, "parts [" + ids + "] are not connected to the hub: " + r.reason);
     grade = std::min(grade, r.grade);
     ++checked;
   }

@@ -137,8 +137,8 @@ PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& id
       !(ids.size() == 1 && scan.parts[ids[0]].kind == PartKind::kPlate))
     s.normal = -s.normal;
   if (s.sticks_only) {
-    s.direction = stick_dir.norm() > 0 ? Eigen::Vector3d(stick_dir.normalized())
-                                       : Eigen::Vector3d::UnitZ();
+    s.direction =
+        stick_dir.norm() > 0 ? Eigen::Vector3d(stick_dir.normalized()) : Eigen::Vector3d::UnitZ();
     if (s.direction.z() < -1e-9) s.direction = -s.direction;
   } else {
     s.direction = s.normal;
@@ -165,7 +165,8 @@ double distanceToParts(const SegmentedScan& scan, const Eigen::Vector3d& p,
     // refine around the best strided sample
     const size_t lo = best_k >= stride ? best_k - stride : 0;
     const size_t hi = std::min(idx.size(), best_k + stride + 1);
-    for (size_t k = lo; k < hi; ++k) local = std::min(local, (scan.points[idx[k]] - p).squaredNorm());
+    for (size_t k = lo; k < hi; ++k)
+      local = std::min(local, (scan.points[idx[k]] - p).squaredNorm());
     best = std::min(best, std::sqrt(local));
   }
   return best;

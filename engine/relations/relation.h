@@ -30,8 +30,8 @@ struct RelationCall {
 
 struct RelationResult {
   bool holds = false;
-  double grade = 0;   ///< [0, 1]; 0 when it does not hold
-  double value = 0;   ///< the main measured quantity (SI), e.g. an angle or a gap
+  double grade = 0;    ///< [0, 1]; 0 when it does not hold
+  double value = 0;    ///< the main measured quantity (SI), e.g. an angle or a gap
   std::string reason;  ///< why it failed, or how it held (e.g. "occluded: assumed touching")
 };
 

@@ -51,7 +51,8 @@ RelationResult evaluateRoomForSitter(const RelationCall& c) {
     if (d.norm() > 1e-6) {
       front = d.normalized();
       // shorten along the box axis closest to `front`, moving it forward
-      const int k = std::abs(box.axes.col(0).dot(front)) >= std::abs(box.axes.col(1).dot(front)) ? 0 : 1;
+      const int k =
+          std::abs(box.axes.col(0).dot(front)) >= std::abs(box.axes.col(1).dot(front)) ? 0 : 1;
       const double cut = 0.15 * box.extents(k) / 0.8;
       box.extents(k) = std::max(box.extents(k) - cut, 0.01);
       box.center += (box.axes.col(k).dot(front) >= 0 ? 1.0 : -1.0) * box.axes.col(k) * (cut / 2);
@@ -59,7 +60,8 @@ RelationResult evaluateRoomForSitter(const RelationCall& c) {
   }
   const VolumeCensus above = censusBox(c.scan, c.space, box, std::max(0.01, body / 15));
   const double g_body = clearanceGrade(above, max_occ);
-  if (g_body <= 0) return fails(above.blockedFraction(), "no room above the seat: " + describeCensus(above));
+  if (g_body <= 0)
+    return fails(above.blockedFraction(), "no room above the seat: " + describeCensus(above));
   double grade = g_body, worst = above.blockedFraction();
   if (front.norm() > 0) {
     const double seat_bottom = seat.min_z;
@@ -67,7 +69,8 @@ RelationResult evaluateRoomForSitter(const RelationCall& c) {
     if (hi - lo > 0.05) {
       // the seat's half depth along `front`
       double half = 0;
-      for (int k = 0; k < 2; ++k) half += 0.5 * seat.extents(k) * std::abs(seat.axes.col(k).dot(front));
+      for (int k = 0; k < 2; ++k)
+        half += 0.5 * seat.extents(k) * std::abs(seat.axes.col(k).dot(front));
       const double depth = c.params.number("leg_room");
       Box legs;
       const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(front);
@@ -82,7 +85,8 @@ RelationResult evaluateRoomForSitter(const RelationCall& c) {
       const VolumeCensus below = censusBox(c.scan, c.space, legs, std::max(0.01, depth / 12));
       const double g_legs = clearanceGrade(below, max_occ);
       if (g_legs <= 0)
-        return fails(below.blockedFraction(), "no leg room in front of the seat: " + describeCensus(below));
+        return fails(below.blockedFraction(),
+                     "no leg room in front of the seat: " + describeCensus(below));
       grade *= g_legs;
       worst = std::max(worst, below.blockedFraction());
     }

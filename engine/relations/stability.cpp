@@ -25,8 +25,8 @@ StabilityResult assessStability(const std::vector<Eigen::Vector2d>& connections,
     r.centre_inside = d <= max_centre_offset;
     if (!r.centre_inside) {
       std::snprintf(buf, sizeof buf,
-                    "the single connection is %.3f m from the supported centre (at most %.3f m)",
-                    d, max_centre_offset);
+                    "the single connection is %.3f m from the supported centre (at most %.3f m)", d,
+                    max_centre_offset);
       r.reason = buf;
       return r;
     }

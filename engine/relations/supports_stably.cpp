@@ -42,11 +42,13 @@ RelationResult evaluateSupportsStably(const RelationCall& c) {
   const std::vector<int>& supported = c.roles.at(1);
   const SupportGeometry g = supportGeometry(c.scan, support);
   double gap = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& t : g.tops) gap = std::min(gap, distanceToParts(c.scan, t, supported));
+  for (const Eigen::Vector3d& t : g.tops)
+    gap = std::min(gap, distanceToParts(c.scan, t, supported));
   char buf[160];
   if (!(gap <= c.params.number("max_gap"))) {
-    std::snprintf(buf, sizeof buf, "the support's top is %.3f m from the supported part (at most %.3f m)",
-                  gap, c.params.number("max_gap"));
+    std::snprintf(buf, sizeof buf,
+                  "the support's top is %.3f m from the supported part (at most %.3f m)", gap,
+                  c.params.number("max_gap"));
     return fails(0, buf);
   }
   const PartSetShape held = describeParts(c.scan, supported);

@@ -24,8 +24,9 @@ struct Fixture {
                           Distribution::trapezoid(0.05, 0.07, 0.15, 0.2, Dimension::kLength));
     test::setDistribution(params, "diameter",
                           Distribution::trapezoid(0.05, 0.065, 0.12, 0.15, Dimension::kLength));
-    test::setDistribution(params, "capacity",
-                          Distribution::trapezoid(80e-6, 150e-6, 600e-6, 1000e-6, Dimension::kVolume));
+    test::setDistribution(
+        params, "capacity",
+        Distribution::trapezoid(80e-6, 150e-6, 600e-6, 1000e-6, Dimension::kVolume));
     cyl = test::pattern("cylinder", "cylindrical_part", 0.6, {});
     pair = test::pattern("convex_concave_pair", "convex_concave_pair", 0.4, {});
     patterns = {&cyl, &pair};

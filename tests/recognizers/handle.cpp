@@ -158,7 +158,8 @@ TEST_CASE("handle: the attachment cue restricts the handle to parts on that atta
   REQUIRE(far != nullptr);
   CHECK(far->rejection == "no end within max_attachment_gap of the attachment");
   for (const Hypothesis& x : cued)
-    if (x.primitives == std::vector<int>{other}) CHECK(x.rejection == "not smaller than the part it is attached to");
+    if (x.primitives == std::vector<int>{other})
+      CHECK(x.rejection == "not smaller than the part it is attached to");
   // without the cue both loops are handles (each of its own body)
   int accepted = 0;
   for (const Hypothesis& x : f.run(s.scan)) accepted += x.accepted() ? 1 : 0;

@@ -63,7 +63,8 @@ std::string slurp(const std::string& path) {
 TEST_CASE("placeable: a horizontal plate is measured and publishes the supported surface") {
   Fixture f;
   SceneBuilder s;
-  const int seat = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.5, Eigen::Vector3d::UnitY(), 0.4);
+  const int seat =
+      s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.5, Eigen::Vector3d::UnitY(), 0.4);
   const std::vector<Hypothesis> hs = f.run(s.scan);
   REQUIRE(hs.size() == 1);
   const Hypothesis& h = hs[0];
@@ -96,7 +97,8 @@ TEST_CASE("placeable: clearance above is tested against the scan's points") {
   Fixture f;
   test::setNumber(f.params, "clearance_above", 0.25);
   SceneBuilder s;
-  const int seat = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int seat =
+      s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
   std::vector<Hypothesis> hs = f.run(s.scan);
   REQUIRE(hs.size() == 1);
   CHECK(hs[0].accepted());
@@ -134,11 +136,15 @@ TEST_CASE("placeable: sticks side by side form one surface") {
 
 TEST_CASE("placeable: the attachment cue keeps only surfaces connected to it") {
   Fixture f;
-  test::setDistribution(f.params, "tilt", Distribution::gaussian(M_PI / 2, 0.35, Dimension::kAngle));
+  test::setDistribution(f.params, "tilt",
+                        Distribution::gaussian(M_PI / 2, 0.35, Dimension::kAngle));
   SceneBuilder s;
-  const int seat = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
-  const int back = s.plate({0, 0.2, 0.7}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.45);
-  const int wall = s.plate({0, 1.2, 0.7}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.45);
+  const int seat =
+      s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int back =
+      s.plate({0, 0.2, 0.7}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.45);
+  const int wall =
+      s.plate({0, 1.2, 0.7}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.45);
   CueSet cues;
   Cue c;
   c.id = cues::kAttachment;
@@ -150,7 +156,8 @@ TEST_CASE("placeable: the attachment cue keeps only surfaces connected to it") {
   CHECK(hs[0].accepted());
   const Hypothesis* w = find(hs, {wall});
   REQUIRE(w != nullptr);
-  CHECK(w->rejection == "not connected to the attachment [0]: closest points 1.000 m apart (at most 0.030 m)");
+  CHECK(w->rejection ==
+        "not connected to the attachment [0]: closest points 1.000 m apart (at most 0.030 m)");
   const Hypothesis* self = find(hs, {seat});
   REQUIRE(self != nullptr);
   CHECK(self->rejection == "uses a part of the attachment [0]");
@@ -172,8 +179,10 @@ TEST_CASE("placeable: the seat height range in the class file decides which seat
                               std::regex_constants::format_first_only);
   }
   SceneBuilder s;
-  const int low = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.42, Eigen::Vector3d::UnitY(), 0.4);
-  const int high = s.plate({2, 0, 0.9}, Eigen::Vector3d::UnitX(), 0.42, Eigen::Vector3d::UnitY(), 0.4);
+  const int low =
+      s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.42, Eigen::Vector3d::UnitY(), 0.4);
+  const int high =
+      s.plate({2, 0, 0.9}, Eigen::Vector3d::UnitX(), 0.42, Eigen::Vector3d::UnitY(), 0.4);
   auto seats = [&](const std::string& classes) {
     const ModelLibrary lib = loadModelLibrary({classes, bundledPatternsDir()}, builtinCatalog());
     const ClassModel* chair = lib.findClass("chair");
@@ -186,7 +195,8 @@ TEST_CASE("placeable: the seat height range in the class file decides which seat
     std::vector<int> passed;
     std::string why_not;
     for (const Hypothesis& h : placeableImpl().propose(call)) {
-      if (h.accepted()) passed.push_back(h.primitives.front());
+      if (h.accepted())
+        passed.push_back(h.primitives.front());
       else if (h.primitives == std::vector<int>{low} || h.primitives == std::vector<int>{high})
         why_not = h.rejection;
     }

@@ -35,9 +35,12 @@ std::vector<std::map<std::string, std::string>> manifest(const std::string& dir)
     std::string cur;
     bool quoted = false;
     for (char c : l) {
-      if (c == '"') quoted = !quoted;
-      else if (c == ',' && !quoted) out.push_back(cur), cur.clear();
-      else cur += c;
+      if (c == '"')
+        quoted = !quoted;
+      else if (c == ',' && !quoted)
+        out.push_back(cur), cur.clear();
+      else
+        cur += c;
     }
     out.push_back(cur);
     return out;
@@ -79,9 +82,9 @@ MugResult runMug(const std::string& file, const std::map<std::string, std::strin
   for (const char* name : {"container", "handle"}) {
     const PartModel* part = mug->part(name);
     REQUIRE(part != nullptr);
-    const RecognizerCall call{r.seg, part->params,
-                              selectPatterns(*lib.patternsFor(part->recognizer), part->design_patterns),
-                              none, &space};
+    const RecognizerCall call{
+        r.seg, part->params,
+        selectPatterns(*lib.patternsFor(part->recognizer), part->design_patterns), none, &space};
     (std::string(name) == "container" ? r.containers : r.handles) =
         recognizerImpls().find(part->recognizer)->propose(call);
   }

@@ -32,9 +32,9 @@ TEST_CASE("recognizers: every declared component is implemented and registered")
 TEST_CASE("recognizers: the grade combines the pattern prior and the property grades") {
   const DesignPattern p = test::pattern("x", "r", 0.2, {});
   HypothesisBuilder b({3, 1}, p, 1, 0.25);
-  CHECK(b.measure("a", 0.5, Distribution::trapezoid(0, 1, 2, 3)));            // grade 0.5
-  CHECK(b.measure("b", 1.5, Distribution::uniform(1, 2)));                     // grade 1
-  CHECK(b.factor("c", 0.125, "unused"));                                       // grade 0.125
+  CHECK(b.measure("a", 0.5, Distribution::trapezoid(0, 1, 2, 3)));  // grade 0.5
+  CHECK(b.measure("b", 1.5, Distribution::uniform(1, 2)));          // grade 1
+  CHECK(b.factor("c", 0.125, "unused"));                            // grade 0.125
   const Hypothesis h = b.finish();
   CHECK(h.primitives == std::vector<int>{1, 3});
   CHECK(h.conformance == Approx(std::cbrt(0.5 * 1 * 0.125)));

@@ -89,8 +89,8 @@ class SceneBuilder {
     for (int i = 0; i <= na; ++i)
       for (int k = 0; k <= nz; ++k) {
         const double a = a0 - half + 2 * half * i / na;
-        pts.push_back(base + Eigen::Vector3d(radius * std::cos(a), radius * std::sin(a),
-                                             height * k / nz));
+        pts.push_back(base +
+                      Eigen::Vector3d(radius * std::cos(a), radius * std::sin(a), height * k / nz));
       }
     PrimitivePart& part = add(pts, PartKind::kPlate);
     part.deformed = true;
@@ -171,8 +171,8 @@ class SceneBuilder {
 
 /// A design pattern with `realization`, `prior` and its realization's parameters at
 /// their defaults, overridden by `numbers`.
-inline DesignPattern pattern(const std::string& name, const std::string& realization,
-                             double prior, const std::vector<ParamSpec>& specs,
+inline DesignPattern pattern(const std::string& name, const std::string& realization, double prior,
+                             const std::vector<ParamSpec>& specs,
                              const std::vector<std::pair<std::string, double>>& numbers = {}) {
   DesignPattern p;
   p.name = name;

@@ -19,11 +19,16 @@ TEST_CASE("stabilizer: a fin, a fin pair, and the wings excluded by the wing_nor
       test::pattern("horizontal_pair", "fin_pair", 0.5, spec.realization("fin_pair")->params);
   SceneBuilder s;
   const int body = s.stick({-0.2, 0, 0.1}, {0.2, 0, 0.1}, 0.04);
-  const int wing_l = s.plate({0, 0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
-  const int wing_r = s.plate({0, -0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
-  const int vfin = s.plate({-0.18, 0, 0.17}, Eigen::Vector3d::UnitX(), 0.08, Eigen::Vector3d::UnitZ(), 0.1);
-  const int h1 = s.plate({-0.18, 0.06, 0.1}, Eigen::Vector3d::UnitY(), 0.08, Eigen::Vector3d::UnitX(), 0.05);
-  const int h2 = s.plate({-0.18, -0.06, 0.1}, Eigen::Vector3d::UnitY(), 0.08, Eigen::Vector3d::UnitX(), 0.05);
+  const int wing_l =
+      s.plate({0, 0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
+  const int wing_r =
+      s.plate({0, -0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
+  const int vfin =
+      s.plate({-0.18, 0, 0.17}, Eigen::Vector3d::UnitX(), 0.08, Eigen::Vector3d::UnitZ(), 0.1);
+  const int h1 =
+      s.plate({-0.18, 0.06, 0.1}, Eigen::Vector3d::UnitY(), 0.08, Eigen::Vector3d::UnitX(), 0.05);
+  const int h2 =
+      s.plate({-0.18, -0.06, 0.1}, Eigen::Vector3d::UnitY(), 0.08, Eigen::Vector3d::UnitX(), 0.05);
   CueSet cues;
   Cue att;
   att.id = cues::kAttachment;

@@ -26,8 +26,10 @@ struct Fixture {
     test::setDistribution(params, "leg_thickness",
                           Distribution::uniform(0.008, 0.12, Dimension::kLength));
     test::setNumber(params, "min_support_fraction", 0.4);
-    four = test::pattern("four_legs", "legs", 0.45, spec.realization("legs")->params, {{"count", 4}});
-    three = test::pattern("three_legs", "legs", 0.2, spec.realization("legs")->params, {{"count", 3}});
+    four =
+        test::pattern("four_legs", "legs", 0.45, spec.realization("legs")->params, {{"count", 4}});
+    three =
+        test::pattern("three_legs", "legs", 0.2, spec.realization("legs")->params, {{"count", 3}});
     base = test::pattern("one_leg_with_base", "leg_with_base", 0.15,
                          spec.realization("leg_with_base")->params);
     blob = test::pattern("blob", "blob", 0.2, spec.realization("blob")->params);
@@ -127,7 +129,8 @@ TEST_CASE("support_to_ground: three legs in a line are unstable") {
     if (h.pattern == "three_legs") legs = &h;
   REQUIRE(legs != nullptr);
   CHECK(legs->grade == 0.0);
-  CHECK(legs->rejection == "unstable: the connection points are collinear: their polygon has no area");
+  CHECK(legs->rejection ==
+        "unstable: the connection points are collinear: their polygon has no area");
 }
 
 TEST_CASE("support_to_ground: the seat's centre outside the legs' polygon is unstable") {
@@ -199,7 +202,8 @@ TEST_CASE("support_to_ground: one leg with a base, and a leg without one") {
   SceneBuilder s;
   const int seat = seatPlate(s);
   s.stick({0.01, 0, 0.03}, {0.01, 0, 0.44}, 0.05);
-  const int foot = s.plate({0, 0, 0.01}, Eigen::Vector3d::UnitX(), 0.45, Eigen::Vector3d::UnitY(), 0.45);
+  const int foot =
+      s.plate({0, 0, 0.01}, Eigen::Vector3d::UnitX(), 0.45, Eigen::Vector3d::UnitY(), 0.45);
   std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
   const Hypothesis* h = best(hs, "one_leg_with_base");
   REQUIRE(h != nullptr);
@@ -212,17 +216,40 @@ TEST_CASE("support_to_ground: one leg with a base, and a leg without one") {
   hs = f.run(bare.scan, surfaceCue(seat2, 0.45));
   REQUIRE(!hs.empty());
   CHECK(best(hs, "one_leg_with_base") == nullptr);
-  CHECK(hs.front().rejection.find("unstable: only 0% of the supported part's ground projection") == 0);
+  CHECK(hs.front().rejection.find("unstable: only 0% of the supported part's ground projection") ==
+        0);
 }
 
 TEST_CASE("support_to_ground: a seat outside the height range is rejected") {
   Fixture f;
   SceneBuilder s;
-  const int seat = s.plate({0, 0, 0.95}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int seat =
+      s.plate({0, 0, 0.95}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
   for (double x : {-0.17, 0.17})
     for (double y : {-0.17, 0.17}) s.stick({x, y, 0}, {x, y, 0.94}, 0.03);
   const std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.95));
   REQUIRE(!hs.empty());
   CHECK_FALSE(hs.front().accepted());
   CHECK(hs.front().rejection == "height = 0.950 m outside trapezoid[0.25, 0.35, 0.62, 0.85] m");
+}
+
+TEST_CASE("support_to_ground: legs hidden behind the seat are extended when occluded") {
+  Fixture f;
+  SceneBuilder s;
+  const int seat = seatPlate(s);
+  std::vector<int> legs;
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) legs.push_back(s.stick({x, y, 0}, {x, y, 0.3}, 0.03));
+  // without any relation the legs end 15 cm under the seat: nothing reaches it
+  std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  CHECK(hs.empty());
+  // an occluded adjacency is the hypothesis that they go on behind it, up to the seat
+  for (int l : legs) s.relate(seat, l, Connection::kOccluded, 0.15);
+  hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  REQUIRE(!hs.empty());
+  CHECK(hs.front().accepted());
+  CHECK(hs.front().pattern == "four_legs");
+  CHECK(hs.front().primitives == legs);
+  REQUIRE(hs.front().cues_out.size() == 1);
+  CHECK(hs.front().cues_out[0].value == Approx(0.45));  // the extended tops
 }

@@ -15,8 +15,10 @@ TEST_CASE("wing: plates touching the attachment are wings, others are not") {
   const DesignPattern plate = test::pattern("plate", "single_plate", 1.0, {});
   SceneBuilder s;
   const int body = s.stick({-0.2, 0, 0.1}, {0.2, 0, 0.1}, 0.04);
-  const int on = s.plate({0, 0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
-  const int off = s.plate({0, 0.6, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
+  const int on =
+      s.plate({0, 0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
+  const int off =
+      s.plate({0, 0.6, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
   CueSet cues;
   Cue c;
   c.id = cues::kAttachment;

@@ -14,9 +14,12 @@ using namespace fclass;
 TEST_CASE("all_connected_to: every other part must touch the hub") {
   test::SceneBuilder s;
   const int body = s.stick({-0.2, 0, 0.1}, {0.2, 0, 0.1}, 0.04);
-  const int left = s.plate({0, 0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
-  const int right = s.plate({0, -0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
-  const int loose = s.plate({0, 0.6, 0.1}, Eigen::Vector3d::UnitY(), 0.1, Eigen::Vector3d::UnitX(), 0.08);
+  const int left =
+      s.plate({0, 0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
+  const int right =
+      s.plate({0, -0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
+  const int loose =
+      s.plate({0, 0.6, 0.1}, Eigen::Vector3d::UnitY(), 0.1, Eigen::Vector3d::UnitX(), 0.08);
   const ParamSet params = ParamSet::defaults(allConnectedToSpec().params);
   const RelationImpl impl = allConnectedToImpl();
   RelationResult r = impl.evaluate({s.scan, params, {{body}}, nullptr, {{left, right}, {}}});
@@ -29,9 +32,11 @@ TEST_CASE("all_connected_to: every other part must touch the hub") {
 
 TEST_CASE("similar_size and above") {
   test::SceneBuilder s;
-  const int a = s.plate({0, 0, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
+  const int a =
+      s.plate({0, 0, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
   const int b = s.plate({0, 1, 0.3}, Eigen::Vector3d::UnitY(), 0.2, Eigen::Vector3d::UnitX(), 0.08);
-  const int c = s.plate({0, 2, 0.1}, Eigen::Vector3d::UnitY(), 0.05, Eigen::Vector3d::UnitX(), 0.04);
+  const int c =
+      s.plate({0, 2, 0.1}, Eigen::Vector3d::UnitY(), 0.05, Eigen::Vector3d::UnitX(), 0.04);
   const ParamSet sp = ParamSet::defaults(similarSizeSpec().params);
   RelationResult r = similarSizeImpl().evaluate({s.scan, sp, {{a}, {b}}});
   CHECK(r.holds);
@@ -48,7 +53,8 @@ TEST_CASE("similar_size and above") {
 
 TEST_CASE("clear_above: a plate with something standing on it is not clear") {
   test::SceneBuilder s;
-  const int dish = s.plate({0, 0, 0.01}, Eigen::Vector3d::UnitX(), 0.25, Eigen::Vector3d::UnitY(), 0.25);
+  const int dish =
+      s.plate({0, 0, 0.01}, Eigen::Vector3d::UnitX(), 0.25, Eigen::Vector3d::UnitY(), 0.25);
   ParamSet params = ParamSet::defaults(clearAboveSpec().params);
   test::setNumber(params, "height", 0.05);
   RelationResult r = clearAboveImpl().evaluate({s.scan, params, {{dish}}});

@@ -10,8 +10,8 @@ using Catch::Detail::Approx;
 using namespace fclass;
 
 TEST_CASE("part_geometry: convex hull of a square with inner and collinear points") {
-  const std::vector<Eigen::Vector2d> hull = convexHull(
-      {{0, 0}, {1, 0}, {0.5, 0}, {1, 1}, {0, 1}, {0.5, 0.5}, {0.2, 0.7}, {0, 0}});
+  const std::vector<Eigen::Vector2d> hull =
+      convexHull({{0, 0}, {1, 0}, {0.5, 0}, {1, 1}, {0, 1}, {0.5, 0.5}, {0.2, 0.7}, {0, 0}});
   REQUIRE(hull.size() == 4);
   CHECK(polygonArea(hull) == Approx(1.0));
   CHECK(insideConvex(hull, {0.5, 0.5}));

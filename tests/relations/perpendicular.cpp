@@ -13,8 +13,10 @@ using namespace fclass;
 
 TEST_CASE("perpendicular / parallel / normals_perpendicular: a seat, a back and a tilted plate") {
   test::SceneBuilder s;
-  const int seat = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
-  const int back = s.plate({0, 0.2, 0.7}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.45);
+  const int seat =
+      s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int back =
+      s.plate({0, 0.2, 0.7}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.45);
   const double t = 30 * M_PI / 180;  // leaning 30 deg off vertical
   const int lean = s.plate({0, 0.3, 0.7}, Eigen::Vector3d::UnitX(), 0.4,
                            Eigen::Vector3d(0, std::sin(t), std::cos(t)), 0.45);

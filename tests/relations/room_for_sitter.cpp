@@ -19,7 +19,8 @@ struct Seat {
 };
 }  // namespace
 
-TEST_CASE("room_for_sitter: an empty seat leaves room; a shelf over it or a board in front does not") {
+TEST_CASE(
+    "room_for_sitter: an empty seat leaves room; a shelf over it or a board in front does not") {
   const ParamSet params = ParamSet::defaults(roomForSitterSpec().params);
   const RelationImpl impl = roomForSitterImpl();
   Seat a;

@@ -33,7 +33,8 @@ TEST_CASE("stability: each test fails with its reason") {
   const StabilityResult off = assessStability(side, {}, {0, 0}, grid(0.2, 10), 0.0, 0.6);
   CHECK_FALSE(off.stable);
   CHECK(off.centre_margin == Approx(-0.1));
-  const std::vector<Eigen::Vector2d> small = {{-0.05, -0.05}, {0.05, -0.05}, {0.05, 0.05}, {-0.05, 0.05}};
+  const std::vector<Eigen::Vector2d> small = {
+      {-0.05, -0.05}, {0.05, -0.05}, {0.05, 0.05}, {-0.05, 0.05}};
   const StabilityResult s = assessStability(small, {}, {0, 0}, grid(0.2, 10), 0.0, 0.6);
   CHECK(s.centre_inside);
   CHECK(s.support_fraction == Approx(0.04));
@@ -41,7 +42,8 @@ TEST_CASE("stability: each test fails with its reason") {
         "only 4% of the supported part's ground projection lies inside the support polygon (at "
         "least 60%)");
   // the footprint (e.g. a base) widens the second test
-  const StabilityResult based = assessStability(small, grid(0.2, 2), {0, 0}, grid(0.2, 10), 0.0, 0.6);
+  const StabilityResult based =
+      assessStability(small, grid(0.2, 2), {0, 0}, grid(0.2, 10), 0.0, 0.6);
   CHECK(based.support_fraction == Approx(0.36));
 }
 

@@ -10,7 +10,8 @@ using namespace fclass;
 
 TEST_CASE("supports_stably: four legs hold the seat, three in a line or short legs do not") {
   test::SceneBuilder s;
-  const int seat = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int seat =
+      s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
   std::vector<int> legs;
   for (double x : {-0.19, 0.19})
     for (double y : {-0.19, 0.19}) legs.push_back(s.stick({x, y, 0}, {x, y, 0.44}, 0.03));

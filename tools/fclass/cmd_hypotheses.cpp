@@ -56,10 +56,10 @@ std::string ids(const std::vector<int>& v) {
 
 void runHypotheses(const HypothesesArgs& a) {
   const Catalog& catalog = builtinCatalog();
-  const ModelLibrary library = loadModelLibrary(
-      {a.classes_dir.empty() ? bundledClassesDir() : a.classes_dir,
-       a.patterns_dir.empty() ? bundledPatternsDir() : a.patterns_dir},
-      catalog);
+  const ModelLibrary library =
+      loadModelLibrary({a.classes_dir.empty() ? bundledClassesDir() : a.classes_dir,
+                        a.patterns_dir.empty() ? bundledPatternsDir() : a.patterns_dir},
+                       catalog);
   const ClassModel* model = library.findClass(a.class_name);
   if (!model) {
     std::vector<std::string> names;
@@ -102,8 +102,8 @@ void runHypotheses(const HypothesesArgs& a) {
     for (const Hypothesis& h : hs) {
       if (!h.accepted() && !a.verbose) continue;
       list.push_back(toJson(h, a.verbose));
-      std::snprintf(line, sizeof line, "  %-12s %-22s %.3f", ("[" + ids(h.primitives) + "]").c_str(),
-                    h.pattern.c_str(), h.grade);
+      std::snprintf(line, sizeof line, "  %-12s %-22s %.3f",
+                    ("[" + ids(h.primitives) + "]").c_str(), h.pattern.c_str(), h.grade);
       table += line;
       if (!h.accepted()) table += "  rejected: " + h.rejection;
       table += "\n";
