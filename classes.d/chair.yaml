@@ -36,6 +36,7 @@ parts:
     p_given_not_class: 0.25
     design_patterns: [four_legs, three_legs, one_leg_with_base, blob]
     params:
+      ground_gap: {value: 5, units: cm}
       height: {trapezoid: [0.25, 0.35, 0.62, 0.85], units: m}
       leg_thickness: {uniform: [0.008, 0.12], units: m}
       min_support_fraction: 0.2

@@ -22,6 +22,7 @@ parts:
     recognizer: support_to_ground
     p_given_not_class: 0.25
     params:
+      ground_gap: {value: 5, units: cm}
       height: {trapezoid: [0.35, 0.45, 0.85, 1.1], units: m}
       leg_thickness: {uniform: [0.01, 0.6], units: m}
       min_support_fraction: 0.5
