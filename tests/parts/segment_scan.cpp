@@ -113,7 +113,7 @@ TEST_CASE("bad options and empty scans are input errors") {
   CHECK_THROWS_AS(segmentScan(empty), InputError);
 }
 
-TEST_CASE("--up values parse or name the bad value") {
+TEST_CASE("up vector values (--up) parse or name the bad value") {
   CHECK_FALSE(parseUpVector("ground").has_value());
   CHECK(parseUpVector("0,-1,0")->isApprox(Eigen::Vector3d(0, -1, 0)));
   CHECK_THROWS_WITH(parseUpVector("0,0,0"), Catch::Contains("'0,0,0'"));
