@@ -8,9 +8,10 @@ target_link_libraries(fclass_cli_check PUBLIC fclass::model fclass::recognizers 
 add_executable(fclass fclass/main.cpp fclass/commands.cpp fclass/cmd_check.cpp)
 target_link_libraries(fclass PRIVATE fclass::engine fclass_cli_check CLI11::CLI11 fclass_warnings)
 target_sources(fclass PRIVATE fclass/cmd_scan.cpp fclass/cmd_synth.cpp)
-target_compile_definitions(fclass PRIVATE FCLASS_RECIPES_DIR="${PROJECT_SOURCE_DIR}/tools/recipes")
 target_sources(fclass PRIVATE fclass/cmd_segment.cpp)
 target_sources(fclass PRIVATE fclass/cmd_hypotheses.cpp)
+target_sources(fclass PRIVATE fclass/cmd_classify.cpp)
+target_compile_definitions(fclass PRIVATE FCLASS_RECIPES_DIR="${PROJECT_SOURCE_DIR}/tools/recipes")
 
 add_executable(fclass-check fclass/check_main.cpp)
 target_link_libraries(fclass-check PRIVATE fclass_cli_check fclass_warnings)

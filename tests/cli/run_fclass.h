@@ -2,6 +2,7 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -25,7 +26,11 @@ inline std::string readFile(const std::string& path) {
 
 /// Runs `FCLASS_BINARY_DIR/tools/fclass ARGS` through the shell (ARGS is shell text).
 inline RunResult runFclass(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path() / "fclass_test_cli_run";
+  // ctest runs test cases in parallel processes: each run gets its own capture files.
+  static int calls = 0;
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("fclass_test_cli_run_" + std::to_string(::getpid()) + "_" +
+                    std::to_string(calls++));
   std::filesystem::create_directories(dir);
   const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
   const std::string cmd =
@@ -35,6 +40,7 @@ inline RunResult runFclass(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = readFile(out);
   r.err = readFile(err);
+  std::filesystem::remove_all(dir);
   return r;
 }
 

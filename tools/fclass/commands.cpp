@@ -9,6 +9,7 @@ const std::vector<AddCommand>& commandManifest() {
       addSynthCommand,
       addSegmentCommand,
       addHypothesesCommand,
+      addClassifyCommand,
   };
   return manifest;
 }

@@ -17,5 +17,6 @@ void addScanCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
 void addSegmentCommand(CLI::App& app);
 void addHypothesesCommand(CLI::App& app);
+void addClassifyCommand(CLI::App& app);
 
 }  // namespace fclass::cli

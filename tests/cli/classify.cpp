@@ -1,0 +1,106 @@
+// End-to-end tests of `fclass classify` on scans made by fclass's own scanner.
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/run_fclass.h"
+
+namespace fs = std::filesystem;
+using fclass::test::runFclass;
+
+namespace {
+
+/// A folder with one seeded scan per recipe, made once per test process.
+const std::string& corpus() {
+  static const std::string dir = [] {
+    const fs::path d =
+        fs::temp_directory_path() / ("fclass_test_cli_classify_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    const std::string recipes = std::string(FCLASS_SOURCE_DIR) + "/tools/recipes/";
+    const auto r = runFclass("synth " + recipes + "chair_four_legs.yaml " + recipes +
+                             "mug_cylindrical.yaml --out " + d.string() +
+                             " --count 1 --seed 7 --quiet");
+    REQUIRE(r.exit_code == 0);
+    return d.string();
+  }();
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("classify --json follows the contract and is reproducible byte for byte") {
+  const std::string scan = corpus() + "/chair_four_legs_000.pcd";
+  const auto a = runFclass("classify " + scan + " --json --no-timing");
+  const auto b = runFclass("classify " + scan + " --json --no-timing");
+  REQUIRE(a.exit_code == 0);
+  CHECK(a.out == b.out);
+  const auto j = nlohmann::json::parse(a.out);
+  CHECK(j["scan"] == scan);
+  CHECK(j.contains("classification"));
+  REQUIRE(j["classes"].size() == 11);
+  for (const auto& c : j["classes"]) {
+    CHECK((c["verdict"] == "accepted" || c["verdict"] == "rejected" ||
+           c["verdict"] == "undecided"));
+    if (c["verdict"] != "accepted") CHECK(!c["reason"].get<std::string>().empty());
+  }
+  CHECK(j["classes"][0]["class"] == "airplane");  // class-name order
+  CHECK(j["primitives"].size() > 0);
+  CHECK(j["search"]["expansions"].get<int>() >= 11);
+  CHECK_FALSE(j.contains("timing_ms"));
+  const auto t = nlohmann::json::parse(runFclass("classify " + scan + " --json").out);
+  CHECK(t["timing_ms"].contains("segment"));
+}
+
+TEST_CASE("classify --only verifies the named classes; --trace writes the trees") {
+  const std::string scan = corpus() + "/mug_cylindrical_000.pcd";
+  const std::string trace = corpus() + "/trace.json";
+  const auto r = runFclass("classify " + scan + " --json --no-timing --only mug,glass --trace " +
+                           trace);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["classes"].size() == 2);
+  CHECK(j["classes"][0]["class"] == "glass");
+  CHECK(j["classes"][1]["class"] == "mug");
+  const auto t = nlohmann::json::parse(fclass::test::readFile(trace));
+  CHECK(t.contains("mug"));
+  CHECK(t["mug"].contains("steps"));
+  const auto dot = runFclass("classify " + scan + " --only mug --trace " + corpus() + "/t.dot");
+  CHECK(dot.exit_code == 0);
+  CHECK(fclass::test::readFile(corpus() + "/t.dot").rfind("digraph verification {", 0) == 0);
+}
+
+TEST_CASE("classify reports bad input on one line with exit 2") {
+  const auto missing = runFclass("classify /nonexistent/scan.pcd");
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.err.find("/nonexistent/scan.pcd") != std::string::npos);
+  CHECK(std::count(missing.err.begin(), missing.err.end(), '\n') == 1);
+
+  const auto unknown = runFclass("classify " + corpus() + "/mug_cylindrical_000.pcd --only sofa");
+  CHECK(unknown.exit_code == 2);
+  CHECK(unknown.err.rfind("fclass: unknown class 'sofa'; known classes: airplane, bag, bed,", 0) ==
+        0);
+
+  const auto order = runFclass("classify " + corpus() + "/mug_cylindrical_000.pcd --order random");
+  CHECK(order.exit_code == 2);
+
+  const auto budget = runFclass("classify " + corpus() +
+                                "/chair_four_legs_000.pcd --json --no-timing --max-expansions 1");
+  REQUIRE(budget.exit_code == 0);
+  for (const auto& c : nlohmann::json::parse(budget.out)["classes"])
+    CHECK(c["verdict"] == "undecided");
+}
+
+TEST_CASE("classify reads the classes from --classes: a class is a YAML file") {
+  const fs::path dir = fs::path(corpus()) / "classes";
+  fs::create_directories(dir);
+  fs::copy_file(std::string(FCLASS_SOURCE_DIR) + "/classes.d/glass.yaml", dir / "glass.yaml",
+                fs::copy_options::overwrite_existing);
+  const auto r = runFclass("classify " + corpus() + "/mug_cylindrical_000.pcd --json --no-timing " +
+                           "--classes " + dir.string());
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["classes"].size() == 1);
+  CHECK(j["classes"][0]["class"] == "glass");
+}
