@@ -33,3 +33,5 @@ fclass_add_test_suite(cli_segment SOURCES cli/segment.cpp DEPS fclass::core nloh
 add_dependencies(test_cli_segment fclass)
 fclass_add_test_suite(cli_classify SOURCES cli/classify.cpp DEPS fclass::core nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_classify fclass)
+fclass_add_test_suite(cli_hypotheses SOURCES cli/hypotheses.cpp DEPS fclass::core nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_hypotheses fclass)

@@ -1,0 +1,62 @@
+// End-to-end tests of `fclass hypotheses` on a rendered mug with a visible handle.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/cli/run_fclass.h"
+
+namespace {
+const std::string kMug = std::string(FCLASS_SOURCE_DIR) + "/../shared/data/cad/mug_coffee_v1.pcd";
+}
+
+TEST_CASE("fclass hypotheses: JSON per part, best first") {
+  const fclass::test::RunResult r =
+      fclass::test::runFclass("hypotheses " + kMug + " --class mug --json");
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  CHECK(j["class"] == "mug");
+  REQUIRE(j["parts"].contains("container"));
+  REQUIRE(j["parts"].contains("handle"));
+  const nlohmann::json& handles = j["parts"]["handle"];
+  REQUIRE(!handles.empty());
+  CHECK(handles[0]["pattern"] == "two_sided");
+  CHECK(handles[0]["grade"].get<double>() > 0.5);
+  CHECK(handles[0]["primitives"].size() == 1);
+  for (size_t i = 1; i < handles.size(); ++i)
+    CHECK(handles[i]["grade"].get<double>() <= handles[i - 1]["grade"].get<double>());
+  const nlohmann::json& containers = j["parts"]["container"];
+  REQUIRE(!containers.empty());
+  CHECK(containers[0]["grade"].get<double>() > 0.5);
+  // without --verbose only accepted hypotheses, with no reasons
+  for (const auto& h : handles) CHECK_FALSE(h.contains("rejection"));
+}
+
+TEST_CASE("fclass hypotheses: --verbose lists rejected hypotheses with their reasons") {
+  const fclass::test::RunResult r =
+      fclass::test::runFclass("hypotheses " + kMug + " --class mug --json --verbose");
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  int rejected = 0;
+  for (const auto& h : j["parts"]["handle"]) {
+    CHECK(h.contains("measurements"));
+    if (h.contains("rejection")) {
+      ++rejected;
+      CHECK(h["grade"].get<double>() == 0.0);
+      CHECK(!h["rejection"].get<std::string>().empty());
+    }
+  }
+  CHECK(rejected > 0);
+}
+
+TEST_CASE("fclass hypotheses: an unknown class or a missing scan exits 2 with one line") {
+  fclass::test::RunResult r = fclass::test::runFclass("hypotheses " + kMug + " --class nosuch");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err ==
+        "fclass: unknown class 'nosuch' (known: airplane, bag, bed, chair, glass, hanger, mug, "
+        "plate, rolling_pin, table, umbrella)\n");
+  r = fclass::test::runFclass("hypotheses /nonexistent.pcd --class mug");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "fclass: /nonexistent.pcd: no such file\n");
+  r = fclass::test::runFclass("hypotheses " + kMug);
+  CHECK(r.exit_code == 2);
+}
