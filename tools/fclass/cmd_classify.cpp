@@ -6,20 +6,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "engine/core/error.h"
-#include "engine/io/scan_reader.h"
-#include "engine/model/bundled_paths.h"
-#include "engine/model/model_library.h"
-#include "engine/parts/segment_scan.h"
-#include "engine/recognizers/builtin_catalog.h"
 #include "engine/report/classification_json.h"
 #include "engine/report/classification_table.h"
 #include "engine/search/classifier.h"
+#include "tools/fclass/classify_pipeline.h"
 #include "tools/fclass/commands.h"
 
 namespace fclass::cli {
@@ -39,68 +34,38 @@ struct ClassifyArgs {
   bool no_timing = false;
 };
 
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
 double round1(double v) { return std::round(v * 10) / 10; }
 
 void runClassify(const ClassifyArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  const Catalog& catalog = builtinCatalog();
-  const ModelLibrary library =
-      loadModelLibrary({a.classes_dir.empty() ? bundledClassesDir() : a.classes_dir,
-                        a.patterns_dir.empty() ? bundledPatternsDir() : a.patterns_dir},
-                       catalog);
-  std::vector<Diagnostic> unbuilt;
-  for (const ClassModel& c : library.classes) {
-    if (!a.only.empty() && std::find(a.only.begin(), a.only.end(), c.name) == a.only.end())
-      continue;
-    for (Diagnostic& d : unimplementedComponents(c, catalog)) unbuilt.push_back(std::move(d));
-  }
-  if (!unbuilt.empty()) throw InputError(std::move(unbuilt));
+  const ModelLibrary library = loadRunnableLibrary(a.classes_dir, a.patterns_dir, a.only);
+  const double load_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
-  ReadOptions ro;
-  ro.units = a.units;
-  const Scan scan = readScan(a.scan, ro);
-  const double load_ms = msSince(t0);
-
-  const auto t1 = std::chrono::steady_clock::now();
-  SegmentOptions so;
-  so.lowlevel.up = parseUpVector(a.up);
-  SegmentedScan seg = segmentScan(scan, so);
-  if (seg.source.empty()) seg.source = a.scan;
-  const SpaceOracle space(scan, seg.sensor_to_object, so.oracle);
-  const double segment_ms = msSince(t1);
-
-  const auto t2 = std::chrono::steady_clock::now();
-  SearchOptions options;
-  options.ordering =
+  PipelineOptions options;
+  options.units = a.units;
+  options.up = a.up;
+  options.search.ordering =
       a.order == "arbitrary" ? PartOrdering::kArbitrary : PartOrdering::kProbabilistic;
-  options.whole_object_tests = !a.no_whole_object_test;
-  options.max_expansions = a.max_expansions;
-  const Classification result = classify(library, catalog, seg, &space, options, a.only);
-  const double classify_ms = msSince(t2);
+  options.search.whole_object_tests = !a.no_whole_object_test;
+  options.search.max_expansions = a.max_expansions;
+  options.only = a.only;
+  options.trace = a.trace;
+  const PipelineResult r = classifyFile(a.scan, library, options);
 
-  if (!a.trace.empty()) {
-    std::ofstream out(a.trace, std::ios::binary);
-    const bool dot = a.trace.size() > 4 && a.trace.substr(a.trace.size() - 4) == ".dot";
-    out << (dot ? traceToDot(result) : traceToJson(result).dump(2) + "\n");
-    if (!out) throw InputError(SourceLocation{a.trace, 0, 0}, "cannot write the trace");
-  }
   if (a.json) {
-    nlohmann::json j = classificationToJson(result, seg);
+    nlohmann::json j = classificationToJson(r.classification, r.segmented);
     if (!a.no_timing)
-      j["timing_ms"] = {{"load", round1(load_ms)},
-                        {"segment", round1(segment_ms)},
-                        {"classify", round1(classify_ms)},
-                        {"total", round1(msSince(t0))}};
+      j["timing_ms"] = {{"load", round1(load_ms + r.read_ms)},
+                        {"segment", round1(r.segment_ms)},
+                        {"classify", round1(r.classify_ms)},
+                        {"total", round1(load_ms + r.read_ms + r.segment_ms + r.classify_ms)}};
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << classificationTable(result, seg);
+    std::cout << classificationTable(r.classification, r.segmented);
     if (!a.no_timing)
-      std::printf("time: load %.1f ms, segment %.1f ms, classify %.1f ms\n", load_ms, segment_ms,
-                  classify_ms);
+      std::printf("time: load %.1f ms, segment %.1f ms, classify %.1f ms\n", load_ms + r.read_ms,
+                  r.segment_ms, r.classify_ms);
   }
 }
 

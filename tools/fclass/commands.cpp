@@ -10,6 +10,7 @@ const std::vector<AddCommand>& commandManifest() {
       addSegmentCommand,
       addHypothesesCommand,
       addClassifyCommand,
+      addBatchCommand,
   };
   return manifest;
 }

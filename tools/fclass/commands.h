@@ -18,5 +18,6 @@ void addSynthCommand(CLI::App& app);
 void addSegmentCommand(CLI::App& app);
 void addHypothesesCommand(CLI::App& app);
 void addClassifyCommand(CLI::App& app);
+void addBatchCommand(CLI::App& app);
 
 }  // namespace fclass::cli
