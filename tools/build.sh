@@ -27,7 +27,8 @@ if [ "$fuzz" = ON ]; then
   targets+=(--target model_loader_fuzzer)
 fi
 build_type=Release
-[ "$sanitize" = ON ] && build_type=Debug
+# Sanitized code runs optimized (-O2 -g): the real-data suites segment ~120 scans.
+[ "$sanitize" = ON ] && build_type=RelWithDebInfo
 [ "$fuzz" = ON ] && build_type=RelWithDebInfo
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=$build_type -DFCLASS_SANITIZE=$sanitize \
   -DFCLASS_FUZZ=$fuzz "${extra[@]}" >/dev/null
