@@ -16,29 +16,12 @@
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/io/manifest_reader.h"
 #include "engine/io/scan_reader.h"
 #include "engine/lowlevel/low_level.h"
 #include "engine/report/image.h"
 
 namespace {
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
 
 void picture(const fclass::Scan& scan, const fclass::LowLevelResult& r, const std::string& path) {
   if (!scan.organized()) return;
@@ -75,14 +58,14 @@ int main(int argc, char** argv) {
   std::string png_dir;
   if (argc >= 4 && std::string(argv[2]) == "--png") png_dir = argv[3];
   if (!png_dir.empty()) std::filesystem::create_directories(png_dir);
-  std::ifstream in(manifest);
-  if (!in) {
-    std::cerr << manifest << ": cannot open\n";
+  fclass::Manifest rows;
+  try {
+    rows = fclass::readManifest(manifest, {"file"});
+  } catch (const fclass::InputError& e) {
+    std::cerr << e.what() << "\n";
     return 2;
   }
-  const std::filesystem::path base = std::filesystem::path(manifest).parent_path();
-  std::string line;
-  std::getline(in, line);
+  const std::filesystem::path base = rows.folder;
   const std::regex table_re(
       R"((table_n|floor_n)=\(([-0-9.]+) ([-0-9.]+) ([-0-9.]+)\)( d=([-0-9.]+))?)");
   const std::regex pts_re(R"(object_pts=(\d+))");
@@ -92,11 +75,9 @@ int main(int argc, char** argv) {
               "ang°", "d_err", "obj", "ref", "ratio", "clu", "reg", "con/occ/dis", "ms");
   int n = 0, found = 0, failed = 0, angle_bad = 0;
   double total_ms = 0;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const auto cols = splitCsv(line);
-    if (cols.size() < 8) continue;
-    const std::string file = cols[0], units = cols[4], up = cols[5], notes = cols[7];
+  for (const fclass::ManifestRow& row : rows.rows) {
+    const std::string file = row.get("file"), units = row.get("units", "m"),
+                      up = row.get("up", "ground"), notes = row.get("notes");
     ++n;
     try {
       fclass::ReadOptions ro;

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/io/manifest_reader.h"
 #include "engine/io/scan_reader.h"
 #include "engine/parts/segment_scan.h"
 #include "engine/parts/segmentation_score.h"
@@ -35,44 +36,16 @@ struct Job {
   std::set<int> ignored_labels;  ///< truth labels that are no object part (the floor)
 };
 
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      out.push_back(cur);
-      cur.clear();
-    } else if (c != '\r') {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
 std::vector<Job> readManifest(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw fclass::InputError(path + ": cannot open the manifest");
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> head = splitCsv(line);
-  std::map<std::string, size_t> col;
-  for (size_t i = 0; i < head.size(); ++i) col[head[i]] = i;
-  if (!col.count("file")) throw fclass::InputError(path + ": no 'file' column");
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  const fclass::Manifest m = fclass::readManifest(path, {"file"});
   std::vector<Job> jobs;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const std::vector<std::string> f = splitCsv(line);
-    auto get = [&](const char* k, const char* def) {
-      return col.count(k) && col[k] < f.size() && !f[col[k]].empty() ? f[col[k]] : std::string(def);
-    };
-    Job job{(dir / get("file", "")).string(), get("units", "m"), get("up", "ground"), {}};
+  for (const fclass::ManifestRow& row : m.rows) {
+    Job job{(std::filesystem::path(m.folder) / row.get("file")).string(),
+            row.get("units", "m"),
+            row.get("up", "ground"),
+            {}};
     // `fclass synth` notes list the label names: "parts=0:seat 1:leg ... 6:floor".
-    const std::string notes = get("notes", "");
+    const std::string notes = row.get("notes");
     static const std::regex floor_label("([0-9]+):floor\\b");
     for (auto it = std::sregex_iterator(notes.begin(), notes.end(), floor_label);
          it != std::sregex_iterator(); ++it)
