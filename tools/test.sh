@@ -8,4 +8,5 @@ tools/build.sh "$@"
 dir=build
 for arg in "$@"; do [ "$arg" = --sanitize ] && dir=build-asan; done
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0"
 ctest --test-dir "$dir" --output-on-failure -j "$(nproc)"
