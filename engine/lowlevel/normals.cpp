@@ -167,8 +167,17 @@ void NormalEstimator::buildIntegral(int u0, int u1, int v0, int v1) {
   }
 }
 
-bool NormalEstimator::computeOne(int i, bool integral, Eigen::Vector3f* normal,
-                                 float* curvature) const {
+int NormalEstimator::windowRadius(double range) const {
+  if (!neighbours_.organized()) return 0;
+  const int wmin = options_.normal_min_window, wmax = options_.normal_max_window;
+  if (!(pitch_ > 0)) return wmax;
+  const double px = options_.normal_radius / (range * pitch_);
+  return px <= wmin ? wmin : px >= wmax ? wmax : static_cast<int>(px + 0.5);
+}
+
+bool NormalEstimator::computeOne(int i, bool integral, Eigen::Vector3f* normal, float* curvature,
+                                 int* window) const {
+  *window = 0;
   const Eigen::Vector3f& p = scan_.points[i];
   if (Scan::isHole(p)) return false;
   if (!neighbours_.organized()) {
@@ -185,12 +194,9 @@ bool NormalEstimator::computeOne(int i, bool integral, Eigen::Vector3f* normal,
   const int w = scan_.width;
   const int u = i % w, v = i / w;
   const double r = ranges_[i];
-  const int wmin = options_.normal_min_window, wmax = options_.normal_max_window;
-  int win = wmax;
-  if (pitch_ > 0) {
-    const double px = options_.normal_radius / (r * pitch_);
-    win = px <= wmin ? wmin : px >= wmax ? wmax : static_cast<int>(px + 0.5);
-  }
+  const int wmin = options_.normal_min_window;
+  const int win = windowRadius(r);
+  *window = win;
   const std::size_t stride = static_cast<std::size_t>(bw_ + 1);
   auto jat = [&](int bu, int bv) { return jump_integral_[bv * stride + bu]; };
   // Next to a depth jump, shrink the window (down to half its size) until it holds no
@@ -263,12 +269,15 @@ void NormalEstimator::fill(const std::vector<int>& indices, bool integral,
   const float nan = std::numeric_limits<float>::quiet_NaN();
   if (field->normals.size() != n) field->normals.assign(n, Eigen::Vector3f::Constant(nan));
   if (field->curvature.size() != n) field->curvature.assign(n, nan);
+  if (field->window.size() != n) field->window.assign(n, 0);
   for (int i : indices) {
     Eigen::Vector3f normal;
     float curvature;
-    if (computeOne(i, integral, &normal, &curvature)) {
+    int window;
+    if (computeOne(i, integral, &normal, &curvature, &window)) {
       field->normals[i] = normal;
       field->curvature[i] = curvature;
+      field->window[i] = static_cast<std::uint8_t>(std::min(window, 255));
     }
   }
 }

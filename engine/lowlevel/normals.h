@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -18,6 +19,10 @@ struct NormalField {
   /// Per scan point: surface variation λ0 / (λ0 + λ1 + λ2) of the neighbourhood
   /// covariance (0 on a plane, up to 1/3); NaN where no normal.
   std::vector<float> curvature;
+  /// Per scan point: radius (px) of the grid window the normal was estimated over on
+  /// organized scans (0 where no normal, and on unorganized scans). Normals are smoothed
+  /// over this scale, so it is also the half-width of the band a crease smears into.
+  std::vector<std::uint8_t> window;
 };
 
 /// Angular spacing (rad) between the rays of horizontally adjacent valid pixels of an
@@ -51,10 +56,14 @@ class NormalEstimator {
   /// 6 px, depth band), with no integral image.
   void computeSparse(const std::vector<int>& indices, NormalField* field) const;
 
+  /// Organized scans: the window radius (px) at `range` (m); 0 on unorganized scans.
+  int windowRadius(double range) const;
+
  private:
   void buildIntegral(int u0, int u1, int v0, int v1);
   void fill(const std::vector<int>& indices, bool integral, NormalField* field) const;
-  bool computeOne(int i, bool integral, Eigen::Vector3f* normal, float* curvature) const;
+  bool computeOne(int i, bool integral, Eigen::Vector3f* normal, float* curvature,
+                  int* window) const;
 
   const Scan& scan_;
   const std::vector<float>& ranges_;

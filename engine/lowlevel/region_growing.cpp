@@ -59,14 +59,28 @@ std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& rang
     for (int i = 0; i < n; ++i)
       if (label[i] >= 0 && sizes[label[i]] < options.min_region_points) label[i] = -1;
   };
-  auto dilate = [&] {
+  // Breadth-first dilation of the labelled points. Bounded: a point joins only within
+  // twice its normal window radius (hops) of a labelled point — a crease smears over
+  // one window radius either side (twice leaves room for noise and dropouts), so wider edge areas
+  // (a thin part whose every window spans its own sides) are not swallowed by the region next to
+  // them but grown on their own in step 4.
+  std::vector<int> hops;
+  auto dilate = [&](bool bounded) {
     queue.clear();
+    hops.assign(bounded ? n : 0, 0);
     for (int i = 0; i < n; ++i)
       if (label[i] >= 0) queue.push_back(i);
     for (std::size_t head = 0; head < queue.size(); ++head) {
       const int i = queue[head];
       neighbours.forEachDirect(i, [&](int j, int steps) {
         if (label[j] >= 0 || cluster_of[j] < 0 || !continuous(i, j, steps)) return;
+        if (bounded) {
+          const int reach = 2 * (field.window.empty() || field.window[j] == 0
+                                     ? options.normal_max_window
+                                     : static_cast<int>(field.window[j]));
+          if (hops[i] + 1 > reach) return;
+          hops[j] = hops[i] + 1;
+        }
         label[j] = label[i];
         queue.push_back(j);
       });
@@ -74,7 +88,7 @@ std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& rang
   };
   grow(true);
   dissolveSmall();
-  dilate();
+  dilate(true);
   // 4. Islands no core reached.
   grow(false);
   // Recount (dilation changed sizes), dissolve small islands and fill from neighbours.
@@ -82,7 +96,7 @@ std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& rang
   for (int i = 0; i < n; ++i)
     if (label[i] >= 0) ++sizes[label[i]];
   dissolveSmall();
-  dilate();
+  dilate(false);
   // Points reachable but without normals can only be joined by dilation; the rest stay -1.
 
   // Renumber: by cluster, then by first point index.

@@ -21,9 +21,13 @@ namespace fclass {
 /// 2. Cores smaller than min_region_points are dissolved.
 /// 3. The remaining points (edge bands, dissolved cores) join the nearest core by a
 ///    breadth-first dilation over depth-continuous links within their cluster, so a
-///    crease band splits down its middle and no region crosses a jump.
-/// 4. What no core reaches (islands behind jumps) is grown the same way ignoring the
-///    edge flags; islands smaller than min_region_points stay unlabelled (-1).
+///    crease band splits down its middle and no region crosses a jump. A point joins
+///    only within twice its normal window radius (px hops, NormalField::window) of a
+///    core: a crease band is narrower, and a thin part that is edge band all over (every
+///    window spans its own sides) must not be swallowed by the surface it stands on.
+/// 4. What no core reaches (islands behind jumps, thin parts) is grown the same way
+///    ignoring the edge flags; islands smaller than min_region_points are dissolved and
+///    filled from their neighbours by an unbounded dilation, the rest stay -1.
 ///
 /// Regions are ordered by cluster, then by first point index; their statistics
 /// (centroid, mean normal, curvature, range, edge counts) are filled in.

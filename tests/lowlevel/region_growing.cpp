@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <map>
 
 #include "engine/lowlevel/low_level.h"
 #include "tests/lowlevel/scenes.h"
@@ -111,4 +112,76 @@ TEST_CASE("a cylinder is one smooth region", "[lowlevel]") {
     if (s.hit[i] == 1 && pw.z() > 0.03 && pw.z() < 0.24) ++side;
   }
   CHECK(big[0]->point_indices.size() > 0.85 * side);
+}
+
+namespace {
+
+/// A 0.45 × 0.42 × 0.035 m plate at 0.45 m on four 3 × 3 cm legs inset 3 cm, with a
+/// 0.4 m tall, 2.5 cm thick plate standing on its back edge; seen from 1.7 m at ~30° down
+/// and 30° from the front, Kinect-like noise. Boxes: 0 seat, 1–4 legs, 5 back.
+fclass::test::SyntheticScene seatOnFourLegs() {
+  fclass::test::SyntheticScene s;
+  const double hx = 0.225, hy = 0.21, z0 = 0.45, t = 0.035, leg = 0.03, inset = 0.03;
+  s.boxes.push_back({{-hx, -hy, z0 - t}, {hx, hy, z0}});
+  for (int k = 0; k < 4; ++k) {
+    const double x = k % 2 ? hx - inset - leg : -hx + inset;
+    const double y = k / 2 ? hy - inset - leg : -hy + inset;
+    s.boxes.push_back({{x, y, 0.0}, {x + leg, y + leg, z0 - t}});
+  }
+  s.boxes.push_back({{-hx, hy - 0.025, z0}, {hx, hy, z0 + 0.4}});
+  s.eye = {-0.75, -1.3, 1.3};
+  s.target = {0.0, 0.0, 0.35};
+  s.noise_k = 1.5e-3;
+  s.dropout = 0.005;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a seat on four legs with a back: seat top, back and each leg apart", "[lowlevel]") {
+  auto scene = seatOnFourLegs();
+  const fclass::Scan scan = scene.render();
+  const auto r = fclass::runLowLevel(scan, LowLevelOptions{});
+  const Eigen::Matrix3d rot = scene.rotation();
+  // Truth part of each point: 0 seat top, 1–4 legs (below the seat by 3 cm or more, so
+  // the band a region may legitimately spill into is not counted), 5 back front face.
+  std::vector<int> part(scan.points.size(), -1);
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    if (scene.hit[i] <= 0 || r.region_of[i] < 0) continue;
+    const Eigen::Vector3d pw = rot * scan.points[i].cast<double>() + scene.eye;
+    const int box = scene.hit[i] - 1;
+    if (box == 0 && pw.z() > 0.445 && pw.y() < 0.15) part[i] = 0;
+    if (box >= 1 && box <= 4 && pw.z() < 0.38) part[i] = box;
+    if (box == 5 && pw.y() < 0.19 && pw.z() > 0.5) part[i] = 5;
+  }
+  // The region holding most of each part, and its share of the part.
+  std::map<int, std::map<int, int>> count;  // part -> region -> points
+  std::map<int, int> total;
+  for (std::size_t i = 0; i < part.size(); ++i)
+    if (part[i] >= 0) ++count[part[i]][r.region_of[i]], ++total[part[i]];
+  auto majority = [&](int p) {
+    int best = -1, n = 0;
+    for (const auto& [region, c] : count[p])
+      if (c > n) best = region, n = c;
+    return best;
+  };
+  REQUIRE(total[0] > 2000);
+  REQUIRE(total[5] > 2000);
+  const int seat = majority(0), back = majority(5);
+  CHECK(seat != back);
+  CHECK(count[0][seat] > 0.9 * total[0]);
+  CHECK(count[5][back] > 0.9 * total[5]);
+  int legs_seen = 0;
+  for (int leg = 1; leg <= 4; ++leg) {
+    if (total[leg] < 150) continue;  // hidden behind another leg
+    ++legs_seen;
+    const int g = majority(leg);
+    INFO("leg " << leg << ": " << total[leg] << " points, " << count[leg][g] << " in region " << g);
+    CHECK(g != seat);
+    CHECK(g != back);
+    // A box leg shows two faces at 90°, so it may be two regions, but neither is the
+    // seat's or the back's.
+    CHECK(count[leg][seat] + count[leg][back] < 0.1 * total[leg]);
+  }
+  CHECK(legs_seen >= 3);
 }
