@@ -29,7 +29,7 @@ struct Unit {
 /// "l", "ml", "deg", "rad", "1"), or nullopt when unknown.
 std::optional<Unit> findUnit(const std::string& symbol);
 
-/// All unit symbols of one dimension, in table order (for messages and schemas).
+/// All unit symbols of one dimension, in declaration order (for messages and schemas).
 std::vector<std::string> unitSymbols(Dimension d);
 
 /// All known unit symbols.

@@ -1,4 +1,4 @@
-// The support plane (floor or table) under the object, and the up vector.
+// The support plane (floor or a board) under the object, and the up vector.
 #pragma once
 
 #include <vector>

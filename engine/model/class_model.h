@@ -53,7 +53,7 @@ struct WholeObjectTestModel {
 };
 
 struct ClassModel {
-  std::string name;              ///< e.g. "chair"
+  std::string name;              ///< the class name from the file, e.g. "bench"
   std::string primary_function;  ///< e.g. "sittability"
   std::string description;
   double prior = 0.1;            ///< P(R+)

@@ -14,7 +14,7 @@
 
 namespace fclass {
 
-/// The support plane (ground / table top) found in the scan.
+/// The support plane (ground or a board) found in the scan.
 struct GroundInfo {
   bool found = false;  ///< false: no plane found; the object frame then comes from `up`
   /// Unit plane normal in the sensor frame, pointing to the sensor's side (= object +z).

@@ -1,5 +1,5 @@
 // central_axis: a possibly deformed stick that unifies the other parts of a symmetric object (a
-// fuselage, an umbrella shaft), paper 4.3.1.
+// fuselage, a canopy shaft), paper 4.3.1.
 #pragma once
 
 #include "engine/model/component_spec.h"

@@ -1,4 +1,4 @@
-// off_ground_support: two wings of the same size and surface sharing a normal (an airplane's
+// off_ground_support: two wings of the same size and surface sharing a normal (a plane model's
 // wings), paper 4.3.1.
 #pragma once
 

@@ -1,5 +1,5 @@
-// all_connected_to: whole-object test that every found part is connected to one hub part (an
-// airplane's fuselage, paper 5.5).
+// all_connected_to: whole-object test that every found part is connected to one hub part (a
+// fuselage, paper 5.5).
 #pragma once
 
 #include "engine/model/component_spec.h"

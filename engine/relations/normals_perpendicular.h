@@ -1,4 +1,4 @@
-// normals_perpendicular: the surface normals of two plate parts are at right angles (airplane wings
+// normals_perpendicular: the surface normals of two plate parts are at right angles (wings
 // and vertical stabilizer, paper 4.3.2).
 #pragma once
 

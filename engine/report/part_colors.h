@@ -2,7 +2,7 @@
 //
 // Part i gets kPartPalette[i % 12] (12 well-separated hues, ColorBrewer "Paired"
 // reordered so that neighbouring ids differ strongly), darkened by 25% on every second
-// pass through the table (ids 12–23), 50% on the third, and so on. The support plane is
+// pass through the palette (ids 12–23), 50% on the third, and so on. The support plane is
 // grey (128, 128, 128); object/clutter points that belong to no part are light grey
 // (200, 200, 200); other returns (background) are dark grey (60, 60, 60); holes black.
 #pragma once

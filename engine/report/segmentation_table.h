@@ -1,4 +1,4 @@
-// The human-readable table of a segmented scan (`fclass segment` without --json).
+// The human-readable listing of a segmented scan (`fclass segment` without --json).
 #pragma once
 
 #include <string>

@@ -91,7 +91,7 @@ SensorOptions SensorOptions::noiseless() const {
 
 namespace {
 
-// The numeric fields, by name (one table instead of a chain of comparisons).
+// The numeric fields, by name (one list instead of a chain of comparisons).
 const std::vector<std::pair<std::string, double SensorOptions::*>>& numericFields() {
   static const std::vector<std::pair<std::string, double SensorOptions::*>> fields = {
       {"fx", &SensorOptions::fx},

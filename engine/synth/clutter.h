@@ -1,4 +1,4 @@
-// Clutter for the paper's Table 2 experiment: sticks lying on the floor around an object.
+// Clutter for the paper's clutter experiment: sticks lying on the floor around an object.
 #pragma once
 
 #include <Eigen/Geometry>
