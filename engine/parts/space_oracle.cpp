@@ -227,17 +227,7 @@ SpaceCensus SpaceOracle::censusBox(const Eigen::Vector3d& center, const Eigen::M
         const Eigen::Vector3d f((i + 0.5) / n[0] - 0.5, (j + 0.5) / n[1] - 0.5,
                                 (k + 0.5) / n[2] - 0.5);
         const Eigen::Vector3d p = center + axes * f.cwiseProduct(extents);
-        switch (query(p)) {
-          case SpaceState::kFree:
-            ++c.free;
-            break;
-          case SpaceState::kOccupied:
-            ++c.occupied;
-            break;
-          case SpaceState::kUnknown:
-            ++c.unknown;
-            break;
-        }
+        c.add(query(p));
       }
   return c;
 }
@@ -252,19 +242,7 @@ SpaceCensus SpaceOracle::censusCylinder(const Eigen::Vector3d& base, const Eigen
   const Eigen::Vector3d u = a.cross(t).normalized(), v = a.cross(u);
   const int nr = std::clamp(static_cast<int>(std::lround(2 * radius / step)), 1, 400);
   const int nh = std::clamp(static_cast<int>(std::lround(std::abs(height) / step)), 1, 400);
-  auto add = [&](const Eigen::Vector3d& p) {
-    switch (query(p)) {
-      case SpaceState::kFree:
-        ++c.free;
-        break;
-      case SpaceState::kOccupied:
-        ++c.occupied;
-        break;
-      case SpaceState::kUnknown:
-        ++c.unknown;
-        break;
-    }
-  };
+  auto add = [&](const Eigen::Vector3d& p) { c.add(query(p)); };
   for (int k = 0; k < nh; ++k) {
     const Eigen::Vector3d level = base + a * (height * (k + 0.5) / nh);
     int in_disc = 0;

@@ -30,6 +30,20 @@ struct PinholeIntrinsics {
 struct SpaceCensus {
   int free = 0, occupied = 0, unknown = 0;
   int total() const { return free + occupied + unknown; }
+  /// Counts one sample in state `s`.
+  void add(SpaceState s) {
+    switch (s) {
+      case SpaceState::kFree:
+        ++free;
+        break;
+      case SpaceState::kOccupied:
+        ++occupied;
+        break;
+      case SpaceState::kUnknown:
+        ++unknown;
+        break;
+    }
+  }
   double freeFraction() const { return total() ? double(free) / total() : 0.0; }
   double occupiedFraction() const { return total() ? double(occupied) / total() : 0.0; }
   double unknownFraction() const { return total() ? double(unknown) / total() : 0.0; }
