@@ -19,9 +19,9 @@ const std::string& corpus() {
         fs::temp_directory_path() / ("fclass_test_cli_classify_" + std::to_string(::getpid()));
     fs::remove_all(d);
     const std::string recipes = std::string(FCLASS_SOURCE_DIR) + "/tools/recipes/";
-    const auto r = runFclass("synth " + recipes + "chair_four_legs.yaml " + recipes +
-                             "mug_cylindrical.yaml --out " + d.string() +
-                             " --count 1 --seed 7 --quiet");
+    const auto r =
+        runFclass("synth " + recipes + "chair_four_legs.yaml " + recipes +
+                  "mug_cylindrical.yaml --out " + d.string() + " --count 1 --seed 7 --quiet");
     REQUIRE(r.exit_code == 0);
     return d.string();
   }();
@@ -41,8 +41,8 @@ TEST_CASE("classify --json follows the contract and is reproducible byte for byt
   CHECK(j.contains("classification"));
   REQUIRE(j["classes"].size() == 11);
   for (const auto& c : j["classes"]) {
-    CHECK((c["verdict"] == "accepted" || c["verdict"] == "rejected" ||
-           c["verdict"] == "undecided"));
+    CHECK(
+        (c["verdict"] == "accepted" || c["verdict"] == "rejected" || c["verdict"] == "undecided"));
     if (c["verdict"] != "accepted") CHECK(!c["reason"].get<std::string>().empty());
   }
   CHECK(j["classes"][0]["class"] == "airplane");  // class-name order
@@ -56,8 +56,8 @@ TEST_CASE("classify --json follows the contract and is reproducible byte for byt
 TEST_CASE("classify --only verifies the named classes; --trace writes the trees") {
   const std::string scan = corpus() + "/mug_cylindrical_000.pcd";
   const std::string trace = corpus() + "/trace.json";
-  const auto r = runFclass("classify " + scan + " --json --no-timing --only mug,glass --trace " +
-                           trace);
+  const auto r =
+      runFclass("classify " + scan + " --json --no-timing --only mug,glass --trace " + trace);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   REQUIRE(j["classes"].size() == 2);
@@ -86,10 +86,25 @@ TEST_CASE("classify reports bad input on one line with exit 2") {
   CHECK(order.exit_code == 2);
 
   const auto budget = runFclass("classify " + corpus() +
-                                "/chair_four_legs_000.pcd --json --no-timing --max-expansions 1");
+                                "/mug_cylindrical_000.pcd --json --no-timing --max-expansions 1");
   REQUIRE(budget.exit_code == 0);
-  for (const auto& c : nlohmann::json::parse(budget.out)["classes"])
-    CHECK(c["verdict"] == "undecided");
+  // One expansion decides nothing that needs a search: the classes with candidates for
+  // their first part run out of budget, the others are rejected without one.
+  const auto verdicts = nlohmann::json::parse(budget.out);
+  REQUIRE(verdicts["classes"].size() == 11);
+  int undecided = 0;
+  for (const auto& c : verdicts["classes"]) {
+    INFO(c["class"].get<std::string>());
+    CHECK(c["verdict"] != "accepted");
+    if (c["verdict"] == "undecided") {
+      ++undecided;
+      CHECK(c["reason"] == "search budget of 1 expansions exhausted");
+    } else {
+      CHECK(c["reason"].get<std::string>().find(": no hypothesis") != std::string::npos);
+    }
+    if (c["class"] == "mug") CHECK(c["verdict"] == "undecided");
+  }
+  CHECK(undecided >= 1);
 }
 
 TEST_CASE("classify reads the classes from --classes: a class is a YAML file") {
