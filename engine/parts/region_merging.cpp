@@ -28,6 +28,21 @@ bool MergeOptions::IsValid(std::string* why) const {
   if (!(two_sided_fraction > 0 && two_sided_fraction < 0.5))
     return fail("merge.two_sided_fraction = " + std::to_string(two_sided_fraction) +
                 " must be in (0, 0.5)");
+  if (!(faces_length_ratio > 0 && faces_length_ratio <= 1))
+    return fail("merge.faces_length_ratio = " + std::to_string(faces_length_ratio) +
+                " must be in (0, 1]");
+  if (!(tube_two_sided_junction_deg >= 0 && tube_two_sided_junction_deg <= tube_junction_deg))
+    return fail(
+        "merge.tube_two_sided_junction_deg = " + std::to_string(tube_two_sided_junction_deg) +
+        " must be in [0, merge.tube_junction_deg]");
+  if (!(tube_cut_spread >= 1))
+    return fail("merge.tube_cut_spread = " + std::to_string(tube_cut_spread) + " must be >= 1");
+  if (!(faces_length_growth >= 1))
+    return fail("merge.faces_length_growth = " + std::to_string(faces_length_growth) +
+                " must be >= 1");
+  if (!(faces_angle_deg > 0 && faces_angle_deg < 90))
+    return fail("merge.faces_angle_deg = " + std::to_string(faces_angle_deg) +
+                " must be in (0, 90)");
   if (min_part_points < 1)
     return fail("merge.min_part_points = " + std::to_string(min_part_points) + " must be >= 1");
   return true;
@@ -103,18 +118,49 @@ SurfaceShape shapeOf(const std::vector<Eigen::Vector3d>& points, const std::vect
   return sh;
 }
 
-/// Principal direction of the points of `idx` within `r` of `c`; zero when < 5 points.
-Eigen::Vector3d localDirection(const std::vector<Eigen::Vector3d>& points,
-                               const std::vector<int>& idx, const Eigen::Vector3d& c, double r) {
-  std::vector<Eigen::Vector3d> near;
-  for (int i : idx)
-    if ((points[i] - c).norm() <= r) near.push_back(points[i]);
-  if (near.size() < 5) return Eigen::Vector3d::Zero();
+/// Direction in which a piece leaves the junction point `c`: from `c` to the centroid of
+/// the piece's points within `r` of it (m, object frame). Zero when fewer than 5 points lie
+/// that close or their centroid sits on `c` (the piece surrounds the junction). Unlike a
+/// principal direction it stays along the piece when `r` is no larger than its width.
+Eigen::Vector3d outgoingDirection(const std::vector<Eigen::Vector3d>& points,
+                                  const std::vector<int>& idx, const Eigen::Vector3d& c, double r) {
   Eigen::Vector3d m = Eigen::Vector3d::Zero();
-  for (const auto& p : near) m += p;
-  m /= static_cast<double>(near.size());
+  int count = 0;
+  for (int i : idx)
+    if ((points[i] - c).norm() <= r) {
+      m += points[i];
+      ++count;
+    }
+  if (count < 5) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d d = m / count - c;
+  if (d.norm() < 0.2 * r) return Eigen::Vector3d::Zero();
+  return d.normalized();
+}
+
+/// RMS distance (m) of the points of `idx` within `r` of `c` from the line through `c`
+/// along the unit direction `d`: how wide the piece is where it leaves `c`.
+double lateralSpread(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& idx,
+                     const Eigen::Vector3d& c, const Eigen::Vector3d& d, double r) {
+  double sum = 0;
+  int count = 0;
+  for (int i : idx) {
+    const Eigen::Vector3d v = points[i] - c;
+    if (v.norm() > r) continue;
+    sum += (v - v.dot(d) * d).squaredNorm();
+    ++count;
+  }
+  return count > 0 ? std::sqrt(sum / count) : 0;
+}
+
+/// Principal (longest) axis of the points of `idx` (unit, object frame).
+Eigen::Vector3d principalAxis(const std::vector<Eigen::Vector3d>& points,
+                              const std::vector<int>& idx) {
+  const std::vector<int> sub = strided(idx, 400);
+  Eigen::Vector3d m = Eigen::Vector3d::Zero();
+  for (int i : sub) m += points[i];
+  m /= static_cast<double>(std::max<size_t>(1, sub.size()));
   Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (const auto& p : near) C += (p - m) * (p - m).transpose();
+  for (int i : sub) C += (points[i] - m) * (points[i] - m).transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
   return es.eigenvectors().col(2);
 }
@@ -173,7 +219,8 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     return *shape[g];
   };
   // Bent-stick continuation test; returns its cost (≥ 1, after every smooth merge) or -1.
-  auto tubeCost = [&](int ga, int gb, const std::vector<int>& u) -> double {
+  auto tubeCost = [&](int ga, int gb, const std::vector<int>& u,
+                      double max_junction_deg) -> double {
     if (pts[ga].size() < 8 || pts[gb].size() < 8) return -1;
     const SurfaceShape& sa = shapeOfGroup(ga);
     const SurfaceShape& sb = shapeOfGroup(gb);
@@ -181,8 +228,18 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     const double tmin = std::min(sa.thickness, sb.thickness);
     if (!(tmin > 0) || tmax > o.tube_thickness_ratio * tmin) return -1;
     const SurfaceShape su = shapeOf(points, u);
-    if (su.elongation < o.tube_elongation || su.thickness > o.tube_thickness_growth * tmax)
-      return -1;
+    if (su.elongation < o.tube_elongation) return -1;
+    if (su.thickness > o.tube_thickness_growth * tmax) {
+      // Not one continuing piece; perhaps two faces of one stick split at its crease: as
+      // long as each other, the union no longer than either and as thick as both.
+      const double lmax = std::max(sa.length, sb.length), lmin = std::min(sa.length, sb.length);
+      const bool side_by_side =
+          lmin >= o.faces_length_ratio * lmax && su.length <= o.faces_length_growth * lmax &&
+          directionAngle(principalAxis(points, pts[ga]), principalAxis(points, pts[gb])) <=
+              o.faces_angle_deg * M_PI / 180 &&
+          su.thickness <= o.tube_thickness_growth * (sa.thickness + sb.thickness);
+      return side_by_side ? 1.0 + 1e-6 + M_PI : -1;
+    }
     // Junctions: points of a next to b, grouped by proximity (a ring cut in two meets
     // itself twice); the straightest junction decides.
     const ClosestPair cp = closestPair(points, pts[ga], pts[gb], 300);
@@ -195,26 +252,36 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
           near.push_back((points[i] + points[j]) / 2);
           break;
         }
-    const double r = std::max(1.5 * tmax, 0.01);
+    const double r = std::max(tmax, 0.004);
     double angle = INFINITY;
     std::vector<char> done(near.size(), 0);
     for (size_t k = 0; k < near.size(); ++k) {
       if (done[k]) continue;
-      Eigen::Vector3d c = Eigen::Vector3d::Zero();
-      int members_near = 0;
+      std::vector<Eigen::Vector3d> cut;
       for (size_t m = k; m < near.size(); ++m)
         if (!done[m] && (near[m] - near[k]).norm() <= r) {
           done[m] = 1;
-          c += near[m];
-          ++members_near;
+          cut.push_back(near[m]);
         }
-      c /= members_near;
-      const Eigen::Vector3d da = localDirection(points, pts[ga], c, r);
-      const Eigen::Vector3d db = localDirection(points, pts[gb], c, r);
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (const auto& q : cut) c += q;
+      c /= static_cast<double>(cut.size());
+      // A continuation leaves the junction in opposite directions on the two sides...
+      const Eigen::Vector3d da = outgoingDirection(points, pts[ga], c, r);
+      const Eigen::Vector3d db = outgoingDirection(points, pts[gb], c, r);
       if (da.isZero() || db.isZero()) continue;
-      angle = std::min(angle, directionAngle(da, db));
+      // ... and the junction is a cross-section of both: neither piece is much wider
+      // there than the cut (a bar met in its middle by a post is).
+      double cut_spread = 0;
+      for (const auto& q : cut) cut_spread += (q - c).squaredNorm();
+      cut_spread = std::sqrt(cut_spread / static_cast<double>(cut.size()));
+      const double allowed_spread = o.tube_cut_spread * cut_spread + o.noise_rms;
+      if (lateralSpread(points, pts[ga], c, da, r) > allowed_spread ||
+          lateralSpread(points, pts[gb], c, db, r) > allowed_spread)
+        continue;
+      angle = std::min(angle, std::acos(std::clamp(-da.dot(db), -1.0, 1.0)));
     }
-    if (!(angle <= o.tube_junction_deg * M_PI / 180)) return -1;
+    if (!(angle <= max_junction_deg * M_PI / 180)) return -1;
     return 1.0 + 1e-6 + angle;
   };
   // Cache of evaluated candidate unions: cost (< 0: rejected).
@@ -229,10 +296,10 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     const double allowed =
         std::max(o.noise_rms, o.rms_growth * std::max(surf[ga].rms, surf[gb].rms));
     double cost = s.rms / std::max(allowed, 1e-12);
-    if (twoSided(s, points, normals, u, o))
-      cost = -1;  // two sides of a wall: never one part
+    if (twoSided(s, points, normals, u, o))  // a wall's two sides, or a tube bent round
+      cost = tubeCost(ga, gb, u, o.tube_two_sided_junction_deg);
     else if (s.rms > allowed)
-      cost = tubeCost(ga, gb, u);
+      cost = tubeCost(ga, gb, u, o.tube_junction_deg);
     cache[{ga, gb}] = {cost, s};
     return {cost, s};
   };

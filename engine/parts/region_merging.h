@@ -7,7 +7,8 @@
 // about as well as it fits each group, and the union's normals do not face both away
 // from and toward its axis (the two sides of a thin wall) — or their union is one bent
 // stick: elongated, of the thickness of both pieces, which meet at a shallow angle (a
-// handle that region growing cut at its crease-like rim). Occluded and disconnected
+// handle that region growing cut at its crease-like rim) or two faces of one stick side
+// by side (a square-section leg seen across its edge). Occluded and disconnected
 // edges are never merged across.
 #pragma once
 
@@ -46,8 +47,24 @@ struct MergeOptions {
   /// the union is at most `tube_thickness_growth` times thicker than the thicker piece...
   double tube_thickness_ratio = 2.0;
   double tube_thickness_growth = 1.3;
-  /// ... and the pieces' directions near their junction differ by at most this (deg).
+  /// ... and the pieces leave their junction in directions at most this far from
+  /// opposite (deg).
   double tube_junction_deg = 45;
+  /// ... or at most this (deg) when the union's normals face both away from and toward
+  /// its fitted axis: a handle bent round, seen from outside, looks so, and so do a
+  /// wall's two sides, which must stay apart.
+  double tube_two_sided_junction_deg = 25;
+  /// ... and, near the junction, neither piece spreads sideways more than this many times
+  /// the junction cut does (plus `noise_rms`): the cut is a cross-section of both.
+  double tube_cut_spread = 1.6;
+  /// Two faces of one stick (split at its crease, side by side along their length) merge
+  /// when the shorter is at least `faces_length_ratio` of the longer, their principal
+  /// axes differ by at most `faces_angle_deg` (deg), the union is still
+  /// `tube_elongation` elongated, at most `faces_length_growth` times longer than the
+  /// longer face and at most `tube_thickness_growth` times as thick as both together.
+  double faces_length_ratio = 0.6;
+  double faces_length_growth = 1.15;
+  double faces_angle_deg = 30;
 
   bool IsValid(std::string* why) const;
 };

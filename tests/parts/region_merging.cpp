@@ -103,3 +103,108 @@ TEST_CASE("small regions join their connected neighbour, isolated ones are dropp
   CHECK_FALSE(bad.IsValid(&why));
   CHECK(why.find("merge.rms_growth") != std::string::npos);
 }
+
+namespace {
+
+// The camera-facing half (+z) of a tube of radius `rho` whose centre line is
+// c(s) for s in [s0, s1] (m), sampled every 1.5 mm; normals point out of the tube.
+template <typename Centre, typename Tangent>
+void tubeHalf(Scene& s, Centre c, Tangent t, double s0, double s1, double rho) {
+  std::vector<Eigen::Vector3d> p, q;
+  for (double u = s0; u <= s1 + 1e-9; u += 0.0015) {
+    const Eigen::Vector3d tan = t(u).normalized();
+    Eigen::Vector3d side = tan.cross(Eigen::Vector3d::UnitZ());
+    if (side.norm() < 1e-9) side = Eigen::Vector3d::UnitX();
+    side.normalize();
+    const Eigen::Vector3d up = side.cross(tan).normalized();
+    for (double a = -M_PI / 2; a <= M_PI / 2 + 1e-9; a += 0.0015 / rho) {
+      const Eigen::Vector3d nrm = std::cos(a) * up + std::sin(a) * side;
+      p.push_back(c(u) + rho * nrm);
+      q.push_back(nrm);
+    }
+  }
+  s.add(p, q);
+}
+
+// Half of a handle: the ring of radius R about the z axis through (0, 0, 0), in the x-y
+// plane, between angles a0 and a1 (rad).
+void ringPiece(Scene& s, double R, double a0, double a1, double rho) {
+  tubeHalf(
+      s, [R](double a) { return Eigen::Vector3d(R * std::cos(a), R * std::sin(a), 0); },
+      [](double a) { return Eigen::Vector3d(-std::sin(a), std::cos(a), 0); }, a0 * R, a1 * R, rho);
+}
+
+// A straight tube from `from` to `to`.
+void straightTube(Scene& s, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double rho) {
+  const Eigen::Vector3d d = (to - from).normalized();
+  tubeHalf(
+      s, [from, d](double u) { return Eigen::Vector3d(from + u * d); }, [d](double) { return d; },
+      0, (to - from).norm(), rho);
+}
+
+}  // namespace
+
+TEST_CASE("a handle cut in two across its bend is one part again") {
+  Scene s;
+  // A C-shaped handle: 3 cm ring radius, 7 mm tube radius, cut at its middle.
+  ringPiece(s, 0.03, -1.4, 0.0, 0.007);
+  ringPiece(s, 0.03, 0.0, 1.4, 0.007);
+  const std::vector<RegionLink> links = {{0, 1, Connection::kConnected, 20, -1}};
+  const auto groups = mergeRegions(s.points, s.normals, s.regions, links);
+  REQUIRE(groups.size() == 1);
+  CHECK(groups[0] == std::vector<int>{0, 1});
+}
+
+TEST_CASE("sticks meeting at a right angle or a post under a bar stay apart") {
+  SECTION("an L") {
+    Scene s;
+    straightTube(s, {0, 0, 0}, {0.25, 0, 0}, 0.012);
+    straightTube(s, {0, 0.001, 0}, {0, 0.25, 0}, 0.012);
+    const std::vector<RegionLink> links = {{0, 1, Connection::kConnected, 20, -1}};
+    CHECK(mergeRegions(s.points, s.normals, s.regions, links).size() == 2);
+  }
+  SECTION("a T: the bar is much wider at the junction than the cut") {
+    Scene s;
+    straightTube(s, {-0.2, 0, 0}, {0.2, 0, 0}, 0.012);
+    straightTube(s, {0, 0.013, 0}, {0, 0.3, 0}, 0.012);
+    const std::vector<RegionLink> links = {{0, 1, Connection::kConnected, 20, -1}};
+    CHECK(mergeRegions(s.points, s.normals, s.regions, links).size() == 2);
+  }
+}
+
+TEST_CASE("two faces of a square stick, split at its edge, merge; two faces of a box do not") {
+  auto faces = [](double length, double width) {
+    Scene s;
+    // Top face (z = width/2, normal +z) and front face (y = -width/2, normal -y) of a bar
+    // along x, sharing the edge y = -width/2, z = width/2.
+    std::vector<Eigen::Vector3d> top, front;
+    for (double x = 0; x <= length + 1e-9; x += 0.002)
+      for (double v = 0; v <= width + 1e-9; v += 0.002) {
+        top.push_back({x, -width / 2 + v, width / 2});
+        front.push_back({x, -width / 2, width / 2 - v});
+      }
+    s.add(top, std::vector<Eigen::Vector3d>(top.size(), Eigen::Vector3d::UnitZ()));
+    s.add(front, std::vector<Eigen::Vector3d>(front.size(), -Eigen::Vector3d::UnitY()));
+    return s;
+  };
+  const std::vector<RegionLink> links = {{0, 1, Connection::kConnected, 100, -1}};
+  const Scene bar = faces(0.4, 0.03);
+  CHECK(mergeRegions(bar.points, bar.normals, bar.regions, links).size() == 1);
+  const Scene box = faces(0.2, 0.2);
+  CHECK(mergeRegions(box.points, box.normals, box.regions, links).size() == 2);
+}
+
+TEST_CASE("merge options outside their ranges are named") {
+  std::string why;
+  MergeOptions o;
+  o.tube_two_sided_junction_deg = 60;
+  CHECK_FALSE(o.IsValid(&why));
+  CHECK(why ==
+        "merge.tube_two_sided_junction_deg = 60.000000 must be in [0, "
+        "merge.tube_junction_deg]");
+  o = MergeOptions{};
+  o.faces_angle_deg = 95;
+  CHECK_FALSE(o.IsValid(&why));
+  CHECK(why == "merge.faces_angle_deg = 95.000000 must be in (0, 90)");
+  CHECK(MergeOptions{}.IsValid(&why));
+}
