@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/manifest_reader.h"
 #include "engine/io/scan_reader.h"
 #include "engine/parts/segment_scan.h"
 
@@ -22,38 +23,12 @@ struct Row {
   std::string file, category, handle_visible, units, up, notes;
 };
 
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      out.push_back(cur);
-      cur.clear();
-    } else if (c != '\r') {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
 std::vector<Row> manifest(const std::string& dir) {
-  std::ifstream in(dir + "/manifest.csv");
+  const Manifest m = readManifest(dir + "/manifest.csv", {"file"});
   std::vector<Row> rows;
-  std::string line;
-  if (!std::getline(in, line)) return rows;
-  std::map<std::string, size_t> col;
-  const auto head = splitCsv(line);
-  for (size_t i = 0; i < head.size(); ++i) col[head[i]] = i;
-  while (std::getline(in, line)) {
-    const auto f = splitCsv(line);
-    auto get = [&](const char* k) { return col.count(k) && col[k] < f.size() ? f[col[k]] : ""; };
-    rows.push_back({dir + "/" + get("file"), get("category"), get("handle_visible"), get("units"),
-                    get("up"), get("notes")});
-  }
+  for (const ManifestRow& r : m.rows)
+    rows.push_back({dir + "/" + r.get("file"), r.get("category"), r.get("handle_visible"),
+                    r.get("units"), r.get("up"), r.get("notes")});
   return rows;
 }
 
@@ -73,8 +48,13 @@ int objectPoints(const SegmentedScan& s) {
 
 /// The handle test: the body is the largest part of the object cluster that is a deformed
 /// plate or in a container; some other part (not in the body's container) lies
-/// outside the body's cylinder and within 1.5 cm of it.
-std::string handleProblem(const SegmentedScan& s) {
+/// outside the body's cylinder and within 1.5 cm of it; those parts are the handle.
+struct HandleCheck {
+  std::string problem;       ///< empty when a body and at least one handle part exist
+  std::vector<int> handles;  ///< parts that may be the handle
+};
+
+HandleCheck checkHandle(const SegmentedScan& s) {
   auto containerOf = [&](int part) -> const Container* {
     for (const Container& c : s.containers)
       if (std::find(c.parts.begin(), c.parts.end(), part) != c.parts.end()) return &c;
@@ -87,7 +67,7 @@ std::string handleProblem(const SegmentedScan& s) {
         (body < 0 || p.point_indices.size() > s.parts[body].point_indices.size()))
       body = p.id;
   }
-  if (body < 0) return "no deformed plate or container in the object";
+  if (body < 0) return {"no deformed plate or container in the object", {}};
   const Container* bc = containerOf(body);
   const std::vector<int> with_body = bc ? bc->parts : std::vector<int>{body};
   const PrimitivePart& b = s.parts[body];
@@ -97,16 +77,21 @@ std::string handleProblem(const SegmentedScan& s) {
   const Eigen::Vector3d center = axial ? b.quadric.center : b.centroid;
   const double radius = axial ? b.quadric.radius : 0.5 * b.extents[1];
   // Any cluster: a depth gap at the handle's roots may put it in a cluster of its own.
+  HandleCheck out;
   for (const PrimitivePart& p : s.parts) {
     if (std::find(with_body.begin(), with_body.end(), p.id) != with_body.end()) continue;
     Eigen::Vector3d d = p.centroid - center;
     d -= d.dot(axis) * axis;
     const PartRelation* r = s.relation(body, p.id);
     if (d.norm() > 1.15 * radius && r && r->min_distance < 0.015 && p.point_indices.size() >= 40)
-      return "";
+      out.handles.push_back(p.id);
   }
-  return "no separate handle part next to body " + std::to_string(body);
+  if (out.handles.empty())
+    out.problem = "no separate handle part next to body " + std::to_string(body);
+  return out;
 }
+
+std::string handleProblem(const SegmentedScan& s) { return checkHandle(s).problem; }
 
 const std::string kData = std::string(FCLASS_SOURCE_DIR) + "/../shared/data";
 
@@ -127,22 +112,28 @@ TEST_CASE("every real scan: no crash, ground found, an object with parts") {
   }
 }
 
-// The isolated object against the MOSD label's point count (notes: object_pts=N). Known
-// deviations come from the low level's clustering, not from the parts: occluded objects
-// split in two by their occluder (learn28_o3, learn31_o3: the largest piece is ~0.49 N)
-// and objects touching a neighbour (learn17_o3, learn25_o3: ~1.6-1.7 N). Reported, not
-// hidden: the case may fail without failing the suite.
-TEST_CASE("every real scan: the object cluster matches the labelled object", "[!mayfail]") {
+// The isolated object against the MOSD label's point count (notes: object_pts=N): within
+// [0.5, 1.6] N on all but a few scans. Known deviations come from the low level's
+// clustering, not from the parts: occluded objects split in two by their occluder
+// (learn28_o3, learn31_o3: the largest piece is ~0.49 N) and objects touching a neighbour
+// (learn17_o3, learn23_o4, learn25_o3: ~1.6-1.7 N). They are listed in the output; a
+// sixth deviating scan fails the case.
+TEST_CASE("every real scan: the object cluster matches the labelled object") {
   const std::regex object_pts("object_pts=([0-9]+)");
+  int labelled = 0;
+  std::vector<std::string> off;
   for (const Row& r : manifest(kData + "/real")) {
     std::smatch m;
     if (!std::regex_search(r.notes, m, object_pts)) continue;
-    INFO(r.file);
+    ++labelled;
     const double expected = std::stod(m[1]);
     const int n = objectPoints(segmentRow(r));
-    CHECK(n >= 0.5 * expected);
-    CHECK(n <= 1.6 * expected);
+    if (n < 0.5 * expected || n > 1.6 * expected)
+      off.push_back(r.file + ": " + std::to_string(n) + " object points, label " + m[1].str());
   }
+  for (const std::string& o : off) WARN(o);
+  CHECK(labelled >= 50);
+  CHECK(off.size() <= 5);
 }
 
 TEST_CASE("mugs with a visible handle: body one deformed plate or container, handle its own part") {
@@ -157,4 +148,15 @@ TEST_CASE("mugs with a visible handle: body one deformed plate or container, han
     }
   }
   CHECK(mugs >= 4);
+}
+
+TEST_CASE("a handle that region growing cut in two is one part: real stereo and CAD mugs") {
+  // tsm_mug: the stereo mug's handle, cut across its bend; mug_coffee_v1: a handle of
+  // square section, cut along its edge into two faces.
+  for (const std::string file : {"/real/pcl/tsm_mug.pcd", "/cad/mug_coffee_v1.pcd"}) {
+    INFO(file);
+    const HandleCheck h = checkHandle(segmentRow({kData + file, "mug", "yes", "m", "ground", ""}));
+    CHECK(h.problem == "");
+    CHECK(h.handles.size() == 1);
+  }
 }
