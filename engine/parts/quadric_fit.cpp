@@ -283,10 +283,14 @@ QuadricFit fitCylinder(const std::vector<Eigen::Vector3d>& all,
 
 QuadricFit fitCone(const std::vector<Eigen::Vector3d>& all,
                    const std::vector<Eigen::Vector3d>& normals, const QuadricFitOptions& o) {
+  if (all.size() < 7) return {};
+  return fitConeFrom(all, fitCylinder(all, normals, o), o);
+}
+
+QuadricFit fitConeFrom(const std::vector<Eigen::Vector3d>& all, const QuadricFit& cyl,
+                       const QuadricFitOptions& o) {
   QuadricFit q;
-  if (all.size() < 7) return q;
-  const QuadricFit cyl = fitCylinder(all, normals, o);
-  if (cyl.type != QuadricType::kCylinder) return q;
+  if (all.size() < 7 || cyl.type != QuadricType::kCylinder) return q;
   const std::vector<Eigen::Vector3d> pts = subsample(all, o.max_fit_points);
   CylinderParams cp;
   cp.a0 = cyl.axis;
@@ -317,11 +321,16 @@ QuadricFit fitCone(const std::vector<Eigen::Vector3d>& all,
 }
 
 QuadricFit fitEllipsoid(const std::vector<Eigen::Vector3d>& all, const QuadricFitOptions& o) {
+  if (all.size() < 10) return {};
+  return fitEllipsoidFrom(all, fitSphere(all, o), o);
+}
+
+QuadricFit fitEllipsoidFrom(const std::vector<Eigen::Vector3d>& all, const QuadricFit& sph,
+                            const QuadricFitOptions& o) {
   QuadricFit q;
   if (all.size() < 10) return q;
   const std::vector<Eigen::Vector3d> pts = subsample(all, o.max_fit_points);
   const Pca p = pca(pts);
-  const QuadricFit sph = fitSphere(pts, o);
   const double extent = largestExtent(pts);
   const Eigen::Vector3d c0 =
       sph.type == QuadricType::kSphere && sane(sph, extent, o) ? sph.center : p.mean;
@@ -367,8 +376,11 @@ QuadricFit fitEllipsoid(const std::vector<Eigen::Vector3d>& all, const QuadricFi
 std::vector<QuadricFit> fitQuadrics(const std::vector<Eigen::Vector3d>& pts,
                                     const std::vector<Eigen::Vector3d>& normals,
                                     const QuadricFitOptions& o) {
-  std::vector<QuadricFit> fits = {fitPlane(pts), fitSphere(pts, o), fitCylinder(pts, normals, o),
-                                  fitCone(pts, normals, o), fitEllipsoid(pts, o)};
+  // The cone starts from the cylinder and the ellipsoid from the sphere: each is fitted once.
+  const QuadricFit sphere = fitSphere(pts, o);
+  const QuadricFit cylinder = fitCylinder(pts, normals, o);
+  std::vector<QuadricFit> fits = {fitPlane(pts), sphere, cylinder, fitConeFrom(pts, cylinder, o),
+                                  fitEllipsoidFrom(pts, sphere, o)};
   const double extent = largestExtent(pts);
   std::vector<QuadricFit> out;
   for (QuadricFit& q : fits) {

@@ -53,9 +53,18 @@ QuadricFit fitCylinder(const std::vector<Eigen::Vector3d>& pts,
 QuadricFit fitCone(const std::vector<Eigen::Vector3d>& pts,
                    const std::vector<Eigen::Vector3d>& normals = {},
                    const QuadricFitOptions& options = {});
-/// Ellipsoid with free orientation, started from the principal axes. ≥ 10 points.
+/// The cone refined from a cylinder already fitted to `pts` (by fitCylinder with the same
+/// options); kNone when `cylinder` is not a cylinder.
+QuadricFit fitConeFrom(const std::vector<Eigen::Vector3d>& pts, const QuadricFit& cylinder,
+                       const QuadricFitOptions& options = {});
+/// Ellipsoid with free orientation, started from the principal axes and the sphere fit
+/// (its centre and radius, when sane). ≥ 10 points.
 QuadricFit fitEllipsoid(const std::vector<Eigen::Vector3d>& pts,
                         const QuadricFitOptions& options = {});
+/// The ellipsoid started from a sphere already fitted to `pts` (by fitSphere with the same
+/// options).
+QuadricFit fitEllipsoidFrom(const std::vector<Eigen::Vector3d>& pts, const QuadricFit& sphere,
+                            const QuadricFitOptions& options = {});
 
 /// Every fit above, each with its `score`; the best (lowest score) first. Degenerate
 /// fits are left out.
