@@ -8,7 +8,7 @@ target_link_libraries(fclass-lowlevel-sweep PRIVATE fclass::lowlevel fclass::io 
 
 # Our stages against PCL's organized normals + plane segmentation and region growing.
 add_executable(fclass-lowlevel-bench lowlevel_bench.cpp)
-target_link_libraries(fclass-lowlevel-bench PRIVATE fclass::lowlevel fclass::io ${PCL_LIBRARIES}
+target_link_libraries(fclass-lowlevel-bench PRIVATE fclass::lowlevel fclass::parts fclass::io ${PCL_LIBRARIES}
   fclass_warnings)
 target_include_directories(fclass-lowlevel-bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(fclass-lowlevel-bench PRIVATE ${PCL_DEFINITIONS})

@@ -25,6 +25,7 @@
 #include "engine/core/error.h"
 #include "engine/io/scan_reader.h"
 #include "engine/lowlevel/low_level.h"
+#include "engine/parts/segment_scan.h"
 #include "tests/lowlevel/synthetic_scene.h"
 
 namespace {
@@ -89,6 +90,17 @@ void bench(const fclass::Scan& scan, int runs) {
     g_ms.push_back(res.timing.graph_ms);
     total_cpu.push_back(t.cpu_ms);
     total_wall.push_back(t.wall_ms);
+  }
+  // Ours, the whole segmentation: the low level, then merging into parts, their fits and
+  // relations, containers and blobs (what `fclass segment` does after reading).
+  std::vector<double> seg_cpu, seg_wall;
+  std::size_t seg_parts = 0;
+  for (int k = 0; k < runs; ++k) {
+    fclass::SegmentedScan seg;
+    const Timing t = timeOnce([&] { seg = fclass::segmentScan(scan); });
+    seg_cpu.push_back(t.cpu_ms);
+    seg_wall.push_back(t.wall_ms);
+    seg_parts = seg.parts.size();
   }
   // PCL on the same points.
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(scan.width, scan.height);
@@ -163,6 +175,8 @@ void bench(const fclass::Scan& scan, int runs) {
   std::printf("%-46s %9.2f\n", "ours: region growing", median(r_ms));
   std::printf("%-46s %9.2f\n", "ours: region graph", median(g_ms));
   std::printf("%-46s %9.2f   (wall %.2f)\n", "ours: whole low level", ours, median(total_wall));
+  std::printf("%-46s %9.2f   (wall %.2f)\n", "ours: whole segmentation (+ parts, mid level)",
+              median(seg_cpu), median(seg_wall));
   std::printf("%-46s %9.2f   (wall %.2f)\n", "PCL IntegralImageNormalEstimation", pn,
               median(pn_wall));
   std::printf("%-46s %9.2f   (wall %.2f)\n", "PCL OrganizedMultiPlaneSegmentation", po,
@@ -171,12 +185,15 @@ void bench(const fclass::Scan& scan, int runs) {
   std::printf("%-46s %9.2f   (wall %.2f)\n", "PCL RegionGrowing (k-d tree + extract)", prg,
               median(prg_wall));
   std::printf(
-      "result: ours %zu clusters, %zu regions, %zu graph edges; PCL %zu planes, %zu "
+      "result: ours %zu clusters, %zu regions, %zu graph edges, %zu parts; PCL %zu planes, %zu "
       "regions\n",
-      res.clusters.size(), res.regions.size(), res.graph.size(), pcl_planes, pcl_regions);
-  std::printf("ratio ours whole / (PCL normals + OMPS) = %.3f  (target <= 0.5)\n",
+      res.clusters.size(), res.regions.size(), res.graph.size(), seg_parts, pcl_planes,
+      pcl_regions);
+  std::printf("ratio ours whole low level / (PCL normals + OMPS) = %.3f  (target <= 0.5)\n",
               ours / (pn + po));
-  std::printf("ratio ours whole / (PCL normals + OMPS + RegionGrowing) = %.3f\n",
+  std::printf("ratio ours whole segmentation / (PCL normals + OMPS) = %.3f  (target <= 0.5)\n",
+              median(seg_cpu) / (pn + po));
+  std::printf("ratio ours whole low level / (PCL normals + OMPS + RegionGrowing) = %.3f\n",
               ours / (pn + po + prg));
   std::printf("ratio ours normals / PCL normals = %.3f\n", median(n_ms) / pn);
 }
