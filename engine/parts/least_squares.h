@@ -11,6 +11,9 @@ namespace fclass {
 
 /// Minimises Σ r_i(x)² from the start `x`. `residuals(x, r)` fills `r` (size m) and may
 /// return false for an invalid parameter vector (the step is then rejected).
+/// Stops after `max_iterations`, when no step lowers the cost, or when an accepted step
+/// lowers it by less than one part in a million (the fits' residuals are metres of
+/// sensor noise; a smaller gain moves no parameter visibly).
 /// Returns the final parameters; `final_rms` (optional) receives sqrt(mean r²).
 template <class F>
 Eigen::VectorXd levenbergMarquardt(F residuals, Eigen::VectorXd x, int m, int max_iterations = 30,
@@ -47,7 +50,7 @@ Eigen::VectorXd levenbergMarquardt(F residuals, Eigen::VectorXd x, int m, int ma
         cost = r.squaredNorm();
         lambda = std::max(lambda / 3, 1e-9);
         improved = true;
-        if (gain < 1e-12 * (cost + 1e-30)) it = max_iterations;
+        if (gain < 1e-6 * (cost + 1e-30)) it = max_iterations;
       } else {
         lambda *= 4;
       }
