@@ -15,7 +15,7 @@ namespace fclass {
 struct QuadricFitOptions {
   /// Fits use at most this many points (a deterministic stride over the input); the
   /// reported residual is always over all points.
-  int max_fit_points = 1500;
+  int max_fit_points = 600;
   /// m; residuals below this are sensor noise and do not distinguish models.
   double noise_floor = 0.002;
   /// Score factor per parameter beyond the plane's 3 (sphere 4, cylinder 5, cone 6,
