@@ -10,7 +10,7 @@ target_link_libraries(fclass PRIVATE fclass::engine fclass_cli_check CLI11::CLI1
 target_sources(fclass PRIVATE fclass/cmd_scan.cpp fclass/cmd_synth.cpp)
 target_sources(fclass PRIVATE fclass/cmd_segment.cpp)
 target_sources(fclass PRIVATE fclass/cmd_hypotheses.cpp)
-target_sources(fclass PRIVATE fclass/cmd_classify.cpp fclass/cmd_batch.cpp fclass/classify_pipeline.cpp)
+target_sources(fclass PRIVATE fclass/cmd_classify.cpp fclass/cmd_batch.cpp fclass/classify_pipeline.cpp fclass/verification_args.cpp)
 target_compile_definitions(fclass PRIVATE FCLASS_RECIPES_DIR="${PROJECT_SOURCE_DIR}/tools/recipes")
 
 add_executable(fclass-check fclass/check_main.cpp)

@@ -21,6 +21,7 @@
 #include "engine/io/manifest_reader.h"
 #include "tools/fclass/classify_pipeline.h"
 #include "tools/fclass/commands.h"
+#include "tools/fclass/verification_args.h"
 
 namespace fclass::cli {
 namespace {
@@ -29,10 +30,7 @@ struct BatchArgs {
   std::string manifest;
   std::string out, summary_json;
   int jobs = 1;
-  std::string classes_dir, patterns_dir;
-  std::vector<std::string> only;
-  std::string order = "probabilistic";
-  bool no_whole_object_test = false;
+  VerificationArgs verification;
 };
 
 struct RowResult {
@@ -69,12 +67,9 @@ RowResult runRow(const ManifestRow& row, const Manifest& m, const ModelLibrary& 
 void runBatch(const BatchArgs& a) {
   if (a.jobs < 1) throw InputError("--jobs is " + std::to_string(a.jobs) + "; it must be >= 1");
   const Manifest m = readManifest(a.manifest, {"file", "expected"});
-  const ModelLibrary library = loadRunnableLibrary(a.classes_dir, a.patterns_dir, a.only);
+  const ModelLibrary library = a.verification.loadLibrary();
   PipelineOptions base;
-  base.search.ordering =
-      a.order == "arbitrary" ? PartOrdering::kArbitrary : PartOrdering::kProbabilistic;
-  base.search.whole_object_tests = !a.no_whole_object_test;
-  base.only = a.only;
+  a.verification.applyTo(base);
 
   std::vector<RowResult> results(m.rows.size());
   std::atomic<size_t> next{0}, done{0};
@@ -163,14 +158,7 @@ void addBatchCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "write one JSON line per scan");
   cmd->add_option("--summary-json", args->summary_json, "write accuracy and confusion as JSON");
   cmd->add_option("--jobs", args->jobs, "scans classified in parallel (default 1)");
-  cmd->add_option("--classes", args->classes_dir, "folder of class files (default: bundled)");
-  cmd->add_option("--patterns", args->patterns_dir,
-                  "folder of design-pattern files (default: bundled)");
-  cmd->add_option("--only", args->only, "verify only these classes")->delimiter(',');
-  cmd->add_option("--order", args->order, "how the search orders functional parts")
-      ->check(CLI::IsMember({"probabilistic", "arbitrary"}));
-  cmd->add_flag("--no-whole-object-test", args->no_whole_object_test,
-                "skip the whole-object tests at the leaves");
+  args->verification.addTo(*cmd);
   cmd->callback([args] { runBatch(*args); });
 }
 

@@ -16,6 +16,7 @@
 #include "engine/search/classifier.h"
 #include "tools/fclass/classify_pipeline.h"
 #include "tools/fclass/commands.h"
+#include "tools/fclass/verification_args.h"
 
 namespace fclass::cli {
 namespace {
@@ -25,10 +26,7 @@ struct ClassifyArgs {
   bool json = false;
   std::string units = "m";
   std::string up = "ground";
-  std::string classes_dir, patterns_dir;
-  std::vector<std::string> only;
-  std::string order = "probabilistic";
-  bool no_whole_object_test = false;
+  VerificationArgs verification;
   std::string trace;
   std::size_t max_expansions = SearchOptions{}.max_expansions;
   bool no_timing = false;
@@ -38,18 +36,15 @@ double round1(double v) { return std::round(v * 10) / 10; }
 
 void runClassify(const ClassifyArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  const ModelLibrary library = loadRunnableLibrary(a.classes_dir, a.patterns_dir, a.only);
+  const ModelLibrary library = a.verification.loadLibrary();
   const double load_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   PipelineOptions options;
   options.units = a.units;
   options.up = a.up;
-  options.search.ordering =
-      a.order == "arbitrary" ? PartOrdering::kArbitrary : PartOrdering::kProbabilistic;
-  options.search.whole_object_tests = !a.no_whole_object_test;
+  a.verification.applyTo(options);
   options.search.max_expansions = a.max_expansions;
-  options.only = a.only;
   options.trace = a.trace;
   const PipelineResult r = classifyFile(a.scan, library, options);
 
@@ -80,14 +75,7 @@ void addClassifyCommand(CLI::App& app) {
       ->check(CLI::IsMember({"m", "cm", "mm"}));
   cmd->add_option("--up", args->up,
                   "'ground' (find the support plane) or X,Y,Z in the sensor frame");
-  cmd->add_option("--classes", args->classes_dir, "folder of class files (default: bundled)");
-  cmd->add_option("--patterns", args->patterns_dir,
-                  "folder of design-pattern files (default: bundled)");
-  cmd->add_option("--only", args->only, "verify only these classes")->delimiter(',');
-  cmd->add_option("--order", args->order, "how the search orders functional parts")
-      ->check(CLI::IsMember({"probabilistic", "arbitrary"}));
-  cmd->add_flag("--no-whole-object-test", args->no_whole_object_test,
-                "skip the whole-object tests at the leaves");
+  args->verification.addTo(*cmd);
   cmd->add_option("--trace", args->trace,
                   "write the verification trees (JSON, or Graphviz DOT for *.dot)");
   cmd->add_option("--max-expansions", args->max_expansions,
