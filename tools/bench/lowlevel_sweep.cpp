@@ -2,7 +2,8 @@
 // per scan: ground found, angle and offset error against the manifest's table_n / d
 // (when its notes give them), object points against object_pts, clusters, regions,
 // graph edges by kind and time. Optionally writes a picture per scan (--png DIR):
-// regions in colours, ground grey, clutter dark, jump edges white.
+// regions in colours (crease-edge points darker), ground grey, clutter dark, jump edges
+// white.
 //
 // Usage: fclass-lowlevel-sweep MANIFEST.csv [--png DIR]
 #include <cmath>
@@ -38,9 +39,11 @@ void picture(const fclass::Scan& scan, const fclass::LowLevelResult& r, const st
     const int reg = r.region_of[i];
     if (reg >= 0) {
       const unsigned h = static_cast<unsigned>(reg + 1) * 2654435761u;
-      img.set(x, y, static_cast<std::uint8_t>(60 + (h >> 8) % 196),
-              static_cast<std::uint8_t>(60 + (h >> 16) % 196),
-              static_cast<std::uint8_t>(60 + (h >> 24) % 196));
+      // Crease-edge points at half brightness: where region growing saw a fold.
+      const int shift = (r.edge_flags[i] & fclass::kCreaseEdge) ? 1 : 0;
+      img.set(x, y, static_cast<std::uint8_t>((60 + (h >> 8) % 196) >> shift),
+              static_cast<std::uint8_t>((60 + (h >> 16) % 196) >> shift),
+              static_cast<std::uint8_t>((60 + (h >> 24) % 196) >> shift));
     }
     if (r.edge_flags[i] & fclass::kJumpEdge) img.set(x, y, 255, 255, 255);
   }
