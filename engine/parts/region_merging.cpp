@@ -194,11 +194,16 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
   std::vector<int> group_of(n);
   std::vector<std::vector<int>> members(n), pts(n);
   std::vector<Surface> surf(n);
+  // Σ over a group's original regions of points × (the region's own fit rms)²: how
+  // smooth its pieces are. A union is judged against this, not against the rms of
+  // earlier unions, so that one loose merge cannot license the next.
+  std::vector<double> own_sq(n, 0);
   for (int r = 0; r < n; ++r) {
     group_of[r] = r;
     members[r] = {r};
     pts[r] = regions[r];
     surf[r] = fitSurface(points, normals, pts[r], o);
+    own_sq[r] = static_cast<double>(pts[r].size()) * surf[r].rms * surf[r].rms;
   }
   // Group adjacency through connected links: (g1, g2) -> boundary length.
   auto adjacency = [&]() {
@@ -293,8 +298,8 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     u.insert(u.end(), pts[gb].begin(), pts[gb].end());
     std::sort(u.begin(), u.end());
     const Surface s = fitSurface(points, normals, u, o);
-    const double allowed =
-        std::max(o.noise_rms, o.rms_growth * std::max(surf[ga].rms, surf[gb].rms));
+    const double own_rms = std::sqrt((own_sq[ga] + own_sq[gb]) / static_cast<double>(u.size()));
+    const double allowed = std::max(o.noise_rms, o.rms_growth * own_rms);
     double cost = s.rms / std::max(allowed, 1e-12);
     if (twoSided(s, points, normals, u, o))  // a wall's two sides, or a tube bent round
       cost = tubeCost(ga, gb, u, o.tube_two_sided_junction_deg);
@@ -327,6 +332,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     members[best_b].clear();
     pts[best_b].clear();
     surf[best_a] = best_s;
+    own_sq[best_a] += own_sq[best_b];
     tube[best_a] = tube[best_a] || tube[best_b] || best_cost > 1;
     shape[best_a].reset();
     for (auto it = cache.begin(); it != cache.end();) {

@@ -29,7 +29,9 @@ struct RegionLink {
 };
 
 struct MergeOptions {
-  /// Union rms may exceed the worse group's rms by this factor (dimensionless)...
+  /// Union rms may exceed the groups' own smoothness by this factor (dimensionless):
+  /// the points-weighted rms of every original region's own fit, so that a merge
+  /// that was allowed to be loose does not loosen the next one...
   double rms_growth = 1.6;
   /// ... or be up to this (m) whatever the groups' own rms: sensor noise level.
   double noise_rms = 0.0025;
