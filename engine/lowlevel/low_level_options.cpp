@@ -83,6 +83,8 @@ bool LowLevelOptions::IsValid(std::string* why) const {
                crease_curvature, "must be in (0, 1/3)", why) &&
          check(smooth_angle_deg > 0 && smooth_angle_deg < 90, "smooth_angle_deg", smooth_angle_deg,
                "must be in (0, 90)", why) &&
+         check(crease_angle_deg >= smooth_angle_deg && crease_angle_deg < 90, "crease_angle_deg",
+               crease_angle_deg, "must be in [smooth_angle_deg, 90)", why) &&
          check(min_region_points >= 1, "min_region_points", min_region_points, "must be >= 1",
                why) &&
          check(unorganized_k >= 1, "unorganized_k", unorganized_k, "must be >= 1", why) &&

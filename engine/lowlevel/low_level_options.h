@@ -71,7 +71,9 @@ struct LowLevelOptions {
   double jump_threshold_base = 0.004;   ///< m, depth jump between neighbours at range 0
   double jump_threshold_factor = 0.02;  ///< 1/m, · range²
   double crease_curvature = 0.035;      ///< surface variation above which a point is a crease
-  double crease_angle_deg = 25;         ///< normal angle across 2 px marking a crease
+  /// deg: normal angle across 2 px marking a crease; also the largest normal angle
+  /// between neighbours when growing over edge-band points (region_growing.h step 4).
+  double crease_angle_deg = 25;
 
   // --- Region growing ---------------------------------------------------------------
   double smooth_angle_deg = 10;  ///< max normal angle between neighbours in one region

@@ -21,12 +21,13 @@ std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& rang
   std::vector<int>& label = *region_of_out;
   label.assign(n, -1);
   const float cos_smooth = static_cast<float>(std::cos(options.smooth_angle_deg * kPi / 180));
+  const float cos_crease = static_cast<float>(std::cos(options.crease_angle_deg * kPi / 180));
   auto hasNormal = [&](int i) { return std::isfinite(field.normals[i].x()); };
   auto continuous = [&](int i, int j, int steps) {
     return cluster_of[j] == cluster_of[i] && !isDepthJump(options, ranges[i], ranges[j], steps);
   };
-  auto smooth = [&](int i, int j) {
-    return hasNormal(i) && hasNormal(j) && field.normals[i].dot(field.normals[j]) >= cos_smooth;
+  auto within = [&](int i, int j, float cos_max) {
+    return hasNormal(i) && hasNormal(j) && field.normals[i].dot(field.normals[j]) >= cos_max;
   };
 
   std::vector<int> queue;
@@ -48,7 +49,10 @@ std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& rang
         neighbours.forEachDirect(i, [&](int j, int steps) {
           if (label[j] >= 0 || cluster_of[j] < 0) return;
           if (respect_edges && flags[j]) return;
-          if (!continuous(i, j, steps) || !smooth(i, j)) return;
+          // Edge points' normals are smeared over their window (a thin part, a noisy
+          // surface): among them only a fold steeper than a crease stops growth.
+          if (!continuous(i, j, steps) || !within(i, j, respect_edges ? cos_smooth : cos_crease))
+            return;
           label[j] = id;
           queue.push_back(j);
         });

@@ -26,8 +26,12 @@ namespace fclass {
 ///    core: a crease band is narrower, and a thin part that is edge band all over (every
 ///    window spans its own sides) must not be swallowed by the surface it stands on.
 /// 4. What no core reaches (islands behind jumps, thin parts) is grown the same way
-///    ignoring the edge flags; islands smaller than min_region_points are dissolved and
-///    filled from their neighbours by an unbounded dilation, the rest stay -1.
+///    ignoring the edge flags, with normals within crease_angle_deg instead of
+///    smooth_angle_deg: on a thin part every window spans its sides, the normals are
+///    smeared and noisy, and only a fold as steep as a crease may stop growth (else the
+///    part crumbles into specks that the next step floods from the surface it stands
+///    on). Islands smaller than min_region_points are dissolved and filled from their
+///    neighbours by an unbounded dilation, the rest stay -1.
 ///
 /// Regions are ordered by cluster, then by first point index; their statistics
 /// (centroid, mean normal, curvature, range, edge counts) are filled in.

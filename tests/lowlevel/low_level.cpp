@@ -125,4 +125,8 @@ TEST_CASE("LowLevelOptions::IsValid names the field, the value and the bound", "
   o.jump_threshold_base = 0;
   CHECK_FALSE(o.IsValid(&why));
   CHECK(why == "jump_threshold_base: 0 must be > 0 m");
+  o = LowLevelOptions{};
+  o.crease_angle_deg = 5;  // below smooth_angle_deg (10)
+  CHECK_FALSE(o.IsValid(&why));
+  CHECK(why == "crease_angle_deg: 5 must be in [smooth_angle_deg, 90)");
 }
