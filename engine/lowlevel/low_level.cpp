@@ -66,11 +66,17 @@ LowLevelResult runLowLevel(const Scan& scan, const LowLevelOptions& options) {
   res.timing.support_plane_ms = msSince(&t);
 
   Isolation iso = isolateObjects(scan, ranges, res.ground, neighbours, options);
+  double removed_above_band = options.min_height_above_plane;
   if (iso.clusters.empty() && res.ground.found && options.min_height_above_plane > 0) {
     // A flat object lying on the support (a wire, a sheet): try the plane band alone.
     LowLevelOptions lower = options;
     lower.min_height_above_plane = 0;
     iso = isolateObjects(scan, ranges, res.ground, neighbours, lower);
+    removed_above_band = 0;
+  }
+  if (res.ground.found) {  // isolateObjects kept h > planeBand(range) + removed_above_band
+    res.ground.removed_base = options.plane_threshold_base + removed_above_band;
+    res.ground.removed_factor = options.plane_threshold_factor;
   }
   if (iso.clusters.empty())
     throw InputError(where, "no object above the support plane (no cluster of at least " +

@@ -38,9 +38,16 @@ struct SupportPlane {
   int inlier_count = 0;      ///< scan points within the inlier band of the plane
   double rms = 0;            ///< m, rms distance of the inliers to the plane
   std::vector<int> inliers;  ///< indices of the plane's points (empty when !found)
+  /// What object isolation removed with the plane: every point lower than
+  /// removed_base + removed_factor · range² above it (m; range = the point's distance
+  /// from the sensor, m). Parts reaching the ground are seen to end that high. Both 0
+  /// when nothing was removed (!found).
+  double removed_base = 0, removed_factor = 0;
 
   /// Signed height of `p` (m, sensor frame) above the plane, positive on the up side.
   double height(const Eigen::Vector3d& p) const { return normal.dot(p) + offset; }
+  /// m, the height below which points at `range` (m) were removed with the plane.
+  double removedHeight(double range) const { return removed_base + removed_factor * range * range; }
 };
 
 /// Rigid transform between the sensor frame and the object frame.

@@ -114,6 +114,8 @@ SegmentedScan segmentScan(const Scan& scan, const SegmentOptions& o) {
   s.ground.rms = ll.ground.rms;
   s.ground.inliers = ll.ground.inlier_count;
   s.ground.scan_indices = ll.ground.inliers;
+  s.ground.removed_base = ll.ground.removed_base;
+  s.ground.removed_factor = ll.ground.removed_factor;
   s.cluster_count = static_cast<int>(ll.clusters.size());
 
   // Points of every cluster, in the object frame.

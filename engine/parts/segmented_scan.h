@@ -24,6 +24,10 @@ struct GroundInfo {
   int inliers = 0;           ///< number of scan points on the plane
   /// Indices into Scan::points of the plane's inliers (for rendering; may be subsampled).
   std::vector<int> scan_indices;
+  /// What was removed with the plane (see SupportPlane::removed_base): points lower
+  /// than removed_base + removed_factor · range² above it (m; range in m from the
+  /// sensor). 0 when nothing was removed.
+  double removed_base = 0, removed_factor = 0;
 };
 
 /// Wall-clock time of the segmentation stages, milliseconds (informational only:
@@ -74,6 +78,12 @@ struct SegmentedScan {
     for (const PartRelation& r : relations)
       if (r.a == a && r.b == b) return &r;
     return nullptr;
+  }
+  /// m: the height above the support plane below which the scan cannot show anything
+  /// at the object-frame point `p` (m), because points there were removed with the plane.
+  double removedHeightAt(const Eigen::Vector3d& p) const {
+    const double r2 = (p - sensor_origin).squaredNorm();
+    return ground.removed_base + ground.removed_factor * r2;
   }
   /// Object-frame points of one part.
   std::vector<Eigen::Vector3d> partPoints(int part) const {

@@ -2,7 +2,7 @@
 //
 // Realizations:
 //  - single_stick: every leg shape (leg.h) whose lower end is within ground_gap of the
-//    support plane.
+//    support plane, counted above the band removed with the plane (groundGapAt).
 //  - joined_sticks: chains of 2..max_members leg shapes, the first reaching the ground,
 //    each next one starting (lower end) within max_joint_gap of the previous one's
 //    upper end.
@@ -36,7 +36,8 @@ ComponentSpec legSpec() {
       ParamSpec::distribution("tilt", Dimension::kAngle, "angle between the stick and up",
                               Distribution::gaussian(0.0, 0.35, Dimension::kAngle)),
       ParamSpec::quantity("ground_gap", Dimension::kLength, 0.03,
-                          "largest height of the lower end above the support plane"),
+                          "largest height of the lower end above the support plane, counted "
+                          "from the band removed with the plane"),
       ParamSpec::quantity("max_top_gap", Dimension::kLength, 0.05,
                           "largest gap between the upper end and the supported surface given "
                           "as a cue"),
@@ -95,10 +96,9 @@ Hypothesis gradeLeg(const RecognizerCall& call, const std::vector<LegShape>& cha
   const ParamSet& P = call.params;
   const Eigen::Vector3d bottom = chain.front().bottom, top = chain.back().top;
   b.record("bottom_height", bottom.z());
-  b.require(bottom.z() <= P.number("ground_gap"),
-            "the lower end is " + formatSi(bottom.z(), Dimension::kLength) +
-                " above the ground (at most ground_gap " +
-                formatSi(P.number("ground_gap"), Dimension::kLength) + ")");
+  b.require(bottom.z() <= groundGapAt(call, bottom),
+            "the lower end is " + formatSi(bottom.z(), Dimension::kLength) + " above the ground (" +
+                groundGapText(call, bottom) + ")");
   if (const Cue* surface = call.cues.find(cues::kSupportedSurface)) {
     b.require(!sharesPart(ids, surface->parts), "uses a part of the supported surface");
     const double d = b.ok() ? distanceToParts(call.scan, top, surface->parts) : 0;
@@ -125,7 +125,6 @@ std::vector<Hypothesis> proposeLeg(const RecognizerCall& call) {
   forPatterns(call, "joined_sticks", [&](const DesignPattern& pat, int rank, double prior) {
     const int max_members = int(pat.params.number("max_members"));
     const double joint = pat.params.number("max_joint_gap");
-    const double ground = call.params.number("ground_gap");
     std::vector<LegShape> chain;
     std::function<void()> extend = [&] {
       if (chain.size() >= 2) out.push_back(gradeLeg(call, chain, pat, rank, prior));
@@ -141,7 +140,7 @@ std::vector<Hypothesis> proposeLeg(const RecognizerCall& call) {
       }
     };
     for (const LegShape& first : legs) {
-      if (first.bottom.z() > ground) continue;
+      if (first.bottom.z() > groundGapAt(call, first.bottom)) continue;
       chain = {first};
       extend();
     }
@@ -156,7 +155,7 @@ double estimateLeg(const RecognizerCall& call) {
   const Cue* surface = call.cues.find(cues::kSupportedSurface);
   double n = 0;
   for (const PrimitivePart& p : call.scan.parts) {
-    if (p.kind != PartKind::kStick || p.min_z > call.params.number("ground_gap")) continue;
+    if (p.kind != PartKind::kStick || p.min_z > groundGapAt(call, p)) continue;
     if (surface && std::abs(p.max_z - surface->value) > call.params.number("max_top_gap") + 0.05)
       continue;
     n += 1;

@@ -44,6 +44,30 @@ inline bool usesRealization(const RecognizerCall& call, const std::string& reali
   return false;
 }
 
+/// m: how high above the support plane a lower end at `bottom` (object frame, m) may
+/// lie and still stand on the plane. The class's `ground_gap` counts from where the
+/// scan stops showing anything: points in the plane's band were removed with it
+/// (SegmentedScan::removedHeightAt), so a leg's visible foot ends that high, more at a
+/// longer range.
+inline double groundGapAt(const RecognizerCall& call, const Eigen::Vector3d& bottom) {
+  return call.params.number("ground_gap") + call.scan.removedHeightAt(bottom);
+}
+
+/// groundGapAt for a part's lowest height (at its centroid's range).
+inline double groundGapAt(const RecognizerCall& call, const PrimitivePart& part) {
+  return groundGapAt(call, Eigen::Vector3d(part.centroid.x(), part.centroid.y(), part.min_z));
+}
+
+/// "at most ground_gap 0.050 m + 0.034 m removed with the plane" for messages (without
+/// the second term when nothing was removed).
+inline std::string groundGapText(const RecognizerCall& call, const Eigen::Vector3d& bottom) {
+  const double removed = call.scan.removedHeightAt(bottom);
+  std::string s =
+      "at most ground_gap " + formatSi(call.params.number("ground_gap"), Dimension::kLength);
+  if (removed > 0) s += " + " + formatSi(removed, Dimension::kLength) + " removed with the plane";
+  return s;
+}
+
 /// n choose k as a double (for n_h estimates).
 inline double choose(int n, int k) {
   if (k < 0 || k > n) return 0;

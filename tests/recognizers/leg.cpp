@@ -47,3 +47,33 @@ TEST_CASE("leg: sticks standing on the ground, joined sticks, and the surface cu
   CHECK(legShape(s.part(leg))->thickness == Approx(0.03));
   CHECK(!legShape(s.part(seat)).has_value());
 }
+
+TEST_CASE("leg: ground_gap counts from the band removed with the support plane") {
+  const ComponentSpec spec = legSpec();
+  const ParamSet params = ParamSet::defaults(spec.params);  // ground_gap 3 cm
+  const DesignPattern single = test::pattern("single_stick", "single_stick", 1.0, {});
+  SceneBuilder s;
+  // the lowest 5 cm were removed with the plane at this range: the leg is seen from 5 cm
+  const int leg = s.stick({0, 0, 0.05}, {0, 0, 0.45}, 0.03);
+  const CueSet cues;
+  RecognizerCall call{s.scan, params, {&single}, cues};
+  std::vector<Hypothesis> hs = legImpl().propose(call);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].rejection ==
+        "the lower end is 0.050 m above the ground (at most ground_gap 0.030 m)");
+  // with the sensor 1 m from its foot, 0.006 m + 0.006 × 1² = 0.012 m went: still too high
+  s.scan.sensor_origin = Eigen::Vector3d(0, -1, 0.05);
+  s.scan.ground.removed_base = 0.006;
+  s.scan.ground.removed_factor = 0.006;
+  hs = legImpl().propose(call);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].rejection ==
+        "the lower end is 0.050 m above the ground (at most ground_gap 0.030 m + 0.012 m removed "
+        "with the plane)");
+  // at 2 m the band is 0.030 m: the leg stands on the ground
+  s.scan.sensor_origin = Eigen::Vector3d(0, -2, 0.05);
+  hs = legImpl().propose(call);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].accepted());
+  CHECK(hs[0].primitives == std::vector<int>{leg});
+}
