@@ -5,14 +5,16 @@ format_version: 1
 generic_part: support_to_ground
 description: what holds a part stably at a height above the ground
 patterns:
+  # Up to two legs of four (one of three) may stand where the sensor cannot see, behind
+  # the seen legs or the seat; their places must not have been seen empty.
   four_legs:
     realization: legs
     prior: 0.45
-    params: {count: 4}
+    params: {count: 4, max_hidden: 2}
   three_legs:
     realization: legs
     prior: 0.2
-    params: {count: 3}
+    params: {count: 3, max_hidden: 1}
   one_leg_with_base:
     realization: leg_with_base
     prior: 0.15

@@ -4,18 +4,23 @@
 // every plate that at least one candidate leg (or blob) reaches is tried in turn (the
 // recognizer then proposes supports "for any part", as the paper describes the uncued
 // search). Candidate legs are leg shapes (leg.h) whose lower end is within ground_gap of
-// the ground, whose axis is within max_leg_tilt of up, whose thickness grades above
-// zero under leg_thickness, and whose upper end is within max_top_gap of the surface —
-// or, when the leg and the surface are in an occluded adjacency (the leg passes behind
-// the surface, paper 4.1), whose axis extended up to the surface's underside meets it
-// within max_top_gap of its ground projection (the extended top is then the leg's
+// the ground (above what was removed with the plane: groundGapAt), whose axis is within
+// max_leg_tilt of up, whose thickness grades above zero under leg_thickness, and whose upper end is
+// within max_top_gap of the surface — or, when the leg and the surface are in an occluded adjacency
+// (the leg passes behind the surface, paper 4.1), whose axis extended up to the surface's underside
+// meets it within max_top_gap of its ground projection (the extended top is then the leg's
 // connection point).
 //
 // Realizations:
 //  - legs (count N): every N-subset of the surface's candidate legs (at most
 //    kMaxLegCandidates legs, the closest tops first; at most kMaxCombinations subsets per
 //    surface) whose lower ends are pairwise apart by at least max(2 cm, 2 × the thicker
-//    leg's thickness).
+//    leg's thickness). With max_hidden H, also (N − h)-subsets for h = 1..H, the h legs
+//    the sensor could not see standing where the seen ones predict (hiddenLegPositions):
+//    each such place must lie under the surface, and the column a leg there would fill
+//    must not have been seen free by the space oracle (at most max_seen_free_fraction of
+//    it) — a chair whose missing leg's place is seen empty has no hidden leg. Each
+//    hidden leg multiplies in hidden_leg_grade.
 //  - leg_with_base: one candidate leg (its lower end may be higher than ground_gap when a
 //    base carries it) plus the base: every other part lying below 30% of the surface's
 //    height, reaching the ground and within max_top_gap of the leg's lower end.
@@ -33,12 +38,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/leg.h"
 #include "engine/recognizers/recognizer_common.h"
 #include "engine/relations/connected.h"
+#include "engine/relations/free_space.h"
 #include "engine/relations/part_geometry.h"
 #include "engine/relations/stability.h"
 
@@ -56,7 +63,8 @@ ComponentSpec supportToGroundSpec() {
                               "the support plane",
                               Distribution::uniform(0.0, 1e3, Dimension::kLength)),
       ParamSpec::quantity("ground_gap", Dimension::kLength, 0.03,
-                          "largest height of a leg's lower end above the support plane"),
+                          "largest height of a leg's lower end above the support plane, "
+                          "counted from the band removed with the plane"),
       ParamSpec::quantity("max_top_gap", Dimension::kLength, 0.05,
                           "largest gap between a leg's upper end and the supported surface"),
       ParamSpec::distribution("leg_thickness", Dimension::kLength, "diameter of each leg",
@@ -73,7 +81,16 @@ ComponentSpec supportToGroundSpec() {
   s.realizations = {
       {"legs",
        "N separate legs whose contact polygon contains the supported part's centre",
-       {ParamSpec::integer("count", 4, 1, 12, "number of legs")}},
+       {ParamSpec::integer("count", 4, 1, 12, "number of legs"),
+        ParamSpec::integer("max_hidden", 0, 0, 2,
+                           "how many of the legs may be out of the sensor's sight (counts 3 "
+                           "and 4; at least two legs seen): their places are predicted from "
+                           "the seen legs and must not have been seen empty"),
+        ParamSpec::number("max_seen_free_fraction", 0.3, 0.0, 1.0,
+                          "largest fraction of a hidden leg's column the sensor may have seen "
+                          "free (seen through: no leg there)"),
+        ParamSpec::number("hidden_leg_grade", 0.8, 0.0, 1.0,
+                          "grade factor per hidden leg (a leg not seen is weaker evidence)")}},
       {"leg_with_base",
        "one central leg standing on a base (a star of sticks or a plate)",
        {ParamSpec::quantity("max_centre_offset", Dimension::kLength, 0.05,
@@ -117,7 +134,7 @@ std::vector<LegShape> legCandidates(const RecognizerCall& call, bool need_ground
   for (const PrimitivePart& p : call.scan.parts) {
     std::optional<LegShape> l = legShape(p);
     if (!l) continue;
-    if (need_ground && l->bottom.z() > P.number("ground_gap")) continue;
+    if (need_ground && l->bottom.z() > groundGapAt(call, l->bottom)) continue;
     if (l->tilt > P.number("max_leg_tilt")) continue;
     if (P.distribution("leg_thickness").grade(l->thickness) < kMinPropertyGrade) continue;
     out.push_back(*l);
@@ -199,60 +216,149 @@ void gradeSupport(HypothesisBuilder& b, const RecognizerCall& call, const Surfac
   b.addCue(top);
 }
 
+/// Where the legs the sensor could not see would stand (xy, object frame, m), from the
+/// `seen` legs' tops and the supported surface's `centre`: four legs with three seen —
+/// the parallelogram's fourth corner, opposite the seen leg facing the longest side;
+/// four with two seen — the two reflected through the centre; three with two seen — the
+/// point that puts the legs' centroid on the centre. Empty for other counts.
+std::vector<Eigen::Vector2d> hiddenLegPositions(const std::vector<Eigen::Vector2d>& seen, int count,
+                                                const Eigen::Vector2d& centre) {
+  const int hidden = count - int(seen.size());
+  if (count == 4 && hidden == 1) {
+    int corner = 0;
+    double longest = -1;
+    for (int k = 0; k < 3; ++k) {
+      const double side = (seen[(k + 1) % 3] - seen[(k + 2) % 3]).norm();
+      if (side > longest) longest = side, corner = k;
+    }
+    return {seen[(corner + 1) % 3] + seen[(corner + 2) % 3] - seen[corner]};
+  }
+  if (count == 4 && hidden == 2) return {2 * centre - seen[0], 2 * centre - seen[1]};
+  if (count == 3 && hidden == 1) return {3 * centre - seen[0] - seen[1]};
+  return {};
+}
+
+/// One legs hypothesis: the `chosen` seen legs plus `hidden` legs the sensor could not
+/// see (their places predicted by hiddenLegPositions must be under the surface, apart
+/// from the other legs, and not seen empty by the space oracle).
+Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
+                     const std::vector<LegShape>& chosen, int hidden, const DesignPattern& pat,
+                     int rank, double prior) {
+  const ParamSet& P = call.params;
+  const int count = int(pat.params.number("count"));
+  std::vector<int> ids;
+  for (const LegShape& l : chosen) ids.push_back(l.part);
+  HypothesisBuilder b(ids, pat, rank, prior);
+  b.record("supported_part", s.parts.front());
+  b.record("hidden_legs", hidden);
+  // Every leg's lower end (xy), seen and predicted, and its thickness (m).
+  std::vector<Eigen::Vector2d> feet;
+  std::vector<double> thick;
+  double worst_grade = 2, worst_thickness = 0, mean_thickness = 0;
+  for (const LegShape& l : chosen) {
+    const double g = P.distribution("leg_thickness").grade(l.thickness);
+    if (g < worst_grade) worst_grade = g, worst_thickness = l.thickness;
+    feet.push_back(l.bottom.head<2>());
+    thick.push_back(l.thickness);
+    mean_thickness += l.thickness / double(chosen.size());
+  }
+  SupportGeometry g;
+  for (const LegShape& l : chosen) {
+    g.tops.push_back(l.top);
+    g.connections.push_back(l.top.head<2>());
+    g.footprint.push_back(l.top.head<2>());
+    g.footprint.push_back(l.bottom.head<2>());
+  }
+  if (hidden > 0) {
+    const std::vector<Eigen::Vector2d> places =
+        hiddenLegPositions(g.connections, count, s.shape.centroid.head<2>());
+    const std::vector<Eigen::Vector2d> under = convexHull(groundProjection(call.scan, s.parts));
+    const double max_seen_free = pat.params.number("max_seen_free_fraction");
+    for (size_t k = 0; k < places.size() && b.ok(); ++k) {
+      const Eigen::Vector2d& xy = places[k];
+      char where[64];
+      std::snprintf(where, sizeof where, "(%.2f, %.2f) m", xy.x(), xy.y());
+      if (!b.require(insideConvex(under, xy, P.number("max_top_gap")),
+                     std::string("the hidden leg's place ") + where +
+                         " is not under the supported surface"))
+        break;
+      if (!b.require(call.space != nullptr,
+                     "a hidden leg needs a space oracle to check that its place was not seen"))
+        break;
+      // The column the leg would fill, from above the removed ground band to just
+      // under the surface: seen through, there is no leg.
+      const Eigen::Vector3d foot(xy.x(), xy.y(), 0);
+      const double z0 = call.scan.removedHeightAt(foot) + 0.01;
+      const double z1 = s.shape.min_z - 0.02;
+      const double width = std::max(0.02, mean_thickness);
+      VolumeCensus c;
+      if (z1 > z0)
+        c = censusBox(call.scan, call.space, Eigen::Vector3d(xy.x(), xy.y(), 0.5 * (z0 + z1)),
+                      Eigen::Matrix3d::Identity(), Eigen::Vector3d(width, width, z1 - z0),
+                      width / 3);
+      b.record("hidden_leg_seen_free_fraction", c.freeFraction());
+      char seen[160];
+      std::snprintf(seen, sizeof seen,
+                    " was seen empty: %.0f%% of its column is free space (at most %.0f%%)",
+                    100 * c.freeFraction(), 100 * max_seen_free);
+      if (!b.require(c.freeFraction() <= max_seen_free,
+                     std::string("the place of a hidden leg ") + where + seen))
+        break;
+      feet.push_back(xy);
+      thick.push_back(mean_thickness);
+      const Eigen::Vector3d top(xy.x(), xy.y(), s.shape.min_z);
+      g.tops.push_back(top);
+      g.connections.push_back(xy);
+      g.footprint.push_back(xy);
+    }
+    b.factor("hidden_legs", std::pow(pat.params.number("hidden_leg_grade"), hidden),
+             std::to_string(hidden) + " hidden legs grade too low");
+  }
+  // Distinct legs: lower ends apart.
+  for (size_t i = 0; i < feet.size() && b.ok(); ++i)
+    for (size_t j = i + 1; j < feet.size(); ++j) {
+      const double apart = (feet[i] - feet[j]).norm();
+      const double need = std::max(0.02, 2 * std::max(thick[i], thick[j]));
+      const auto name = [&](size_t k) {
+        return k < chosen.size() ? std::to_string(chosen[k].part) : std::string("hidden");
+      };
+      if (!b.require(apart >= need,
+                     "legs " + name(i) + " and " + name(j) + " stand on the same spot"))
+        break;
+    }
+  if (b.ok()) {
+    b.measure("leg_thickness", worst_thickness, P.distribution("leg_thickness"));
+    gradeSupport(b, call, s, g, 0.0, P.number("min_support_fraction"));
+  }
+  return b.finish();
+}
+
 void proposeLegs(const RecognizerCall& call, const std::vector<Surface>& surfs,
                  std::vector<Hypothesis>& out) {
   const std::vector<LegShape> legs = legCandidates(call, true);
   forPatterns(call, "legs", [&](const DesignPattern& pat, int rank, double prior) {
     const int count = int(pat.params.number("count"));
+    const int max_hidden = std::min(int(pat.params.number("max_hidden")), count - 2);
     for (const Surface& s : surfs) {
       const std::vector<Candidate> cand = legsReaching(call, s, legs);
-      if (int(cand.size()) < count) continue;
-      std::vector<int> pick(count);
-      for (int i = 0; i < count; ++i) pick[i] = i;
-      int combos = 0;
-      for (;;) {
-        if (++combos > kMaxCombinations) break;
-        std::vector<int> ids;
-        std::vector<LegShape> chosen;
-        for (int i : pick) {
-          ids.push_back(cand[i].leg.part);
-          chosen.push_back(cand[i].leg);
+      for (int hidden = 0; hidden <= std::max(0, max_hidden); ++hidden) {
+        const int seen = count - hidden;
+        if (int(cand.size()) < seen) continue;
+        std::vector<int> pick(seen);
+        for (int i = 0; i < seen; ++i) pick[i] = i;
+        int combos = 0;
+        for (;;) {
+          if (++combos > kMaxCombinations) break;
+          std::vector<LegShape> chosen;
+          for (int i : pick) chosen.push_back(cand[i].leg);
+          out.push_back(gradeLegs(call, s, chosen, hidden, pat, rank, prior));
+          // next combination (lexicographic)
+          int i = seen - 1;
+          while (i >= 0 && pick[i] == int(cand.size()) - seen + i) --i;
+          if (i < 0) break;
+          ++pick[i];
+          for (int j = i + 1; j < seen; ++j) pick[j] = pick[j - 1] + 1;
         }
-        HypothesisBuilder b(ids, pat, rank, prior);
-        // distinct legs: lower ends apart
-        double worst_grade = 2, worst_thickness = 0;
-        for (size_t i = 0; i < chosen.size() && b.ok(); ++i) {
-          const double g = call.params.distribution("leg_thickness").grade(chosen[i].thickness);
-          if (g < worst_grade) worst_grade = g, worst_thickness = chosen[i].thickness;
-          for (size_t j = i + 1; j < chosen.size(); ++j) {
-            const double apart = (chosen[i].bottom - chosen[j].bottom).head<2>().norm();
-            const double need =
-                std::max(0.02, 2 * std::max(chosen[i].thickness, chosen[j].thickness));
-            if (!b.require(apart >= need, "legs " + std::to_string(chosen[i].part) + " and " +
-                                              std::to_string(chosen[j].part) +
-                                              " stand on the same spot"))
-              break;
-          }
-        }
-        if (b.ok()) {
-          b.measure("leg_thickness", worst_thickness, call.params.distribution("leg_thickness"));
-          SupportGeometry g;
-          for (const LegShape& l : chosen) {
-            g.tops.push_back(l.top);
-            g.connections.push_back(l.top.head<2>());
-            g.footprint.push_back(l.top.head<2>());
-            g.footprint.push_back(l.bottom.head<2>());
-          }
-          gradeSupport(b, call, s, g, 0.0, call.params.number("min_support_fraction"));
-        }
-        b.record("supported_part", s.parts.front());
-        out.push_back(b.finish());
-        // next combination (lexicographic)
-        int i = count - 1;
-        while (i >= 0 && pick[i] == int(cand.size()) - count + i) --i;
-        if (i < 0) break;
-        ++pick[i];
-        for (int j = i + 1; j < count; ++j) pick[j] = pick[j - 1] + 1;
       }
     }
   });
@@ -269,7 +375,7 @@ void proposeLegWithBase(const RecognizerCall& call, const std::vector<Surface>& 
         for (const PrimitivePart& p : call.scan.parts) {
           if (p.id == c.leg.part || contains(s.parts, p.id)) continue;
           if (p.max_z > kBaseHeightFraction * s.shape.centroid.z()) continue;
-          if (p.min_z > P.number("ground_gap")) continue;
+          if (p.min_z > groundGapAt(call, p)) continue;
           if (distanceToParts(call.scan, c.leg.bottom, {p.id}) > P.number("max_top_gap")) continue;
           base.push_back(p.id);
         }
@@ -278,8 +384,10 @@ void proposeLegWithBase(const RecognizerCall& call, const std::vector<Surface>& 
         HypothesisBuilder b(ids, pat, rank, prior);
         b.record("supported_part", s.parts.front());
         b.record("base_parts", double(base.size()));
-        if (b.require(!base.empty() || c.leg.bottom.z() <= P.number("ground_gap"),
-                      "the leg does not reach the ground and no base carries it")) {
+        if (b.require(!base.empty() || c.leg.bottom.z() <= groundGapAt(call, c.leg.bottom),
+                      "the leg's lower end is " + formatSi(c.leg.bottom.z(), Dimension::kLength) +
+                          " above the ground (" + groundGapText(call, c.leg.bottom) +
+                          ") and no base carries it")) {
           b.measure("leg_thickness", c.leg.thickness, P.distribution("leg_thickness"));
           SupportGeometry g = supportGeometry(call.scan, base);
           g.connections = {c.leg.top.head<2>()};
@@ -309,11 +417,13 @@ void proposeBlob(const RecognizerCall& call, const std::vector<Surface>& surfs,
         HypothesisBuilder b(support, pat, rank, prior);
         b.record("supported_part", s.parts.front());
         b.record("blob", blob.id);
-        double bottom = 1e9;
-        for (int id : support) bottom = std::min(bottom, call.scan.parts[id].min_z);
-        if (b.require(bottom <= P.number("ground_gap"), "the blob's lowest point is " +
-                                                            formatSi(bottom, Dimension::kLength) +
-                                                            " above the ground"))
+        const PrimitivePart* lowest = &call.scan.parts[support.front()];
+        for (int id : support)
+          if (call.scan.parts[id].min_z < lowest->min_z) lowest = &call.scan.parts[id];
+        const Eigen::Vector3d bottom(lowest->centroid.x(), lowest->centroid.y(), lowest->min_z);
+        if (b.require(lowest->min_z <= groundGapAt(call, bottom),
+                      "the blob's lowest point is " + formatSi(lowest->min_z, Dimension::kLength) +
+                          " above the ground (" + groundGapText(call, bottom) + ")"))
           gradeSupport(b, call, s, supportGeometry(call.scan, support), 0.0,
                        pat.params.number("min_footprint_fraction"));
         out.push_back(b.finish());
@@ -337,7 +447,7 @@ double estimateSupportToGround(const RecognizerCall& call) {
   const Cue* surface = call.cues.find(cues::kSupportedSurface);
   int s = 0;
   for (const PrimitivePart& p : call.scan.parts) {
-    if (p.kind != PartKind::kStick || p.min_z > call.params.number("ground_gap")) continue;
+    if (p.kind != PartKind::kStick || p.min_z > groundGapAt(call, p)) continue;
     if (surface && std::abs(p.max_z - surface->value) > call.params.number("max_top_gap") + 0.05)
       continue;
     ++s;
@@ -345,7 +455,12 @@ double estimateSupportToGround(const RecognizerCall& call) {
   const int m = std::min<int>(s, int(kMaxLegCandidates));
   double n = 0;
   for (const DesignPattern* p : call.patterns) {
-    if (p->realization == "legs") n += choose(m, int(p->params.number("count")));
+    if (p->realization == "legs") {
+      const int count = int(p->params.number("count"));
+      const int max_hidden = std::min(int(p->params.number("max_hidden")), count - 2);
+      for (int hidden = 0; hidden <= std::max(0, max_hidden); ++hidden)
+        n += choose(m, count - hidden);
+    }
     if (p->realization == "leg_with_base") n += s;
     if (p->realization == "blob") n += double(call.scan.blobs.size());
   }

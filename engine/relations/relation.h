@@ -26,6 +26,10 @@ struct RelationCall {
   /// Whole-object tests: the primitive parts of every other functional part of the
   /// mapping (not bound to a role).
   std::vector<std::vector<int>> others = {};
+  /// Per role (or empty): the points where the role's hypothesis says it meets what it
+  /// holds (object frame, m) — the tops of a support's legs, including legs the sensor
+  /// could not see. Empty for a role: derive them from its primitive parts.
+  std::vector<std::vector<Eigen::Vector3d>> role_contacts = {};
 };
 
 struct RelationResult {

@@ -34,13 +34,24 @@ ComponentSpec supportsStablySpec() {
 
 namespace {
 /// The two stability tests of stability.h on the support's connection points and
-/// footprint (supportGeometry) against the supported part's centroid and ground
-/// projection; first, the support's top must come within max_gap of the supported part.
-/// Grade: 0.5 + 0.5 × the support fraction; value: the support fraction.
+/// footprint (supportGeometry; the connection points are the support's hypothesis's
+/// contacts when it published them, RelationCall::role_contacts) against the supported
+/// part's centroid and ground projection; first, the support's top must come within max_gap of the
+/// supported part. Grade: 0.5 + 0.5 × the support fraction; value: the support fraction.
 RelationResult evaluateSupportsStably(const RelationCall& c) {
   const std::vector<int>& support = c.roles.at(0);
   const std::vector<int>& supported = c.roles.at(1);
-  const SupportGeometry g = supportGeometry(c.scan, support);
+  SupportGeometry g = supportGeometry(c.scan, support);
+  if (!c.role_contacts.empty() && !c.role_contacts[0].empty()) {
+    // The support's own hypothesis knows where it meets the part (legs the sensor
+    // could not see included): those are the connection points.
+    g.tops = c.role_contacts[0];
+    g.connections.clear();
+    for (const Eigen::Vector3d& t : g.tops) {
+      g.connections.push_back(t.head<2>());
+      g.footprint.push_back(t.head<2>());
+    }
+  }
   double gap = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& t : g.tops)
     gap = std::min(gap, distanceToParts(c.scan, t, supported));

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <set>
 
+#include "engine/recognizers/cue_ids.h"
 #include "engine/relations/relation.h"
 #include "engine/search/knowledge_repository.h"
 #include "engine/search/probability.h"
@@ -153,8 +154,14 @@ class Verifier {
   RelationResult evaluateRelation(size_t r) {
     const RelationModel& rel = model_.relations[r];
     RelationCall call{scan_, rel.params, {}, space_, {}};
-    for (size_t idx : relation_parts_[r])
+    for (size_t idx : relation_parts_[r]) {
       call.roles.push_back(assigned_[idx] ? assigned_[idx]->primitives : std::vector<int>{});
+      std::vector<Eigen::Vector3d> contacts;
+      if (assigned_[idx])
+        for (const Cue& cue : assigned_[idx]->cues_out)
+          if (cue.id == cues::kSupportTop) contacts = cue.points;
+      call.role_contacts.push_back(std::move(contacts));
+    }
     ++result_.stats.relation_checks;
     const RelationImpl* impl = relationImpls().find(rel.relation);
     if (!impl) return fails(0, "relation '" + rel.relation + "' is not implemented");

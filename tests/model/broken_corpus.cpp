@@ -207,7 +207,7 @@ const std::vector<Case> kCorpus = {
      }},
     {"31_pattern_param_not_declared.yaml",
      {
-         "@:8:24: patterns.four_legs.params.leg_colour: realization 'legs' of 'support_to_ground' has no parameter 'leg_colour'; its parameters: count",
+         "@:8:24: patterns.four_legs.params.leg_colour: realization 'legs' of 'support_to_ground' has no parameter 'leg_colour'; its parameters: count, max_hidden, max_seen_free_fraction, hidden_leg_grade",
      }},
     {"32_integer_out_of_range.yaml",
      {

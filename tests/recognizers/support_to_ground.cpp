@@ -253,3 +253,78 @@ TEST_CASE("support_to_ground: legs hidden behind the seat are extended when occl
   REQUIRE(hs.front().cues_out.size() == 1);
   CHECK(hs.front().cues_out[0].value == Approx(0.45));  // the extended tops
 }
+
+namespace {
+
+/// A 64 × 48 pinhole range image (f = 50 px) from a sensor at object (0, −1.5, 0.3)
+/// looking along +y, every pixel at `depth` (m): a wall (depth 3.5: the space under the
+/// seat is seen through) or a board just in front of the chair (depth 1: all behind it
+/// is hidden). Sensor frame: x = object x, y = object −z, z = object y.
+struct OracleScene {
+  Scan scan;
+  Eigen::Isometry3d sensor_to_object = Eigen::Isometry3d::Identity();
+  explicit OracleScene(double depth) {
+    scan.width = 64;
+    scan.height = 48;
+    for (int v = 0; v < scan.height; ++v)
+      for (int u = 0; u < scan.width; ++u)
+        scan.points.push_back(Eigen::Vector3f(float((u - 31.5) / 50.0 * depth),
+                                              float((v - 23.5) / 50.0 * depth), float(depth)));
+    Eigen::Matrix3d R;
+    R.col(0) = Eigen::Vector3d::UnitX();
+    R.col(1) = -Eigen::Vector3d::UnitZ();
+    R.col(2) = Eigen::Vector3d::UnitY();
+    sensor_to_object.linear() = R;
+    sensor_to_object.translation() = Eigen::Vector3d(0, -1.5, 0.3);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("support_to_ground: legs the sensor could not see, and a leg's place seen empty") {
+  Fixture f;
+  f.four = test::pattern("four_legs", "legs", 0.45, f.spec.realization("legs")->params,
+                         {{"count", 4}, {"max_hidden", 2}});
+  f.patterns = {&f.four};
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  const int seat = seatPlate(s);
+  const int left = s.stick({-0.17, -0.17, 0}, {-0.17, -0.17, 0.44}, 0.03);
+  const int right = s.stick({0.17, -0.17, 0}, {0.17, -0.17, 0.44}, 0.03);
+  const CueSet cues = surfaceCue(seat, 0.45);
+  auto run = [&](const SpaceOracle* space) {
+    RecognizerCall call{s.scan, f.params, f.patterns, cues, space};
+    return supportToGroundImpl().propose(call);
+  };
+  // two front legs alone stand in a line: without an oracle the rear ones cannot be
+  // hypothesized
+  std::vector<Hypothesis> hs = run(nullptr);
+  REQUIRE(!hs.empty());
+  CHECK(!hs.front().accepted());
+  CHECK(hs.front().rejection ==
+        "a hidden leg needs a space oracle to check that its place was not seen");
+  // a board in front hides everything behind the front legs: the rear legs may be there
+  const OracleScene hidden(1.0);
+  const SpaceOracle behind(hidden.scan, hidden.sensor_to_object);
+  hs = run(&behind);
+  REQUIRE(!hs.empty());
+  const Hypothesis& h = hs.front();
+  CHECK(h.accepted());
+  CHECK(h.primitives == std::vector<int>{left, right});
+  CHECK(h.measurements.at("hidden_legs") == 2);
+  CHECK(h.measurements.at("hidden_leg_seen_free_fraction") == 0.0);
+  CHECK(h.grade < 1.0);
+  REQUIRE(h.cues_out.size() == 1);
+  CHECK(h.cues_out[0].points.size() == 4);  // the hidden legs' tops are contacts too
+  CHECK(h.cues_out[0].points[2].head<2>().isApprox(Eigen::Vector2d(0.17, 0.17), 1e-9));
+  CHECK(h.cues_out[0].points[3].head<2>().isApprox(Eigen::Vector2d(-0.17, 0.17), 1e-9));
+  // the wall far behind: the sensor saw through the rear legs' places — no legs there
+  const OracleScene open(3.5);
+  const SpaceOracle through(open.scan, open.sensor_to_object);
+  hs = run(&through);
+  REQUIRE(!hs.empty());
+  CHECK(!hs.front().accepted());
+  CHECK(hs.front().rejection ==
+        "the place of a hidden leg (0.17, 0.17) m was seen empty: 100% of its column is free "
+        "space (at most 30%)");
+}

@@ -34,3 +34,25 @@ TEST_CASE("supports_stably: four legs hold the seat, three in a line or short le
   CHECK_FALSE(r.holds);
   CHECK(r.reason == "the connection points are collinear: their polygon has no area");
 }
+
+TEST_CASE("supports_stably: the support's own contacts (legs not seen) are its connections") {
+  test::SceneBuilder s;
+  const int seat =
+      s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int left = s.stick({-0.17, -0.17, 0}, {-0.17, -0.17, 0.44}, 0.03);
+  const int right = s.stick({0.17, -0.17, 0}, {0.17, -0.17, 0.44}, 0.03);
+  const ParamSet params = ParamSet::defaults(supportsStablySpec().params);
+  const RelationImpl impl = supportsStablyImpl();
+  // the two seen legs alone stand in a line
+  RelationResult r = impl.evaluate({s.scan, params, {{left, right}, {seat}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason == "the connection points are collinear: their polygon has no area");
+  // with the support's hypothesis's contacts, two of them hidden behind the seat
+  RelationCall call{s.scan, params, {{left, right}, {seat}}};
+  call.role_contacts = {
+      {{-0.17, -0.17, 0.44}, {0.17, -0.17, 0.44}, {0.17, 0.17, 0.44}, {-0.17, 0.17, 0.44}}, {}};
+  r = impl.evaluate(call);
+  CHECK(r.holds);
+  // 12 x 12 samples of the seat; the contacts' square (0.34 m) holds 10 x 10 of them
+  CHECK(r.value == Approx(100.0 / 144));
+}
