@@ -17,3 +17,5 @@ parts:
       clearance_above: {value: 5, units: cm}
 whole_object_tests:
   - {test: clear_above, parts: [surface], params: {height: {value: 5, units: cm}}}
+  # A plate is its surface (and maybe a rim): the wing of a toy airplane is not one.
+  - {test: explains_object, parts: [surface], params: {min_fraction: 0.6}}

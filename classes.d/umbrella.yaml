@@ -20,12 +20,20 @@ parts:
     optional: true
     design_patterns: [single_plate]
     params:
-      area: {trapezoid: [0.3, 0.5, 8.0, 12.0], units: m2}
+      area: {trapezoid: [0.15, 0.25, 8.0, 12.0], units: m2}  # visible: about half the canopy
       height_above_ground: {trapezoid: [0.5, 0.8, 2.5, 3.0], units: m}
       tilt: {gaussian: {mean: 0, sigma: 20}, units: deg}
       max_deformation: 0.5
 relations:
   - {relation: above, parts: [canopy, shaft], p_given_class: 0.95, p_given_not_class: 0.5}
   - {relation: connected, parts: [shaft, canopy], p_given_class: 0.9, p_given_not_class: 0.4}
+  # The shaft is the canopy's central axis: it meets the canopy near its centre (a
+  # table's leg meets its top near an edge).
+  - {relation: supports_stably, parts: [shaft, canopy],
+     params: {max_centre_offset: {value: 20, units: cm}, min_support_fraction: 0},
+     p_given_class: 0.95, p_given_not_class: 0.3}
 cues:
   - {from: shaft, give: attachment, to: [canopy]}
+whole_object_tests:
+  # A closed umbrella is its shaft and nothing else: a leg of a stool is not one.
+  - {test: explains_object, parts: [shaft], params: {min_fraction: 0.7}}

@@ -4,6 +4,7 @@
 #include "engine/relations/all_connected_to.h"
 #include "engine/relations/clear_above.h"
 #include "engine/relations/connected.h"
+#include "engine/relations/explains_object.h"
 #include "engine/relations/normals_perpendicular.h"
 #include "engine/relations/parallel.h"
 #include "engine/relations/perpendicular.h"
@@ -17,7 +18,8 @@ namespace fclass {
 void addBuiltinRelations(Catalog& catalog) {
   for (ComponentSpec (*declare)() :
        {aboveSpec, connectedSpec, normalsPerpendicularSpec, parallelSpec, perpendicularSpec,
-        similarSizeSpec, supportsStablySpec, allConnectedToSpec, clearAboveSpec, roomForSitterSpec})
+        similarSizeSpec, supportsStablySpec, allConnectedToSpec, clearAboveSpec, roomForSitterSpec,
+        explainsObjectSpec})
     catalog.add(declare());
 }
 
@@ -37,7 +39,8 @@ const Registry<RelationImpl>& relationImpls() {
 const Registry<RelationImpl>& wholeObjectTestImpls() {
   static const Registry<RelationImpl> registry = [] {
     Registry<RelationImpl> r;
-    for (RelationImpl (*impl)() : {allConnectedToImpl, clearAboveImpl, roomForSitterImpl}) {
+    for (RelationImpl (*impl)() :
+         {allConnectedToImpl, clearAboveImpl, roomForSitterImpl, explainsObjectImpl}) {
       RelationImpl i = impl();
       r.add(i.id, i);
     }
