@@ -10,6 +10,7 @@ fclass_add_module(lowlevel
     jump_edges.cpp
     crease_edges.cpp
     region_growing.cpp
+    stick_splitting.cpp
     region_graph.cpp
   PUBLIC_DEPS fclass::io fclass::core Eigen3::Eigen
   PRIVATE_DEPS ${PCL_LIBRARIES})

@@ -88,6 +88,13 @@ bool LowLevelOptions::IsValid(std::string* why) const {
          check(min_region_points >= 1, "min_region_points", min_region_points, "must be >= 1",
                why) &&
          check(unorganized_k >= 1, "unorganized_k", unorganized_k, "must be >= 1", why) &&
+         check(stick_split_radius > 0, "stick_split_radius", stick_split_radius, "must be > 0 m",
+               why) &&
+         check(stick_linearity > 1, "stick_linearity", stick_linearity, "must be > 1", why) &&
+         check(stick_split_fraction > 0 && stick_split_fraction <= 1, "stick_split_fraction",
+               stick_split_fraction, "must be in (0, 1]", why) &&
+         check(stick_split_angle_deg > 0 && stick_split_angle_deg < 90, "stick_split_angle_deg",
+               stick_split_angle_deg, "must be in (0, 90)", why) &&
          check(graph_window >= 1 && graph_window <= 10, "graph_window", graph_window,
                "must be in [1, 10] px", why) &&
          check(min_boundary_links >= 1, "min_boundary_links", min_boundary_links, "must be >= 1",

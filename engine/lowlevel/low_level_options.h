@@ -79,6 +79,13 @@ struct LowLevelOptions {
   double smooth_angle_deg = 10;  ///< max normal angle between neighbours in one region
   int min_region_points = 30;    ///< smaller regions are merged into a neighbour or dropped
   int unorganized_k = 8;         ///< neighbours per point in the unorganized graph
+  /// Stick splitting (stick_splitting.h): window radius (m) of the local scatter, the
+  /// variance ratio making it linear, the fraction of a region's points that must be
+  /// linear for it to be cut, and the largest direction change (deg) inside one stick.
+  double stick_split_radius = 0.04;
+  double stick_linearity = 5;
+  double stick_split_fraction = 0.7;
+  double stick_split_angle_deg = 30;
 
   // --- Region graph -----------------------------------------------------------------
   int graph_window = 2;                 ///< px, links across up to this many pixels (and holes)

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "engine/lowlevel/jump_edges.h"
+#include "engine/lowlevel/stick_splitting.h"
 
 namespace fclass {
 namespace {
@@ -102,6 +103,12 @@ std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& rang
   dissolveSmall();
   dilate(false);
   // Points reachable but without normals can only be joined by dilation; the rest stay -1.
+
+  // 5. Regions made of sticks meeting at an angle are cut into the sticks.
+  splitStickRegions(scan, field, neighbours, options, &label);
+  int max_label = -1;
+  for (int l : label) max_label = std::max(max_label, l);
+  sizes.assign(static_cast<std::size_t>(max_label + 1), 0);
 
   // Renumber: by cluster, then by first point index.
   std::fill(sizes.begin(), sizes.end(), 0);

@@ -32,6 +32,8 @@ namespace fclass {
 ///    part crumbles into specks that the next step floods from the surface it stands
 ///    on). Islands smaller than min_region_points are dissolved and filled from their
 ///    neighbours by an unbounded dilation, the rest stay -1.
+/// 5. Regions made of straight sticks meeting at an angle are cut into the sticks
+///    (splitStickRegions, stick_splitting.h).
 ///
 /// Regions are ordered by cluster, then by first point index; their statistics
 /// (centroid, mean normal, curvature, range, edge counts) are filled in.

@@ -3,9 +3,10 @@
 // (when its notes give them), object points against object_pts, clusters, regions,
 // graph edges by kind and time. Optionally writes a picture per scan (--png DIR):
 // regions in colours (crease-edge points darker), ground grey, clutter dark, jump edges
-// white.
+// white, cropped to the regions and enlarged.
 //
 // Usage: fclass-lowlevel-sweep MANIFEST.csv [--png DIR]
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -47,7 +48,23 @@ void picture(const fclass::Scan& scan, const fclass::LowLevelResult& r, const st
     }
     if (r.edge_flags[i] & fclass::kJumpEdge) img.set(x, y, 255, 255, 255);
   }
-  fclass::writePng(img, path);
+  // Cropped to the regions (10 px margin) and enlarged to about 640 px: thin legs
+  // and rim strips are a few pixels wide in the full frame.
+  int x0 = scan.width, y0 = scan.height, x1 = -1, y1 = -1;
+  for (int i = 0; i < static_cast<int>(scan.points.size()); ++i)
+    if (r.region_of[i] >= 0) {
+      x0 = std::min(x0, i % scan.width), x1 = std::max(x1, i % scan.width);
+      y0 = std::min(y0, i / scan.width), y1 = std::max(y1, i / scan.width);
+    }
+  if (x1 < 0) return fclass::writePng(img, path);
+  x0 = std::max(0, x0 - 10), y0 = std::max(0, y0 - 10);
+  x1 = std::min(scan.width - 1, x1 + 10), y1 = std::min(scan.height - 1, y1 + 10);
+  const int w = x1 - x0 + 1, h = y1 - y0 + 1;
+  const int scale = std::max(1, 640 / std::max(w, h));
+  fclass::RgbImage out(w * scale, h * scale);
+  for (int y = 0; y < h * scale; ++y)
+    for (int x = 0; x < w * scale; ++x) out.set(x, y, img.at(x0 + x / scale, y0 + y / scale));
+  fclass::writePng(out, path);
 }
 
 }  // namespace

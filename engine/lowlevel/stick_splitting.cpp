@@ -1,0 +1,125 @@
+#include "engine/lowlevel/stick_splitting.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace fclass {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
+void splitStickRegions(const Scan& scan, const NormalField& field, const Neighbourhood& neighbours,
+                       const LowLevelOptions& options, std::vector<int>* label_io) {
+  if (!neighbours.organized() || !scan.organized()) return;
+  std::vector<int>& label = *label_io;
+  const int n = static_cast<int>(label.size());
+  const int width = scan.width;
+  std::map<int, std::vector<int>> members;
+  int next_id = 0;
+  for (int i = 0; i < n; ++i)
+    if (label[i] >= 0) {
+      members[label[i]].push_back(i);
+      next_id = std::max(next_id, label[i] + 1);
+    }
+  const double cos_split = std::cos(options.stick_split_angle_deg * kPi / 180);
+  const int max_window = 3 * options.normal_max_window;
+  std::vector<Eigen::Vector3f> direction(n, Eigen::Vector3f::Zero());
+  std::vector<char> linear(n, 0);
+  std::vector<int> component(n, -1);
+  for (const auto& [id, pts] : members) {
+    if (static_cast<int>(pts.size()) < 2 * options.min_region_points) continue;
+    // Local scatter of the region's own points around each point.
+    int linear_count = 0;
+    for (int i : pts) {
+      const int base = field.window.empty() || field.window[i] == 0 ? options.normal_min_window
+                                                                    : field.window[i];
+      const int w = std::clamp(
+          static_cast<int>(std::lround(base * options.stick_split_radius / options.normal_radius)),
+          1, max_window);
+      const int step = std::max(1, w / 6);  // about 13 × 13 samples whatever the window
+      const int u = i % width, v = i / width;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
+      int count = 0;
+      for (int vv = std::max(0, v - w); vv <= std::min(scan.height - 1, v + w); vv += step)
+        for (int uu = std::max(0, u - w); uu <= std::min(width - 1, u + w); uu += step) {
+          const int j = vv * width + uu;
+          if (label[j] != id) continue;
+          const Eigen::Vector3d p = scan.points[j].cast<double>();
+          sum += p;
+          sq += p * p.transpose();
+          ++count;
+        }
+      if (count < 6) continue;
+      const Eigen::Vector3d mean = sum / count;
+      const Eigen::Matrix3d cov = sq / count - mean * mean.transpose();
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+      const double l1 = es.eigenvalues()(2), l2 = es.eigenvalues()(1);
+      if (l1 >= options.stick_linearity * std::max(l2, 1e-12)) {
+        linear[i] = 1;
+        direction[i] = es.eigenvectors().col(2).cast<float>();
+        ++linear_count;
+      }
+    }
+    if (linear_count < options.stick_split_fraction * static_cast<double>(pts.size())) {
+      for (int i : pts) linear[i] = 0;
+      continue;
+    }
+    // Components of linear points with consistent directions.
+    std::vector<std::vector<int>> comps;
+    std::vector<int> queue;
+    for (int seed : pts) {
+      if (!linear[seed] || component[seed] >= 0) continue;
+      const int c = static_cast<int>(comps.size());
+      comps.emplace_back();
+      queue = {seed};
+      component[seed] = c;
+      for (std::size_t head = 0; head < queue.size(); ++head) {
+        const int i = queue[head];
+        comps[c].push_back(i);
+        neighbours.forEachDirect(i, [&](int j, int) {
+          if (label[j] != id || !linear[j] || component[j] >= 0) return;
+          if (std::abs(direction[i].dot(direction[j])) < cos_split) return;
+          component[j] = c;
+          queue.push_back(j);
+        });
+      }
+    }
+    std::vector<int> big;
+    for (std::size_t c = 0; c < comps.size(); ++c)
+      if (static_cast<int>(comps[c].size()) >= options.min_region_points)
+        big.push_back(static_cast<int>(c));
+    if (big.size() >= 2) {
+      std::stable_sort(big.begin(), big.end(),
+                       [&](int a, int b) { return comps[a].size() > comps[b].size(); });
+      // New ids: the largest component keeps `id`; the others get fresh ones. Points of
+      // small components and non-linear points join the nearest big one.
+      std::vector<int> new_id(comps.size(), -1);
+      for (std::size_t k = 0; k < big.size(); ++k) new_id[big[k]] = k == 0 ? id : next_id++;
+      std::vector<int> assigned(n, -1);
+      queue.clear();
+      for (int c : big)
+        for (int i : comps[c]) {
+          assigned[i] = new_id[c];
+          queue.push_back(i);
+        }
+      std::sort(queue.begin(), queue.end());
+      for (std::size_t head = 0; head < queue.size(); ++head) {
+        const int i = queue[head];
+        neighbours.forEachDirect(i, [&](int j, int) {
+          if (label[j] != id || assigned[j] >= 0) return;
+          assigned[j] = assigned[i];
+          queue.push_back(j);
+        });
+      }
+      for (int i : pts)
+        if (assigned[i] >= 0) label[i] = assigned[i];
+    }
+    for (int i : pts) linear[i] = 0, component[i] = -1;
+  }
+}
+
+}  // namespace fclass
