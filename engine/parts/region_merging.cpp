@@ -43,6 +43,9 @@ bool MergeOptions::IsValid(std::string* why) const {
   if (!(faces_angle_deg > 0 && faces_angle_deg < 90))
     return fail("merge.faces_angle_deg = " + std::to_string(faces_angle_deg) +
                 " must be in (0, 90)");
+  if (!(stick_corner_deg > 0 && stick_corner_deg < 90))
+    return fail("merge.stick_corner_deg = " + std::to_string(stick_corner_deg) +
+                " must be in (0, 90)");
   if (min_part_points < 1)
     return fail("merge.min_part_points = " + std::to_string(min_part_points) + " must be >= 1");
   return true;
@@ -289,6 +292,19 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     if (!(angle <= max_junction_deg * M_PI / 180)) return -1;
     return 1.0 + 1e-6 + angle;
   };
+  // Two sticks that meet at an angle (a leg under a seat's rim strip, flush with it) or
+  // whose union is no stick (two legs side by side, their faces coplanar within the
+  // noise) are one smooth surface but two parts: only the bent-stick tests may join them.
+  auto twoSticks = [&](int ga, int gb, const std::vector<int>& u) {
+    if (pts[ga].size() < 8 || pts[gb].size() < 8) return false;
+    if (shapeOfGroup(ga).elongation < o.tube_elongation ||
+        shapeOfGroup(gb).elongation < o.tube_elongation)
+      return false;
+    if (directionAngle(principalAxis(points, pts[ga]), principalAxis(points, pts[gb])) >
+        o.stick_corner_deg * M_PI / 180)
+      return true;
+    return shapeOf(points, u).elongation < o.tube_elongation;
+  };
   // Cache of evaluated candidate unions: cost (< 0: rejected).
   std::map<std::pair<int, int>, std::pair<double, Surface>> cache;
   auto evaluate = [&](int ga, int gb) -> std::pair<double, Surface> {
@@ -303,7 +319,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     double cost = s.rms / std::max(allowed, 1e-12);
     if (twoSided(s, points, normals, u, o))  // a wall's two sides, or a tube bent round
       cost = tubeCost(ga, gb, u, o.tube_two_sided_junction_deg);
-    else if (s.rms > allowed)
+    else if (s.rms > allowed || twoSticks(ga, gb, u))
       cost = tubeCost(ga, gb, u, o.tube_junction_deg);
     cache[{ga, gb}] = {cost, s};
     return {cost, s};

@@ -67,6 +67,12 @@ struct MergeOptions {
   double faces_length_ratio = 0.6;
   double faces_length_growth = 1.15;
   double faces_angle_deg = 30;
+  /// Two groups that are both `tube_elongation` elongated merge only as one bent stick
+  /// (the tests above), never as one smooth surface, when their principal axes differ
+  /// by more than this (deg) or their union is not `tube_elongation` elongated: a leg
+  /// flush with a seat's rim strip, or two legs whose faces are coplanar within the
+  /// noise, are two parts.
+  double stick_corner_deg = 40;
 
   bool IsValid(std::string* why) const;
 };

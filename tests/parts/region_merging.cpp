@@ -208,3 +208,22 @@ TEST_CASE("merge options outside their ranges are named") {
   CHECK(why == "merge.faces_angle_deg = 95.000000 must be in (0, 90)");
   CHECK(MergeOptions{}.IsValid(&why));
 }
+
+TEST_CASE("two flat bars in an L, flush in one plane, stay two parts") {
+  // A leg's front face continuing into the rim strip of the seat above it: one plane,
+  // two sticks at 90 degrees.
+  Scene s;
+  std::vector<Eigen::Vector3d> leg, rim;
+  for (double z = 0; z <= 0.4 + 1e-9; z += 0.004)
+    for (double x = 0; x <= 0.03 + 1e-9; x += 0.004) leg.push_back({x, 0, z});
+  for (double x = 0.034; x <= 0.45 + 1e-9; x += 0.004)
+    for (double z = 0.37; z <= 0.4 + 1e-9; z += 0.004) rim.push_back({x, 0, z});
+  s.add(leg, std::vector<Eigen::Vector3d>(leg.size(), -Eigen::Vector3d::UnitY()));
+  s.add(rim, std::vector<Eigen::Vector3d>(rim.size(), -Eigen::Vector3d::UnitY()));
+  const std::vector<RegionLink> links = {{0, 1, Connection::kConnected, 8, -1}};
+  CHECK(mergeRegions(s.points, s.normals, s.regions, links).size() == 2);
+  // were they not sticks (elongation below tube_elongation), the plane would join them
+  MergeOptions o;
+  o.tube_elongation = 100;
+  CHECK(mergeRegions(s.points, s.normals, s.regions, links, o).size() == 1);
+}
