@@ -19,7 +19,7 @@
 //    the sensor could not see standing where the seen ones predict (hiddenLegPositions):
 //    each such place must lie under the surface, and the column a leg there would fill
 //    must not have been seen free by the space oracle (at most max_seen_free_fraction of
-//    it) — a chair whose missing leg's place is seen empty has no hidden leg. Each
+//    it) — a seat whose missing leg's place is seen empty has no hidden leg. Each
 //    hidden leg multiplies in hidden_leg_grade.
 //  - leg_with_base: one candidate leg (its lower end may be higher than ground_gap when a
 //    base carries it) plus the base: every other part lying below 30% of the surface's
@@ -113,6 +113,9 @@ namespace {
 constexpr size_t kMaxLegCandidates = 12;
 /// Most leg subsets graded per supported surface and pattern.
 constexpr int kMaxCombinations = 2000;
+/// A leg ending under the surface is extended up to it when at most this fraction of
+/// the gap was seen free (without an occluded adjacency).
+constexpr double kMaxSeenFreeGap = 0.3;
 /// The base of a one-legged support lies below this fraction of the surface's height.
 constexpr double kBaseHeightFraction = 0.3;
 
@@ -157,14 +160,28 @@ std::vector<Candidate> legsReaching(const RecognizerCall& call, const Surface& s
     }
     // An occluded adjacency is the hypothesis that the leg goes on, unseen behind the
     // surface, up to it: the leg is extended along its axis to the surface's underside.
+    // So is a gap the sensor did not see through (the space oracle finds at most
+    // kMaxSeenFreeGap of it free): the leg's top vanished behind the surface's front.
     bool occluded = false;
     for (int s : surface.parts)
       occluded |= partConnection(call.scan, l.part, s) == Connection::kOccluded;
     const Eigen::Vector3d axis = l.top - l.bottom;
-    if (!occluded || axis.z() <= 1e-6 || l.top.z() > surface.shape.min_z) continue;
+    if (axis.z() <= 1e-6 || l.top.z() > surface.shape.min_z) continue;
     LegShape extended = l;
     extended.top = l.top + axis * ((surface.shape.min_z - l.top.z()) / axis.z());
     if (!insideConvex(under, extended.top.head<2>(), max_gap)) continue;
+    if (!occluded && call.space) {
+      const double gap = (extended.top - l.top).norm();
+      const double width = std::max(0.02, l.thickness);
+      Eigen::Matrix3d axes;
+      axes.col(2) = axis.normalized();
+      axes.col(0) = axes.col(2).unitOrthogonal();
+      axes.col(1) = axes.col(2).cross(axes.col(0));
+      const VolumeCensus c = censusBox(call.scan, call.space, 0.5 * (l.top + extended.top), axes,
+                                       Eigen::Vector3d(width, width, gap), width / 3);
+      occluded = c.samples > 0 && c.freeFraction() <= kMaxSeenFreeGap;
+    }
+    if (!occluded) continue;
     out.push_back({extended, distanceToParts(call.scan, extended.top, surface.parts)});
   }
   std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {

@@ -58,9 +58,31 @@ RelationResult connectedSets(const SegmentedScan& scan, const std::vector<int>& 
 }
 
 namespace {
+/// connectedSets on the two roles; failing that, a role whose hypothesis published
+/// contacts (legs extended unseen up to the seat, hidden legs) touches the other role
+/// when one of its contacts lies within max_gap of it: the hypothesis that they touch
+/// was already tested against the scan by the recognizer. Grade then 0.8.
 RelationResult evaluateConnected(const RelationCall& c) {
-  return connectedSets(c.scan, c.roles.at(0), c.roles.at(1), c.params.number("max_gap"),
-                       c.params.boolean("accept_occluded"));
+  const double max_gap = c.params.number("max_gap");
+  RelationResult r = connectedSets(c.scan, c.roles.at(0), c.roles.at(1), max_gap,
+                                   c.params.boolean("accept_occluded"));
+  if (r.holds || c.role_contacts.size() < 2) return r;
+  for (int k = 0; k < 2; ++k) {
+    const std::vector<int>& other = c.roles.at(1 - k);
+    if (other.empty()) continue;
+    for (const Eigen::Vector3d& p : c.role_contacts[k]) {
+      const double d = distanceToParts(c.scan, p, other);
+      if (d <= max_gap) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf,
+                      "a contact its hypothesis gives is %.3f m from the other part (at most "
+                      "%.3f m)",
+                      d, max_gap);
+        return holds(0.8, d, buf);
+      }
+    }
+  }
+  return r;
 }
 }  // namespace
 

@@ -1,5 +1,6 @@
 // explains_object: whole-object test that the found functional parts account for most of
-// the object — a lone stick is a closed umbrella only when the stick is all there is.
+// the object: a lone stick explains an object only when the stick is all there is (not
+// one leg of a four-legged seat).
 #pragma once
 
 #include "engine/model/component_spec.h"

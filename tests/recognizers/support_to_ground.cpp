@@ -328,3 +328,31 @@ TEST_CASE("support_to_ground: legs the sensor could not see, and a leg's place s
         "the place of a hidden leg (0.17, 0.17) m was seen empty: 100% of its column is free "
         "space (at most 30%)");
 }
+
+TEST_CASE("support_to_ground: legs ending under the seat go on up to it where it was not seen") {
+  Fixture f;
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  const int seat = seatPlate(s);
+  std::vector<int> legs;
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) legs.push_back(s.stick({x, y, 0}, {x, y, 0.3}, 0.03));
+  const CueSet cues = surfaceCue(seat, 0.45);
+  auto run = [&](const SpaceOracle* space) {
+    RecognizerCall call{s.scan, f.params, f.patterns, cues, space};
+    return supportToGroundImpl().propose(call);
+  };
+  // the 15 cm between the legs' tops and the seat hidden behind a board: extended
+  const OracleScene hidden(1.0);
+  const SpaceOracle behind(hidden.scan, hidden.sensor_to_object);
+  std::vector<Hypothesis> hs = run(&behind);
+  REQUIRE(!hs.empty());
+  CHECK(hs.front().accepted());
+  CHECK(hs.front().pattern == "four_legs");
+  CHECK(hs.front().primitives == legs);
+  CHECK(hs.front().cues_out.at(0).value == Approx(0.45));
+  // seen through: the legs stop short of the seat, nothing holds it
+  const OracleScene open(3.5);
+  const SpaceOracle through(open.scan, open.sensor_to_object);
+  CHECK(run(&through).empty());
+}

@@ -44,3 +44,25 @@ TEST_CASE("connected: recorded connection, occlusion, gap and disconnection") {
   CHECK(r.reason == "parts 0 and 1 are connected");
   CHECK(impl.evaluate({s.scan, params, {{a, b}, {b}}}).reason == "they share part 1");
 }
+
+TEST_CASE("connected: a support's contacts (legs extended unseen) touch the seat") {
+  test::SceneBuilder s;
+  const int seat =
+      s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int leg = s.stick({0.17, 0.17, 0}, {0.17, 0.17, 0.35}, 0.03);  // ends 10 cm short
+  const ParamSet params = ParamSet::defaults(connectedSpec().params);  // max_gap 2 cm
+  const RelationImpl impl = connectedImpl();
+  RelationCall call{s.scan, params, {{leg}, {seat}}};
+  RelationResult r = impl.evaluate(call);
+  CHECK_FALSE(r.holds);
+  // the support's hypothesis says the leg goes on up to the seat's underside
+  call.role_contacts = {{{0.17, 0.17, 0.45}}, {}};
+  r = impl.evaluate(call);
+  CHECK(r.holds);
+  CHECK(r.grade == Approx(0.8));
+  CHECK(r.reason ==
+        "a contact its hypothesis gives is 0.000 m from the other part (at most 0.020 m)");
+  // a contact that misses the seat does not
+  call.role_contacts = {{{0.6, 0.6, 0.45}}, {}};
+  CHECK_FALSE(impl.evaluate(call).holds);
+}
