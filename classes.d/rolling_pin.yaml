@@ -20,12 +20,14 @@ parts:
     params:
       grasp_length: {trapezoid: [0.05, 0.07, 0.15, 0.2], units: m}
       grasp_thickness: {trapezoid: [0.015, 0.02, 0.04, 0.05], units: m}
+      attach_at_ends: true  # the handles continue the roller's axis
   right_handle:
     recognizer: handle
     design_patterns: [one_sided]
     params:
       grasp_length: {trapezoid: [0.05, 0.07, 0.15, 0.2], units: m}
       grasp_thickness: {trapezoid: [0.015, 0.02, 0.04, 0.05], units: m}
+      attach_at_ends: true  # the handles continue the roller's axis
 relations:
   - {relation: parallel, parts: [left_handle, right_handle], p_given_class: 0.9, p_given_not_class: 0.4}
   - {relation: similar_size, parts: [left_handle, right_handle], p_given_class: 0.9, p_given_not_class: 0.4}

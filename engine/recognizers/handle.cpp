@@ -5,7 +5,9 @@
 // it, the largest part (by area) that the candidate touches (connected, occluded, or
 // within max_attachment_gap) and that is larger than the candidate. When one of the
 // attachment's parts is fitted by a cylinder or cone, distances to the attachment are
-// radial distances to that surface (positive outside); otherwise distances to its points.
+// radial distances to that surface (positive outside) between its ends and distances to
+// its end discs past them; otherwise distances to its points. Unless attach_at_ends, a
+// handle whose contacts lie on a cylinder's end disc (continuing its axis) is rejected.
 //
 // For every other part H (stick or plate), with u its principal axis and t the position
 // of its points along u: the points within max_attachment_gap of the attachment are its
@@ -69,6 +71,10 @@ ComponentSpec handleSpec() {
                         "may block (stray returns at the handle's edges) before it is blocked"),
       ParamSpec::quantity("max_attachment_gap", Dimension::kLength, 0.02,
                           "largest gap between a handle end and the attachment"),
+      ParamSpec::boolean("attach_at_ends", false,
+                         "the handle may attach to a cylindrical part's end, continuing its "
+                         "axis (handles at both ends of a roller); off, it must attach to "
+                         "the side (a stem under a bowl is no handle)"),
       ParamSpec::number("min_free_fraction", 0.1, 0.0, 1.0,
                         "with a space oracle, the smallest fraction of the finger space the "
                         "sensor must have seen free: some evidence of an opening (0: none "
@@ -97,14 +103,31 @@ struct Attachment {
   bool cylinder = false;
   Eigen::Vector3d c = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitZ();
   double radius = 0;
+  /// m, the cylinder part's extent along `axis` (from `c`): it ends there.
+  double axial_min = 0, axial_max = 0;
 
-  /// Signed distance of q to the attachment's surface (m; cylinder: positive outside).
+  /// Signed distance of q to the attachment's surface (m; cylinder: positive outside;
+  /// beyond the cylinder's ends the distance to its end disc — a handle continuing a
+  /// roller's axis is not on the roller).
   double distance(const SegmentedScan& scan, const Eigen::Vector3d& q) const {
     if (cylinder) {
       const Eigen::Vector3d d = q - c;
-      return (d - d.dot(axis) * axis).norm() - radius;
+      const double s = d.dot(axis);
+      const double radial = (d - s * axis).norm() - radius;
+      const double beyond = std::max({0.0, axial_min - s, s - axial_max});
+      if (beyond <= 0) return radial;
+      return std::hypot(beyond, std::max(0.0, radial));
     }
     return distanceToParts(scan, q, parts, 300);
+  }
+  /// Whether q lies past one of a cylinder's ends by more than half of `gap` (m), within
+  /// its radius of the axis: on the end disc's side, not on the side surface.
+  bool onEnd(const Eigen::Vector3d& q, double gap) const {
+    if (!cylinder) return false;
+    const Eigen::Vector3d d = q - c;
+    const double s = d.dot(axis);
+    const double beyond = std::max({0.0, axial_min - s, s - axial_max});
+    return beyond > 0.5 * gap && (d - s * axis).norm() < radius;
   }
   /// Unit direction from the attachment's surface toward q.
   Eigen::Vector3d outward(const SegmentedScan& scan, const Eigen::Vector3d& q) const {
@@ -134,6 +157,11 @@ Attachment makeAttachment(const SegmentedScan& scan, const std::vector<int>& par
       a.c = p.quadric.center;
       a.axis = p.quadric.axis.normalized();
       a.radius = p.quadric.radius;
+      a.axial_min = INFINITY, a.axial_max = -INFINITY;
+      for (int i : p.point_indices) {
+        const double s = (scan.points[i] - a.c).dot(a.axis);
+        a.axial_min = std::min(a.axial_min, s), a.axial_max = std::max(a.axial_max, s);
+      }
     }
   }
   return a;
@@ -198,6 +226,14 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h, const
   if (!two && !b.require(!(n1 > 0 && n2 > 0), "attached at both ends")) return b.finish();
   if (!b.require(mid == 0 || mid_contacts * 2 < mid, "its middle lies on the attachment"))
     return b.finish();
+  // A bar continuing a cylinder's axis past its end (a roller's handle; a stem under a
+  // bowl) is attached to its end disc, not to its side.
+  if (att.cylinder && !P.boolean("attach_at_ends")) {
+    const Eigen::Vector3d contact = n1 > 0 ? Eigen::Vector3d(c1 / n1) : Eigen::Vector3d(c2 / n2);
+    if (!b.require(!att.onEnd(contact, gap),
+                   "attached to the end of the part, along its axis (attach_at_ends is off)"))
+      return b.finish();
+  }
   const double offset = d[far];
   double thickness = h.thickness;
   if (h.kind == PartKind::kPlate) {

@@ -173,3 +173,26 @@ TEST_CASE("handle: the attachment cue restricts the handle to parts on that atta
   RecognizerCall uncued{s.scan, f.params, f.patterns, none};
   CHECK(handleImpl().estimateCount(uncued) == Approx(4));
 }
+
+TEST_CASE("handle: a bar continuing the body's axis past its end needs attach_at_ends") {
+  Fixture f;
+  test::setDistribution(f.params, "offset", Distribution::uniform(0.0, 0.2, Dimension::kLength));
+  SceneBuilder s;
+  s.cylinder({0, 0, 0}, 0.04, 0.1);
+  test::setDistribution(f.params, "grasp_thickness",
+                        Distribution::uniform(0.0, 0.1, Dimension::kLength));
+  // a bar standing on the open body's rim, on its axis (a roller's handle; a stem)
+  const int bar = s.stick({0, 0, 0.105}, {0, 0, 0.17}, 0.05);
+  std::vector<Hypothesis> hs = f.run(s.scan);
+  const Hypothesis* one = find(hs, bar, "one_sided");
+  REQUIRE(one != nullptr);
+  CHECK(one->rejection ==
+        "attached to the end of the part, along its axis (attach_at_ends is off)");
+  test::setNumber(f.params, "attach_at_ends", 1);
+  hs = f.run(s.scan);
+  one = find(hs, bar, "one_sided");
+  REQUIRE(one != nullptr);
+  CHECK(one->accepted());
+  // past the end the distance is to the end disc: the bar's far end is 0.07 m off
+  CHECK(one->measurements.at("offset") == Approx(0.07).margin(0.003));
+}
