@@ -55,7 +55,7 @@ struct MergeOptions {
   /// ... or at most this (deg) when the union's normals face both away from and toward
   /// its fitted axis: a handle bent round, seen from outside, looks so, and so do a
   /// wall's two sides, which must stay apart.
-  double tube_two_sided_junction_deg = 25;
+  double tube_two_sided_junction_deg = 40;
   /// ... and, near the junction, neither piece spreads sideways more than this many times
   /// the junction cut does (plus `noise_rms`): the cut is a cross-section of both.
   double tube_cut_spread = 1.6;

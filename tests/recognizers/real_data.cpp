@@ -97,8 +97,9 @@ MugResult runMug(const std::string& file, const std::map<std::string, std::strin
 /// reason); they are checked to still fail, so that a fix shows up here.
 const std::map<std::string, std::string> kSegmentationLimits = {
     {"cad/cup_coffee_saucer.pcd",
-     "the 2 cm espresso-cup handle is split into two parts of a separate cluster (400 + 1020 "
-     "points) and the cup is 4.1 cm tall, below the mug class's height range"},
+     "an espresso cup: 4.1 cm tall, below the mug class's container height range, and its "
+     "1.6 cm handle loop leaves no room for a finger (scan points block 20% of the finger "
+     "space); the handle itself is one part"},
 };
 
 }  // namespace
