@@ -9,6 +9,44 @@ namespace fclass {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+/// Regions filling more of their principal rectangle than this are not examined.
+constexpr double kMaxFillToSplit = 0.7;
+/// Cells per side of the occupancy grid over a region's principal rectangle.
+constexpr int kFillGrid = 32;
+
+/// The fraction of the region's bounding rectangle in its principal plane (a
+/// kFillGrid-cell grid over the longer side) that its points occupy: near 1 for a
+/// plate or a straight stick, low for sticks meeting at an angle (an L, a Π).
+double rectangleFill(const Scan& scan, const std::vector<int>& pts) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (int i : pts) mean += scan.points[i].cast<double>();
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int i : pts) {
+    const Eigen::Vector3d d = scan.points[i].cast<double>() - mean;
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  const Eigen::Vector3d a = es.eigenvectors().col(2), b = es.eigenvectors().col(1);
+  double a0 = INFINITY, a1 = -INFINITY, b0 = INFINITY, b1 = -INFINITY;
+  for (int i : pts) {
+    const Eigen::Vector3d d = scan.points[i].cast<double>() - mean;
+    a0 = std::min(a0, d.dot(a)), a1 = std::max(a1, d.dot(a));
+    b0 = std::min(b0, d.dot(b)), b1 = std::max(b1, d.dot(b));
+  }
+  const double cell = std::max(a1 - a0, 1e-6) / kFillGrid;
+  const int nb = std::max(1, static_cast<int>(std::ceil((b1 - b0) / cell)));
+  std::vector<char> used(static_cast<std::size_t>(kFillGrid + 1) * (nb + 1), 0);
+  int occupied = 0;
+  for (int i : pts) {
+    const Eigen::Vector3d d = scan.points[i].cast<double>() - mean;
+    const int ia = std::min(kFillGrid, static_cast<int>((d.dot(a) - a0) / cell));
+    const int ib = std::min(nb, static_cast<int>((d.dot(b) - b0) / cell));
+    char& u = used[static_cast<std::size_t>(ib) * (kFillGrid + 1) + ia];
+    if (!u) u = 1, ++occupied;
+  }
+  return static_cast<double>(occupied) / (static_cast<double>(kFillGrid) * nb);
+}
 }  // namespace
 
 void splitStickRegions(const Scan& scan, const NormalField& field, const Neighbourhood& neighbours,
@@ -31,6 +69,8 @@ void splitStickRegions(const Scan& scan, const NormalField& field, const Neighbo
   std::vector<int> component(n, -1);
   for (const auto& [id, pts] : members) {
     if (static_cast<int>(pts.size()) < 2 * options.min_region_points) continue;
+    // A region that fills its principal rectangle is one plate or one straight stick.
+    if (rectangleFill(scan, pts) > kMaxFillToSplit) continue;
     // Local scatter of the region's own points around each point.
     int linear_count = 0;
     for (int i : pts) {
@@ -39,7 +79,7 @@ void splitStickRegions(const Scan& scan, const NormalField& field, const Neighbo
       const int w = std::clamp(
           static_cast<int>(std::lround(base * options.stick_split_radius / options.normal_radius)),
           1, max_window);
-      const int step = std::max(1, w / 6);  // about 13 × 13 samples whatever the window
+      const int step = std::max(1, w / 4);  // about 9 × 9 samples whatever the window
       const int u = i % width, v = i / width;
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();

@@ -15,7 +15,9 @@ namespace fclass {
 /// be dense) into straight sticks where they are made of several. Organized scans only
 /// (else nothing changes).
 ///
-/// Each point of a region with at least 2 · min_region_points points looks at the
+/// Only regions with at least 2 · min_region_points points that fill at most 70% of
+/// their principal rectangle (an L, a Π; not a plate or one straight stick) are
+/// examined. Each of their points looks at the
 /// region's points in its grid window (radius stick_split_radius, converted to pixels
 /// through the normal window: NormalField::window · stick_split_radius / normal_radius,
 /// at most 3 · normal_max_window): their scatter is *linear* when its largest variance

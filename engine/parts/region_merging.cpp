@@ -221,6 +221,11 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     return adj;
   };
   std::vector<std::optional<SurfaceShape>> shape(n);
+  std::vector<std::optional<Eigen::Vector3d>> axis(n);
+  auto axisOfGroup = [&](int g) -> const Eigen::Vector3d& {
+    if (!axis[g]) axis[g] = principalAxis(points, pts[g]);
+    return *axis[g];
+  };
   std::vector<char> tube(n, 0);
   auto shapeOfGroup = [&](int g) -> const SurfaceShape& {
     if (!shape[g]) shape[g] = shapeOf(points, pts[g]);
@@ -243,8 +248,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
       const double lmax = std::max(sa.length, sb.length), lmin = std::min(sa.length, sb.length);
       const bool side_by_side =
           lmin >= o.faces_length_ratio * lmax && su.length <= o.faces_length_growth * lmax &&
-          directionAngle(principalAxis(points, pts[ga]), principalAxis(points, pts[gb])) <=
-              o.faces_angle_deg * M_PI / 180 &&
+          directionAngle(axisOfGroup(ga), axisOfGroup(gb)) <= o.faces_angle_deg * M_PI / 180 &&
           su.thickness <= o.tube_thickness_growth * (sa.thickness + sb.thickness);
       return side_by_side ? 1.0 + 1e-6 + M_PI : -1;
     }
@@ -300,8 +304,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     if (shapeOfGroup(ga).elongation < o.tube_elongation ||
         shapeOfGroup(gb).elongation < o.tube_elongation)
       return false;
-    if (directionAngle(principalAxis(points, pts[ga]), principalAxis(points, pts[gb])) >
-        o.stick_corner_deg * M_PI / 180)
+    if (directionAngle(axisOfGroup(ga), axisOfGroup(gb)) > o.stick_corner_deg * M_PI / 180)
       return true;
     return shapeOf(points, u).elongation < o.tube_elongation;
   };
@@ -351,6 +354,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     own_sq[best_a] += own_sq[best_b];
     tube[best_a] = tube[best_a] || tube[best_b] || best_cost > 1;
     shape[best_a].reset();
+    axis[best_a].reset();
     for (auto it = cache.begin(); it != cache.end();) {
       const auto& k = it->first;
       if (k.first == best_a || k.second == best_a || k.first == best_b || k.second == best_b)
