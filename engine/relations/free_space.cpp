@@ -23,11 +23,12 @@ VolumeCensus censusBox(const SegmentedScan& scan, const SpaceOracle* space,
   const Eigen::Vector3d half = extents / 2;
   const size_t cells = static_cast<size_t>(n[0]) * n[1] * n[2];
   std::vector<char> hit(cells, 0);
-  for (const Eigen::Vector3d& p : scan.points) {
-    const Eigen::Vector3d q = axes.transpose() * (p - center);
+  for (size_t i = 0; i < scan.points.size(); ++i) {
+    const Eigen::Vector3d q = axes.transpose() * (scan.points[i] - center);
     if (std::abs(q.x()) > half.x() || std::abs(q.y()) > half.y() || std::abs(q.z()) > half.z())
       continue;
     ++c.points_inside;
+    ++c.points_by_part[i < scan.point_part.size() ? scan.point_part[i] : -1];
     int idx[3];
     for (int k = 0; k < 3; ++k)
       idx[k] = std::clamp(int((q(k) + half(k)) / extents(k) * n[k]), 0, n[k] - 1);
@@ -74,7 +75,19 @@ std::string describeCensus(const VolumeCensus& c) {
   std::snprintf(buf, sizeof buf, "scan points block %d of %d columns (%.1f%%), %.0f%% unseen",
                 c.blocked_columns, c.columns, 100.0 * c.blockedFraction(),
                 100.0 * c.unknownFraction());
-  return buf;
+  std::string out = buf;
+  if (c.blocked_columns == 0 || c.points_by_part.empty()) return out;
+  // whose points they are, most first (at most three)
+  std::vector<std::pair<int, int>> by(c.points_by_part.begin(), c.points_by_part.end());
+  std::stable_sort(by.begin(), by.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  out += " (points of ";
+  for (size_t k = 0; k < by.size() && k < 3; ++k) {
+    if (k) out += ", ";
+    out += by[k].first >= 0 ? "part " + std::to_string(by[k].first) : std::string("no part");
+    out += ": " + std::to_string(by[k].second);
+  }
+  return out + ")";
 }
 
 Box boxAboveSurface(const PartSetShape& s, double height, double margin, double shrink) {

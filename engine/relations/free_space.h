@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <map>
 #include <string>
 
 #include "engine/parts/segmented_scan.h"
@@ -21,6 +22,8 @@ namespace fclass {
 struct VolumeCensus {
   int samples = 0, occupied = 0, free = 0, unknown = 0;
   int points_inside = 0;  ///< scan points inside the volume
+  /// Those points by the part they belong to (-1: none), for messages.
+  std::map<int, int> points_by_part;
   /// Columns of samples along the box's third axis (e.g. the surface normal): a column
   /// is blocked when any of its samples is occupied. The blocked fraction is the part of
   /// the volume's cross-section that something stands in, whatever its thickness.
@@ -47,7 +50,8 @@ VolumeCensus censusBox(const SegmentedScan& scan, const SpaceOracle* space,
 /// could not be seen halves the confidence at most; it never fails the test).
 double clearanceGrade(const VolumeCensus& c, double max_blocked_fraction);
 
-/// "scan points block 12 of 240 columns (5.0%), 40% unseen" for messages.
+/// "scan points block 12 of 240 columns (5.0%), 40% unseen (points of part 3: 40, no
+/// part: 2)" for messages (whose points only when some column is blocked).
 std::string describeCensus(const VolumeCensus& c);
 
 /// An oriented box (object frame, m): centre, unit axes in columns, full side lengths.

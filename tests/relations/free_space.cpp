@@ -3,6 +3,7 @@
 // points is occupied (blocked).
 #include "engine/relations/free_space.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "engine/io/scan.h"
@@ -60,4 +61,15 @@ TEST_CASE("free_space: seen-through space is free, hidden space unknown, surface
   CHECK(c.points_inside > 0);
   CHECK(clearanceGrade(c, 0.05) == 0.0);
   CHECK(describeCensus(c).rfind("scan points block 16 of 16 columns (100.0%)", 0) == 0);
+  // whose points: the wall's belong to no part; labelled, the message names the part
+  CHECK(c.points_by_part.size() == 1);
+  CHECK(c.points_by_part.at(-1) == c.points_inside);
+  const std::string unlabelled = describeCensus(c);
+  CHECK(unlabelled.substr(unlabelled.find(" (points")) ==
+        " (points of no part: " + std::to_string(c.points_inside) + ")");
+  std::fill(s.seg.point_part.begin(), s.seg.point_part.end(), 7);
+  c = censusBox(s.seg, &oracle, {0.3, 0, 2.0}, I, {0.2, 0.2, 0.1}, 0.05);
+  const std::string labelled = describeCensus(c);
+  CHECK(labelled.substr(labelled.find(" (points")) ==
+        " (points of part 7: " + std::to_string(c.points_inside) + ")");
 }
