@@ -104,7 +104,7 @@ Box boxAboveSurface(const PartSetShape& s, double height, double margin, double 
   b.axes.col(2) = n;
   const double top_of_surface = 0.5 * s.extents(2);
   b.extents = Eigen::Vector3d(eu * shrink, ev * shrink, std::max(height - margin, 1e-3));
-  b.center = s.centroid + n * (top_of_surface + margin + b.extents.z() / 2);
+  b.center = s.box_center + n * (top_of_surface + margin + b.extents.z() / 2);
   return b;
 }
 

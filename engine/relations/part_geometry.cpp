@@ -108,6 +108,7 @@ PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& id
     s.centroid = sum / double(ids.size());
     s.axes = scan.parts[ids[0]].axes;
     s.extents = scan.parts[ids[0]].extents;
+    s.box_center = s.centroid;
   } else {
     s.centroid = sum / n;
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
@@ -119,6 +120,37 @@ PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& id
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov / n);
     for (int c = 0; c < 3; ++c) s.axes.col(c) = es.eigenvectors().col(2 - c);
     if (s.axes.determinant() < 0) s.axes.col(2) = -s.axes.col(2);
+    // The smallest rectangle holding the projection on the plane of axes 0 and 1
+    // (rotating calipers over its hull) gives axes 0 and 1, longer side first.
+    std::vector<Eigen::Vector2d> flat;
+    flat.reserve(n);
+    for (int id : ids)
+      for (int i : scan.parts[id].point_indices) {
+        const Eigen::Vector3d d = scan.points[i] - s.centroid;
+        flat.emplace_back(d.dot(s.axes.col(0)), d.dot(s.axes.col(1)));
+      }
+    const std::vector<Eigen::Vector2d> hull = convexHull(flat);
+    Eigen::Vector2d best_dir(1, 0);
+    double best_area = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; hull.size() >= 3 && k < hull.size(); ++k) {
+      const Eigen::Vector2d e = hull[(k + 1) % hull.size()] - hull[k];
+      if (e.norm() < 1e-12) continue;
+      const Eigen::Vector2d u = e.normalized(), v(-u.y(), u.x());
+      double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
+      for (const Eigen::Vector2d& q : hull) {
+        u0 = std::min(u0, q.dot(u)), u1 = std::max(u1, q.dot(u));
+        v0 = std::min(v0, q.dot(v)), v1 = std::max(v1, q.dot(v));
+      }
+      const double area = (u1 - u0) * (v1 - v0);
+      if (area < best_area - 1e-12) {
+        best_area = area;
+        best_dir = (u1 - u0 >= v1 - v0) ? u : v;  // the longer side first
+      }
+    }
+    const Eigen::Vector3d a0 = best_dir.x() * s.axes.col(0) + best_dir.y() * s.axes.col(1);
+    const Eigen::Vector3d a2 = s.axes.col(2);
+    s.axes.col(0) = a0.normalized();
+    s.axes.col(1) = a2.cross(s.axes.col(0)).normalized();
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector3d hi = -lo;
     for (int id : ids)
@@ -128,6 +160,7 @@ PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& id
         hi = hi.cwiseMax(q);
       }
     s.extents = hi - lo;
+    s.box_center = s.centroid + s.axes * (0.5 * (lo + hi));
   }
   s.normal = (ids.size() == 1 && scan.parts[ids[0]].kind == PartKind::kPlate)
                  ? scan.parts[ids[0]].direction

@@ -34,7 +34,13 @@ struct PartSetShape {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< m, mean of all points
   /// Principal axes of all points (unit columns, largest spread first).
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d extents = Eigen::Vector3d::Zero();  ///< m, full lengths along `axes`
+  /// m, full lengths along `axes`. Axes 0 and 1 are those of the smallest rectangle
+  /// holding the points' projection on the plane of the two largest principal axes
+  /// (a square plate's principal axes are arbitrary; its edges are not).
+  Eigen::Vector3d extents = Eigen::Vector3d::Zero();
+  /// m, the centre of the box spanned by `axes` and `extents` (not the mean: a rim on
+  /// one side pulls the mean, not the box).
+  Eigen::Vector3d box_center = Eigen::Vector3d::Zero();
   /// The set's direction: for sticks only, their mean (upward) direction; otherwise
   /// `normal`.
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();

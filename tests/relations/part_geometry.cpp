@@ -57,3 +57,18 @@ TEST_CASE("part_geometry: ground projection of a tilted plate and of a stick") {
   CHECK(upperEnd(s.part(st)).z() == Approx(1.0));
   CHECK(lowerEnd(s.part(st)).z() == Approx(0.0));
 }
+
+TEST_CASE("part_geometry: a square plate's rectangle follows its edges, not its principal axes") {
+  test::SceneBuilder s;
+  const double a = 30 * M_PI / 180;
+  const Eigen::Vector3d u(std::cos(a), std::sin(a), 0), v(-std::sin(a), std::cos(a), 0);
+  // a square seat 0.4 m turned 30 degrees: any pair of in-plane axes is principal
+  const int seat = s.plate({0.1, 0.2, 0.45}, u, 0.4, v, 0.4);
+  const PartSetShape sh = describeParts(s.scan, {seat});
+  CHECK(sh.extents(0) == Approx(0.4).margin(0.011));
+  CHECK(sh.extents(1) == Approx(0.4).margin(0.011));
+  // axis 0 along one of the square's edges
+  const double along = std::max(std::abs(sh.axes.col(0).dot(u)), std::abs(sh.axes.col(0).dot(v)));
+  CHECK(along == Approx(1.0).margin(1e-3));
+  CHECK(sh.box_center.isApprox(Eigen::Vector3d(0.1, 0.2, 0.45), 1e-3));
+}
