@@ -111,7 +111,6 @@ std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& rang
   sizes.assign(static_cast<std::size_t>(max_label + 1), 0);
 
   // Renumber: by cluster, then by first point index.
-  std::fill(sizes.begin(), sizes.end(), 0);
   for (int i = 0; i < n; ++i)
     if (label[i] >= 0) ++sizes[label[i]];
   std::vector<int> first(sizes.size(), n);
