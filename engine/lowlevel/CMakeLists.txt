@@ -4,6 +4,7 @@ fclass_add_module(lowlevel
     low_level_options.cpp
     neighbourhood.cpp
     support_plane.cpp
+    cluster_refinement.cpp
     object_isolation.cpp
     object_frame.cpp
     normals.cpp
@@ -11,6 +12,7 @@ fclass_add_module(lowlevel
     crease_edges.cpp
     region_growing.cpp
     stick_splitting.cpp
+    point_spread.cpp
     region_graph.cpp
   PUBLIC_DEPS fclass::io fclass::core Eigen3::Eigen
   PRIVATE_DEPS ${PCL_LIBRARIES})

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "engine/lowlevel/cluster_refinement.h"
 #include "engine/lowlevel/crease_edges.h"
 #include "engine/lowlevel/jump_edges.h"
 #include "engine/lowlevel/neighbourhood.h"
@@ -113,6 +114,11 @@ LowLevelResult runLowLevel(const Scan& scan, const LowLevelOptions& options) {
 
   res.graph = buildRegionGraph(scan, ranges, res.region_of, neighbours, options);
   res.timing.graph_ms = msSince(&t);
+
+  res.refinement = refineClusters(scan, ranges, options, &res);
+  if (res.refinement.splits > 0 || res.refinement.bridges > 0)
+    res.frame = makeObjectFrame(res.ground, res.clusters.front().centroid);
+  res.timing.isolation_ms += msSince(&t);
 
   res.normals = std::move(field.normals);
   res.curvature = std::move(field.curvature);

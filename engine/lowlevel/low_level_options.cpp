@@ -68,6 +68,26 @@ bool LowLevelOptions::IsValid(std::string* why) const {
          check(enclosed_continuous_fraction >= 0 && enclosed_continuous_fraction <= 1,
                "enclosed_continuous_fraction", enclosed_continuous_fraction, "must be in [0, 1]",
                why) &&
+         check(seam_min_fold_deg > 0 && seam_min_fold_deg < 180, "seam_min_fold_deg",
+               seam_min_fold_deg, "must be in (0, 180)", why) &&
+         check(seam_min_links >= 1, "seam_min_links", seam_min_links, "must be >= 1", why) &&
+         check(seam_min_solid_extent >= 0, "seam_min_solid_extent", seam_min_solid_extent,
+               "must be >= 0 m", why) &&
+         check(seam_min_outline_fill >= 0 && seam_min_outline_fill <= 1, "seam_min_outline_fill",
+               seam_min_outline_fill, "must be in [0, 1]", why) &&
+         check(seam_max_ground_gap >= 0, "seam_max_ground_gap", seam_max_ground_gap,
+               "must be >= 0 m", why) &&
+         check(seam_footprint_cell > 0, "seam_footprint_cell", seam_footprint_cell, "must be > 0 m",
+               why) &&
+         check(seam_max_footprint_overlap >= 0 && seam_max_footprint_overlap <= 1,
+               "seam_max_footprint_overlap", seam_max_footprint_overlap, "must be in [0, 1]",
+               why) &&
+         check(bridge_min_lines >= 0, "bridge_min_lines", bridge_min_lines, "must be >= 0", why) &&
+         check(bridge_max_gap > 0, "bridge_max_gap", bridge_max_gap, "must be > 0 m", why) &&
+         check(bridge_max_bend_deg > 0 && bridge_max_bend_deg < 90, "bridge_max_bend_deg",
+               bridge_max_bend_deg, "must be in (0, 90)", why) &&
+         check(bridge_tangent_px >= 1 && bridge_tangent_px <= 50, "bridge_tangent_px",
+               bridge_tangent_px, "must be in [1, 50] px", why) &&
          check(normal_radius > 0, "normal_radius", normal_radius, "must be > 0 m", why) &&
          check(normal_min_window >= 1, "normal_min_window", normal_min_window, "must be >= 1 px",
                why) &&

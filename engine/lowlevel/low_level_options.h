@@ -58,6 +58,28 @@ struct LowLevelOptions {
   /// ... and that continue into the object without a depth jump along at least this
   /// fraction of that boundary (the floor seen through a frame is all jumps).
   double enclosed_continuous_fraction = 0.25;
+  /// Cluster refinement (cluster_refinement.h), seams between touching objects: regions
+  /// meeting in a concave fold of at least seam_min_fold_deg along at least
+  /// seam_min_links grid links; the cut stands when every piece is a solid (thinnest
+  /// principal extent ≥ seam_min_solid_extent), fills at least seam_min_outline_fill of
+  /// its convex outline in the image, reaches the support (within seam_max_ground_gap)
+  /// or its own lower half, one piece reaches the support, and no two pieces' footprints
+  /// (seam_footprint_cell squares) overlap by more than seam_max_footprint_overlap.
+  bool seam_cutting = true;
+  double seam_min_fold_deg = 30;
+  int seam_min_links = 10;
+  double seam_min_solid_extent = 0.04;  ///< m
+  double seam_min_outline_fill = 0.85;
+  double seam_max_ground_gap = 0.02;  ///< m
+  double seam_footprint_cell = 0.01;  ///< m
+  double seam_max_footprint_overlap = 0.5;
+  /// ... and occluded pieces: clusters joined by at least bridge_min_lines grid lines
+  /// crossing an occluder or holes (0 = off) over at most bridge_max_gap (m) on which the
+  /// surface bends by at most bridge_max_bend_deg against bridge_tangent_px px per side.
+  int bridge_min_lines = 10;
+  double bridge_max_gap = 0.3;  ///< m
+  double bridge_max_bend_deg = 25;
+  int bridge_tangent_px = 8;
 
   // --- Normals ----------------------------------------------------------------------
   /// m, half-size of the neighbourhood on the surface; converted per pixel to a grid

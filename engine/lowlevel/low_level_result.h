@@ -133,6 +133,13 @@ struct LowLevelTiming {
   double total_ms = 0;
 };
 
+/// What cluster refinement (cluster_refinement.h) changed after isolation.
+struct ClusterRefinement {
+  int seams = 0;    ///< region pairs cut as colour seams between touching objects
+  int splits = 0;   ///< clusters added by cutting at seams
+  int bridges = 0;  ///< cluster pairs joined across an occluder
+};
+
 /// Everything the low level produces for one scan.
 struct LowLevelResult {
   SupportPlane ground;
@@ -154,11 +161,12 @@ struct LowLevelResult {
   std::vector<int> cluster_of;           ///< cluster index or -1
   std::vector<int> region_of;            ///< region id or -1 (holes, plane, tiny regions)
 
-  /// Over-segmentation of every cluster's points (object and clutter), ordered by
-  /// cluster then by first point index.
+  /// Over-segmentation of every cluster's points (object and clutter), ordered by the
+  /// cluster they were grown in (before refinement) then by first point index.
   std::vector<Region> regions;
   /// The region connectivity graph, sorted by (a, b).
   std::vector<RegionAdjacency> graph;
+  ClusterRefinement refinement;
 
   LowLevelTiming timing;
 };

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <map>
 
+#include "engine/lowlevel/point_spread.h"
+
 namespace fclass {
 
 namespace {
@@ -18,16 +20,9 @@ constexpr int kFillGrid = 32;
 /// kFillGrid-cell grid over the longer side) that its points occupy: near 1 for a
 /// plate or a straight stick, low for sticks meeting at an angle (an L, a Π).
 double rectangleFill(const Scan& scan, const std::vector<int>& pts) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (int i : pts) mean += scan.points[i].cast<double>();
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (int i : pts) {
-    const Eigen::Vector3d d = scan.points[i].cast<double>() - mean;
-    cov += d * d.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-  const Eigen::Vector3d a = es.eigenvectors().col(2), b = es.eigenvectors().col(1);
+  const PointSpread spread = pointSpread(scan, pts);
+  const Eigen::Vector3d& mean = spread.mean;
+  const Eigen::Vector3d a = spread.axes.col(2), b = spread.axes.col(1);
   double a0 = INFINITY, a1 = -INFINITY, b0 = INFINITY, b1 = -INFINITY;
   for (int i : pts) {
     const Eigen::Vector3d d = scan.points[i].cast<double>() - mean;

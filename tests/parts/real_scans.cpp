@@ -131,9 +131,11 @@ TEST_CASE("every real scan: the object cluster matches the labelled object") {
     if (n < 0.5 * expected || n > 1.6 * expected)
       off.push_back(r.file + ": " + std::to_string(n) + " object points, label " + m[1].str());
   }
+  // Touching neighbours are parted at concave seams and occluded halves bridged
+  // (cluster_refinement.h): no labelled scan is left off.
   for (const std::string& o : off) WARN(o);
   CHECK(labelled >= 50);
-  CHECK(off.size() <= 5);
+  CHECK(off.empty());
 }
 
 TEST_CASE("mugs with a visible handle: body one deformed plate or container, handle its own part") {
