@@ -5,7 +5,9 @@
 // time is printed too).
 //
 // Usage: fclass-lowlevel-bench [SCAN.pcd ...] [--runs N]
-//   default: ../shared/data/real/mosd/learn33_o5.pcd plus a synthetic full frame.
+//   default: ../shared/data/real/mosd/learn33_o5.pcd (cropped to one object),
+//   ../shared/data/real/pcl/tsm_mug.pcd and rg_chair.pcd (whole real scenes), plus a
+//   synthetic full frame.
 #include <pcl/features/integral_image_normal.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -93,13 +95,15 @@ void bench(const fclass::Scan& scan, int runs) {
   }
   // Ours, the whole segmentation: the low level, then merging into parts, their fits and
   // relations, containers and blobs (what `fclass segment` does after reading).
-  std::vector<double> seg_cpu, seg_wall;
+  std::vector<double> seg_cpu, seg_wall, parts_ms, mid_ms;
   std::size_t seg_parts = 0;
   for (int k = 0; k < runs; ++k) {
     fclass::SegmentedScan seg;
     const Timing t = timeOnce([&] { seg = fclass::segmentScan(scan); });
     seg_cpu.push_back(t.cpu_ms);
     seg_wall.push_back(t.wall_ms);
+    parts_ms.push_back(seg.timing.parts);
+    mid_ms.push_back(seg.timing.midlevel);
     seg_parts = seg.parts.size();
   }
   // PCL on the same points.
@@ -175,6 +179,8 @@ void bench(const fclass::Scan& scan, int runs) {
   std::printf("%-46s %9.2f\n", "ours: region growing", median(r_ms));
   std::printf("%-46s %9.2f\n", "ours: region graph", median(g_ms));
   std::printf("%-46s %9.2f   (wall %.2f)\n", "ours: whole low level", ours, median(total_wall));
+  std::printf("%-46s %9.2f   (wall)\n", "ours: parts (merging, fits, relations)", median(parts_ms));
+  std::printf("%-46s %9.2f   (wall)\n", "ours: mid level (blobs, containers)", median(mid_ms));
   std::printf("%-46s %9.2f   (wall %.2f)\n", "ours: whole segmentation (+ parts, mid level)",
               median(seg_cpu), median(seg_wall));
   std::printf("%-46s %9.2f   (wall %.2f)\n", "PCL IntegralImageNormalEstimation", pn,
@@ -212,7 +218,10 @@ int main(int argc, char** argv) {
       files.push_back(a);
   }
   const bool defaults = files.empty();
-  if (defaults) files.push_back("../shared/data/real/mosd/learn33_o5.pcd");
+  // A cropped tabletop frame (the object alone), two whole real scenes, then synthetic.
+  if (defaults)
+    files = {"../shared/data/real/mosd/learn33_o5.pcd", "../shared/data/real/pcl/tsm_mug.pcd",
+             "../shared/data/real/pcl/rg_chair.pcd"};
   try {
     for (const auto& f : files) bench(fclass::readScan(f), runs);
     if (defaults) bench(syntheticFrame(), runs);
