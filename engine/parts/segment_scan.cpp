@@ -117,6 +117,8 @@ SegmentedScan segmentScan(const Scan& scan, const SegmentOptions& o) {
   s.ground.removed_base = ll.ground.removed_base;
   s.ground.removed_factor = ll.ground.removed_factor;
   s.cluster_count = static_cast<int>(ll.clusters.size());
+  s.clusters_parted = ll.refinement.splits;
+  s.clusters_joined = ll.refinement.bridges;
 
   // Points of every cluster, in the object frame.
   std::vector<int> local_of(scan.points.size(), -1);

@@ -62,6 +62,9 @@ struct SegmentedScan {
   Eigen::Vector3d sensor_origin = Eigen::Vector3d::Zero();  ///< m, object frame
   GroundInfo ground;
   int cluster_count = 0;  ///< number of clusters (object + clutter)
+  /// Cluster refinement (engine/lowlevel/cluster_refinement.h): clusters cut off at a
+  /// concave seam with a touching neighbour, and cluster pairs joined across an occluder.
+  int clusters_parted = 0, clusters_joined = 0;
 
   std::vector<PrimitivePart> parts;  ///< parts[i].id == i
   std::vector<int> part_cluster;     ///< per part: its cluster id

@@ -99,6 +99,8 @@ nlohmann::json segmentationToJson(const SegmentedScan& s) {
   for (int c : s.point_cluster)
     if (c >= 0 && c < s.cluster_count) ++cluster_points[c];
   j["clusters"] = cluster_points;
+  j["isolation"] = {{"parted_at_seams", s.clusters_parted},
+                    {"joined_across_occluders", s.clusters_joined}};
   j["points"] = s.points.size();
   nlohmann::json prims = nlohmann::json::array();
   for (size_t i = 0; i < s.parts.size(); ++i)

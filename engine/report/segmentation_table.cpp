@@ -9,16 +9,23 @@ namespace fclass {
 
 std::string segmentationTable(const SegmentedScan& s) {
   std::string out;
-  char buf[256];
+  char buf[1024];
   auto line = [&](const char* fmt, auto... args) {
     std::snprintf(buf, sizeof buf, fmt, args...);
     out += buf;
   };
   int obj = 0;
   for (int c : s.point_cluster) obj += c == 0 ? 1 : 0;
-  line("%s: ground %s, %d cluster(s), %d object points, %zu parts\n",
+  std::string refined;
+  if (s.clusters_parted > 0)
+    refined += std::to_string(s.clusters_parted) + " touching neighbour(s) parted at a seam";
+  if (s.clusters_joined > 0)
+    refined += (refined.empty() ? "" : ", ") + std::to_string(s.clusters_joined) +
+               " piece(s) cut off by an occluder joined";
+  if (!refined.empty()) refined = " (" + refined + ")";
+  line("%s: ground %s, %d cluster(s)%s, %d object points, %zu parts\n",
        s.source.empty() ? "scan" : s.source.c_str(), s.ground.found ? "found" : "NOT found",
-       s.cluster_count, obj, s.parts.size());
+       s.cluster_count, refined.c_str(), obj, s.parts.size());
   line("%4s %-5s %3s %6s %20s %8s %7s %5s %-9s %7s %13s\n", "id", "label", "cl", "points",
        "extents cm", "area cm2", "deform", "conv", "quadric", "r cm", "z cm");
   for (size_t i = 0; i < s.parts.size(); ++i) {

@@ -86,3 +86,23 @@ TEST_CASE("fclass segment writes a coloured PLY and a PNG, and prints a table") 
   CHECK(img.substr(1, 3) == "PNG");
   CHECK(runFclass("segment " + kMug + " --png /nonexistent/dir/x.png").exit_code == 2);
 }
+
+TEST_CASE("fclass segment says when isolation parted or joined clusters (real Kinect frames)") {
+  const std::string mosd = std::string(FCLASS_SOURCE_DIR) + "/../shared/data/real/mosd/";
+  // learn17_o3: a lower box stands flush against the labelled one.
+  const auto flush = runFclass("segment " + mosd + "learn17_o3.pcd");
+  REQUIRE(flush.exit_code == 0);
+  CHECK(flush.out.find("2 cluster(s) (1 touching neighbour(s) parted at a seam), ") !=
+        std::string::npos);
+  // learn28_o3: a nearer object hides the middle of the labelled one.
+  const auto cut = runFclass("segment " + mosd + "learn28_o3.pcd --json");
+  REQUIRE(cut.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(cut.out);
+  CHECK(j["isolation"]["parted_at_seams"] == 0);
+  CHECK(j["isolation"]["joined_across_occluders"] == 1);
+  CHECK(j["clusters"].size() == 1);
+  // A mug alone on its table: nothing to refine, nothing said.
+  const auto alone = runFclass("segment " + kMug);
+  CHECK(alone.out.find("cluster(s), ") != std::string::npos);
+  CHECK(alone.out.find("parted") == std::string::npos);
+}
