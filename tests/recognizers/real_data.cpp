@@ -93,13 +93,17 @@ MugResult runMug(const std::string& file, const std::map<std::string, std::strin
   return r;
 }
 
-/// Visible-handle mugs whose handle the segmentation does not deliver as a part (see the
-/// reason); they are checked to still fail, so that a fix shows up here.
-const std::map<std::string, std::string> kSegmentationLimits = {
+/// Visible-handle rows that the mug class rejects by its dimensions, and why; they are
+/// checked to still be rejected, so that a change in the recognizers shows up here.
+/// cup_coffee_saucer is labelled `mug` but was rendered at 4.3 cm overall (cup and
+/// saucer): smaller than any real espresso cup (about 6 cm tall), so no mug-sized drink
+/// fits and no finger fits its handle. The mug class keeps its ranges rather than being
+/// widened for one miniature.
+const std::map<std::string, std::string> kOutsideMugDimensions = {
     {"cad/cup_coffee_saucer.pcd",
-     "an espresso cup: 4.1 cm tall, below the mug class's container height range, and its "
-     "1.6 cm handle loop leaves no room for a finger (scan points block 20% of the finger "
-     "space); the handle itself is one part"},
+     "a miniature cup: the container is 4.1 cm tall, below the mug class's height range "
+     "[5, 7, 15, 20] cm, and the handle's grasp length is 1.6 cm, below [2.5, 4, 12, 15] cm "
+     "(its loop leaves no room for a finger); the handle itself is one part"},
 };
 
 }  // namespace
@@ -113,9 +117,17 @@ TEST_CASE("real data: mugs with a visible handle have container and handle above
       INFO(key);
       const MugResult r = runMug(kData + "/" + key, row);
       const bool ok = r.container && r.handle && r.container->grade > 0.5 && r.handle->grade > 0.5;
-      if (kSegmentationLimits.count(key)) {
-        INFO(kSegmentationLimits.at(key));
+      if (kOutsideMugDimensions.count(key)) {
+        INFO(kOutsideMugDimensions.at(key));
         CHECK_FALSE(ok);
+        // Rejected for its measured size, not for a segmentation failure.
+        REQUIRE_FALSE(r.containers.empty());
+        CHECK(r.containers[0].rejection.find("height = 0.041 m outside") != std::string::npos);
+        bool short_handle = false;
+        for (const Hypothesis& h : r.handles)
+          short_handle = short_handle ||
+                         h.rejection.find("grasp_length = 0.016 m outside") != std::string::npos;
+        CHECK(short_handle);
         continue;
       }
       ++checked;
