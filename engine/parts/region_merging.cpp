@@ -232,15 +232,21 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     return *shape[g];
   };
   // Bent-stick continuation test; returns its cost (≥ 1, after every smooth merge) or -1.
-  auto tubeCost = [&](int ga, int gb, const std::vector<int>& u,
-                      double max_junction_deg) -> double {
+  // The union's shape, measured at most once per candidate (both tests below use it).
+  auto unionShape = [&](const std::vector<int>& u,
+                        std::optional<SurfaceShape>& slot) -> const SurfaceShape& {
+    if (!slot) slot = shapeOf(points, u);
+    return *slot;
+  };
+  auto tubeCost = [&](int ga, int gb, const std::vector<int>& u, double max_junction_deg,
+                      std::optional<SurfaceShape>& union_shape) -> double {
     if (pts[ga].size() < 8 || pts[gb].size() < 8) return -1;
     const SurfaceShape& sa = shapeOfGroup(ga);
     const SurfaceShape& sb = shapeOfGroup(gb);
     const double tmax = std::max(sa.thickness, sb.thickness);
     const double tmin = std::min(sa.thickness, sb.thickness);
     if (!(tmin > 0) || tmax > o.tube_thickness_ratio * tmin) return -1;
-    const SurfaceShape su = shapeOf(points, u);
+    const SurfaceShape& su = unionShape(u, union_shape);
     if (su.elongation < o.tube_elongation) return -1;
     if (su.thickness > o.tube_thickness_growth * tmax) {
       // Not one continuing piece; perhaps two faces of one stick split at its crease: as
@@ -299,18 +305,25 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
   // Two sticks that meet at an angle (a leg under a seat's rim strip, flush with it) or
   // whose union is no stick (two legs side by side, their faces coplanar within the
   // noise) are one smooth surface but two parts: only the bent-stick tests may join them.
-  auto twoSticks = [&](int ga, int gb, const std::vector<int>& u) {
+  auto twoSticks = [&](int ga, int gb, const std::vector<int>& u,
+                       std::optional<SurfaceShape>& union_shape) {
     if (pts[ga].size() < 8 || pts[gb].size() < 8) return false;
     if (shapeOfGroup(ga).elongation < o.tube_elongation ||
         shapeOfGroup(gb).elongation < o.tube_elongation)
       return false;
     if (directionAngle(axisOfGroup(ga), axisOfGroup(gb)) > o.stick_corner_deg * M_PI / 180)
       return true;
-    return shapeOf(points, u).elongation < o.tube_elongation;
+    return unionShape(u, union_shape).elongation < o.tube_elongation;
   };
-  // Cache of evaluated candidate unions: cost (< 0: rejected).
-  std::map<std::pair<int, int>, std::pair<double, Surface>> cache;
-  auto evaluate = [&](int ga, int gb) -> std::pair<double, Surface> {
+  // Cache of evaluated candidate unions: cost (< 0: rejected), the union's fit and, when
+  // a test measured it, its shape (kept as the merged group's shape).
+  struct Candidate {
+    double cost = -1;
+    Surface surface;
+    std::optional<SurfaceShape> shape;
+  };
+  std::map<std::pair<int, int>, Candidate> cache;
+  auto evaluate = [&](int ga, int gb) -> const Candidate& {
     auto it = cache.find({ga, gb});
     if (it != cache.end()) return it->second;
     std::vector<int> u = pts[ga];
@@ -320,26 +333,28 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     const double own_rms = std::sqrt((own_sq[ga] + own_sq[gb]) / static_cast<double>(u.size()));
     const double allowed = std::max(o.noise_rms, o.rms_growth * own_rms);
     double cost = s.rms / std::max(allowed, 1e-12);
+    std::optional<SurfaceShape> union_shape;
     if (twoSided(s, points, normals, u, o))  // a wall's two sides, or a tube bent round
-      cost = tubeCost(ga, gb, u, o.tube_two_sided_junction_deg);
-    else if (s.rms > allowed || twoSticks(ga, gb, u))
-      cost = tubeCost(ga, gb, u, o.tube_junction_deg);
-    cache[{ga, gb}] = {cost, s};
-    return {cost, s};
+      cost = tubeCost(ga, gb, u, o.tube_two_sided_junction_deg, union_shape);
+    else if (s.rms > allowed || twoSticks(ga, gb, u, union_shape))
+      cost = tubeCost(ga, gb, u, o.tube_junction_deg, union_shape);
+    return cache[{ga, gb}] = Candidate{cost, s, union_shape};
   };
   for (;;) {
     const auto adj = adjacency();
     int best_a = -1, best_b = -1;
     double best_cost = INFINITY;
     Surface best_s;
+    std::optional<SurfaceShape> best_shape;
     for (const auto& [key, len] : adj) {
       (void)len;
-      const auto [cost, s] = evaluate(key.first, key.second);
-      if (cost >= 0 && cost < best_cost) {
-        best_cost = cost;
+      const Candidate& c = evaluate(key.first, key.second);
+      if (c.cost >= 0 && c.cost < best_cost) {
+        best_cost = c.cost;
         best_a = key.first;
         best_b = key.second;
-        best_s = s;
+        best_s = c.surface;
+        best_shape = c.shape;
       }
     }
     if (best_a < 0) break;
@@ -353,7 +368,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     surf[best_a] = best_s;
     own_sq[best_a] += own_sq[best_b];
     tube[best_a] = tube[best_a] || tube[best_b] || best_cost > 1;
-    shape[best_a].reset();
+    shape[best_a] = best_shape;  // measured on the same sorted points, or unknown
     axis[best_a].reset();
     for (auto it = cache.begin(); it != cache.end();) {
       const auto& k = it->first;
