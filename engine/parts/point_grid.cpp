@@ -28,6 +28,31 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3d>& points, const std::vect
     for (int i : indices) add(i);
   }
   for (Voxel& v : voxels_) v.centroid /= static_cast<double>(v.points.size());
+  if (voxels_.empty()) return;
+  Key lo = voxels_[0].key, hi = lo;
+  for (const Voxel& v : voxels_)
+    for (int a = 0; a < 3; ++a)
+      lo[a] = std::min(lo[a], v.key[a]), hi[a] = std::max(hi[a], v.key[a]);
+  long cells = 1;
+  for (int a = 0; a < 3; ++a) {
+    dense_size_[a] = hi[a] - lo[a] + 1;
+    cells *= dense_size_[a];
+    if (cells > kMaxDenseCells) return;
+  }
+  dense_min_ = lo;
+  dense_.assign(static_cast<size_t>(cells), -1);
+  for (size_t v = 0; v < voxels_.size(); ++v)
+    dense_[static_cast<size_t>(denseSlot(voxels_[v].key))] = static_cast<int>(v);
+}
+
+long PointGrid::denseSlot(const Key& key) const {
+  long slot = 0;
+  for (int a = 0; a < 3; ++a) {
+    const int k = key[a] - dense_min_[a];
+    if (k < 0 || k >= dense_size_[a]) return -1;
+    slot = slot * dense_size_[a] + k;
+  }
+  return slot;
 }
 
 PointGrid::Key PointGrid::keyOf(const Eigen::Vector3d& p) const {
@@ -36,6 +61,10 @@ PointGrid::Key PointGrid::keyOf(const Eigen::Vector3d& p) const {
 }
 
 int PointGrid::find(const Key& key) const {
+  if (!dense_.empty()) {
+    const long slot = denseSlot(key);
+    return slot < 0 ? -1 : dense_[static_cast<size_t>(slot)];
+  }
   auto it = index_.find(key);
   return it == index_.end() ? -1 : it->second;
 }

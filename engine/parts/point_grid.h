@@ -49,10 +49,18 @@ class PointGrid {
              (static_cast<size_t>(k[2]) * 83492791u);
     }
   };
+  /// Index into dense_ of `key`, or -1 outside the occupied keys' bounding box.
+  long denseSlot(const Key& key) const;
+
   const std::vector<Eigen::Vector3d>& pts_;
   double cell_;
   std::vector<Voxel> voxels_;
   std::unordered_map<Key, int, KeyHash> index_;
+  /// Voxel index per cell of the occupied keys' bounding box (-1: empty), built when
+  /// that box holds at most kMaxDenseCells cells: lookups without hashing.
+  std::vector<int> dense_;
+  Key dense_min_{0, 0, 0}, dense_size_{0, 0, 0};
+  static constexpr long kMaxDenseCells = 1L << 20;
 };
 
 }  // namespace fclass
