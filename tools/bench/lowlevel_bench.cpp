@@ -2,9 +2,13 @@
 // input, PCL's IntegralImageNormalEstimation + OrganizedMultiPlaneSegmentation and
 // pcl::RegionGrowing; prints a table with ratios. Single-threaded; each figure is the
 // median over --runs runs of the thread's CPU time (robust on a shared machine; wall
-// time is printed too).
+// time is printed too). Freed memory is kept for reuse (mallopt), so that every run after
+// the first computes in memory it already touched: on this kind of virtual machine a fresh
+// page costs microseconds and varies with the host, and large per-run allocations (PCL's
+// integral images) otherwise make the baseline several times slower than its arithmetic.
+// --cold keeps the allocator's defaults (first-frame latency, page faults included).
 //
-// Usage: fclass-lowlevel-bench [SCAN.pcd ...] [--runs N]
+// Usage: fclass-lowlevel-bench [SCAN.pcd ...] [--runs N] [--cold]
 //   default: ../shared/data/real/mosd/learn33_o5.pcd (cropped to one object),
 //   ../shared/data/real/pcl/tsm_mug.pcd and rg_chair.pcd (whole real scenes), plus a
 //   synthetic full frame.
@@ -15,6 +19,7 @@
 #include <pcl/segmentation/organized_multi_plane_segmentation.h>
 #include <pcl/segmentation/region_growing.h>
 
+#include <malloc.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -209,14 +214,24 @@ void bench(const fclass::Scan& scan, int runs) {
 int main(int argc, char** argv) {
   setenv("OMP_NUM_THREADS", "1", 1);
   int runs = 7;
+  bool cold = false;
   std::vector<std::string> files;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--runs" && k + 1 < argc)
       runs = std::max(1, std::atoi(argv[++k]));
+    else if (a == "--cold")
+      cold = true;
     else
       files.push_back(a);
   }
+  if (!cold) {
+    // Blocks up to 32 MiB come from the heap, and the heap is never given back.
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  }
+  std::printf("memory: %s\n", cold ? "cold (allocator defaults, page faults counted)"
+                                   : "warm (freed memory reused across runs)");
   const bool defaults = files.empty();
   // A cropped tabletop frame (the object alone), two whole real scenes, then synthetic.
   if (defaults)
