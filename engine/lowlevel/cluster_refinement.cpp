@@ -243,27 +243,24 @@ std::pair<int, int> splitAtSeams(const Scan& scan, const std::vector<float>& ran
   const int nc = static_cast<int>(component_points.size());
   std::vector<int> target(nc);
   std::iota(target.begin(), target.end(), 0);
+  auto big = [&](int c) { return component_points[c] >= options.min_cluster_points; };
+  std::vector<std::map<int, int>> links_to(nc);  // small component -> (big one, links)
+  for (const auto& [pair, b] : boundaries) {
+    const int ca = component[pair.first], cb = component[pair.second];
+    if (ca == cb) continue;
+    if (!big(ca) && big(cb)) links_to[ca][cb] += b.links;
+    if (!big(cb) && big(ca)) links_to[cb][ca] += b.links;
+  }
   for (int c = 0; c < nc; ++c) {
-    if (component_points[c] >= options.min_cluster_points) continue;
-    std::map<int, int> links_to;
-    for (int r = 0; r < nr; ++r) {
-      if (component[r] != c) continue;
-      for (const auto& [pair, b] : boundaries) {
-        if (pair.first != r && pair.second != r) continue;
-        const int o = component[pair.first == r ? pair.second : pair.first];
-        if (o != c && component_points[o] >= options.min_cluster_points) links_to[o] += b.links;
-      }
-    }
     int best = -1, best_links = 0;
-    for (const auto& [o, l] : links_to)
+    for (const auto& [o, l] : links_to[c])
       if (l > best_links) best = o, best_links = l;
     if (best >= 0) target[c] = best;
   }
   // Per old cluster: the largest component keeps the id, the other big ones get new ids.
   std::map<int, std::vector<int>> big_of_cluster;
   for (int c = 0; c < nc; ++c)
-    if (target[c] == c && component_points[c] >= options.min_cluster_points)
-      big_of_cluster[component_cluster[c]].push_back(c);
+    if (target[c] == c && big(c)) big_of_cluster[component_cluster[c]].push_back(c);
   // A cut stands only when every piece looks like a whole object of its own: a solid (no
   // thin plate, no stick: a seat, a back, legs, a handle stay with their object) with a
   // convex outline in the image (a frame of slats is not one), reaching down to the
@@ -287,15 +284,15 @@ std::pair<int, int> splitAtSeams(const Scan& scan, const std::vector<float>& ran
       grounded = grounded || shape.lowest <= options.seam_max_ground_gap;
     }
     // Side by side, not one under the other (a cabinet under the top resting on it).
-    for (size_t x = 0; x < it->second.size() && all_solid && grounded; ++x)
-      for (size_t y = x + 1; y < it->second.size() && all_solid; ++y) {
-        const double overlap =
-            footprintOverlap(footprintCells(scan, res->ground, comp_points[it->second[x]],
-                                            options.seam_footprint_cell),
-                             footprintCells(scan, res->ground, comp_points[it->second[y]],
-                                            options.seam_footprint_cell));
-        all_solid = overlap <= options.seam_max_footprint_overlap;
-      }
+    std::vector<std::vector<std::pair<long, long>>> footprints;
+    if (all_solid && grounded)
+      for (int c : it->second)
+        footprints.push_back(
+            footprintCells(scan, res->ground, comp_points[c], options.seam_footprint_cell));
+    for (size_t x = 0; x < footprints.size() && all_solid; ++x)
+      for (size_t y = x + 1; y < footprints.size() && all_solid; ++y)
+        all_solid =
+            footprintOverlap(footprints[x], footprints[y]) <= options.seam_max_footprint_overlap;
     if (all_solid && grounded)
       ++it;
     else
