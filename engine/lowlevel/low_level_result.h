@@ -135,7 +135,7 @@ struct LowLevelTiming {
 
 /// What cluster refinement (cluster_refinement.h) changed after isolation.
 struct ClusterRefinement {
-  int seams = 0;    ///< region pairs cut as colour seams between touching objects
+  int seams = 0;    ///< region pairs meeting in a concave seam (cut or not)
   int splits = 0;   ///< clusters added by cutting at seams
   int bridges = 0;  ///< cluster pairs joined across an occluder
 };

@@ -231,13 +231,13 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     if (!shape[g]) shape[g] = shapeOf(points, pts[g]);
     return *shape[g];
   };
-  // Bent-stick continuation test; returns its cost (≥ 1, after every smooth merge) or -1.
   // The union's shape, measured at most once per candidate (both tests below use it).
   auto unionShape = [&](const std::vector<int>& u,
                         std::optional<SurfaceShape>& slot) -> const SurfaceShape& {
     if (!slot) slot = shapeOf(points, u);
     return *slot;
   };
+  // Bent-stick continuation test; returns its cost (≥ 1, after every smooth merge) or -1.
   auto tubeCost = [&](int ga, int gb, const std::vector<int>& u, double max_junction_deg,
                       std::optional<SurfaceShape>& union_shape) -> double {
     if (pts[ga].size() < 8 || pts[gb].size() < 8) return -1;
