@@ -166,19 +166,23 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
   std::vector<Eigen::Vector3d>& voxel_normal = out.voxel_normal;
   voxel_normal.assign(nv, Eigen::Vector3d::Zero());
   std::vector<double> voxel_rough;
+  // Each voxel's point sums once; a voxel's normal comes from its block's sums.
+  std::vector<Eigen::Vector3d> sum_p(nv, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Matrix3d> sum_pp(nv, Eigen::Matrix3d::Zero());
+  for (int v = 0; v < nv; ++v)
+    for (int i : grid.voxelPoints(v)) {
+      sum_p[v] += pts[i];
+      sum_pp[v] += pts[i] * pts[i].transpose();
+    }
   for (int v = 0; v < nv; ++v) {
-    Eigen::Vector3d m = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
-    int n = 0;
-    auto acc = [&](int w) {
-      for (int i : grid.voxelPoints(w)) {
-        m += pts[i];
-        c += pts[i] * pts[i].transpose();
-        ++n;
-      }
-    };
-    acc(v);
-    for (int w : nbr[v]) acc(w);
+    Eigen::Vector3d m = sum_p[v];
+    Eigen::Matrix3d c = sum_pp[v];
+    int n = static_cast<int>(grid.voxelPoints(v).size());
+    for (int w : nbr[v]) {
+      m += sum_p[w];
+      c += sum_pp[w];
+      n += static_cast<int>(grid.voxelPoints(w).size());
+    }
     m /= n;
     c = c / n - m * m.transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c);
@@ -212,11 +216,11 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
       const Eigen::Vector3d& c = grid.voxelCentroid(v);
       const Eigen::Vector3d& n = voxel_normal[v];
       int k = 0;
-      for (int i : grid.pointsWithin(c, R * 1.2)) {
+      grid.forEachPointWithin(c, R * 1.2, [&](int i) {
         const Eigen::Vector3d d = pts[i] - c;
         const double dn = d.dot(n);
         if (std::abs(dn) <= cell && (d - dn * n).squaredNorm() <= R * R) ++k;
-      }
+      });
       density[v] = k / (M_PI * R * R);
       interior_density.push_back(density[v]);
     }

@@ -45,28 +45,9 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3d>& points, const std::vect
     dense_[static_cast<size_t>(denseSlot(voxels_[v].key))] = static_cast<int>(v);
 }
 
-long PointGrid::denseSlot(const Key& key) const {
-  long slot = 0;
-  for (int a = 0; a < 3; ++a) {
-    const int k = key[a] - dense_min_[a];
-    if (k < 0 || k >= dense_size_[a]) return -1;
-    slot = slot * dense_size_[a] + k;
-  }
-  return slot;
-}
-
 PointGrid::Key PointGrid::keyOf(const Eigen::Vector3d& p) const {
   return {static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_)),
           static_cast<int>(std::floor(p.z() / cell_))};
-}
-
-int PointGrid::find(const Key& key) const {
-  if (!dense_.empty()) {
-    const long slot = denseSlot(key);
-    return slot < 0 ? -1 : dense_[static_cast<size_t>(slot)];
-  }
-  auto it = index_.find(key);
-  return it == index_.end() ? -1 : it->second;
 }
 
 std::vector<int> PointGrid::neighbourVoxels(int v) const {
@@ -83,19 +64,13 @@ std::vector<int> PointGrid::neighbourVoxels(int v) const {
   return out;
 }
 
+int PointGrid::radiusInCells(double radius) const {
+  return std::max(1, static_cast<int>(std::ceil(radius / cell_)));
+}
+
 std::vector<int> PointGrid::pointsWithin(const Eigen::Vector3d& p, double radius) const {
   std::vector<int> out;
-  const Key k = keyOf(p);
-  const int r = std::max(1, static_cast<int>(std::ceil(radius / cell_)));
-  const double r2 = radius * radius;
-  for (int dx = -r; dx <= r; ++dx)
-    for (int dy = -r; dy <= r; ++dy)
-      for (int dz = -r; dz <= r; ++dz) {
-        const int v = find({k[0] + dx, k[1] + dy, k[2] + dz});
-        if (v < 0) continue;
-        for (int i : voxels_[v].points)
-          if ((pts_[i] - p).squaredNorm() <= r2) out.push_back(i);
-      }
+  forEachPointWithin(p, radius, [&](int i) { out.push_back(i); });
   std::sort(out.begin(), out.end());
   return out;
 }

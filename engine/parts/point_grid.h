@@ -29,13 +29,36 @@ class PointGrid {
   /// Mean of the voxel's points.
   const Eigen::Vector3d& voxelCentroid(int v) const { return voxels_[v].centroid; }
   /// Index of the voxel with `key`, or -1.
-  int find(const Key& key) const;
+  int find(const Key& key) const {
+    if (!dense_.empty()) {
+      const long slot = denseSlot(key);
+      return slot < 0 ? -1 : dense_[static_cast<size_t>(slot)];
+    }
+    auto it = index_.find(key);
+    return it == index_.end() ? -1 : it->second;
+  }
   Key keyOf(const Eigen::Vector3d& p) const;
   /// Voxels in the 3×3×3 block around voxel v (excluding v itself), ascending index.
   std::vector<int> neighbourVoxels(int v) const;
   /// Point indices within `radius` (m) of p; radius ≤ cell·r_cells searches r_cells
   /// voxels around p's voxel. Ascending index order.
   std::vector<int> pointsWithin(const Eigen::Vector3d& p, double radius) const;
+  /// Calls visit(i) for every point index i within `radius` (m) of p, voxel by voxel in
+  /// scan order of the search block (not sorted): for counts and sums that need no order.
+  template <class Visit>
+  void forEachPointWithin(const Eigen::Vector3d& p, double radius, Visit visit) const {
+    const Key k = keyOf(p);
+    const int r = radiusInCells(radius);
+    const double r2 = radius * radius;
+    for (int dx = -r; dx <= r; ++dx)
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dz = -r; dz <= r; ++dz) {
+          const int v = find({k[0] + dx, k[1] + dy, k[2] + dz});
+          if (v < 0) continue;
+          for (int i : voxels_[v].points)
+            if ((pts_[i] - p).squaredNorm() <= r2) visit(i);
+        }
+  }
 
  private:
   struct Voxel {
@@ -49,8 +72,18 @@ class PointGrid {
              (static_cast<size_t>(k[2]) * 83492791u);
     }
   };
+  /// Voxels searched either side of a query point's voxel for `radius` (m): at least 1.
+  int radiusInCells(double radius) const;
   /// Index into dense_ of `key`, or -1 outside the occupied keys' bounding box.
-  long denseSlot(const Key& key) const;
+  long denseSlot(const Key& key) const {
+    long slot = 0;
+    for (int a = 0; a < 3; ++a) {
+      const int k = key[a] - dense_min_[a];
+      if (k < 0 || k >= dense_size_[a]) return -1;
+      slot = slot * dense_size_[a] + k;
+    }
+    return slot;
+  }
 
   const std::vector<Eigen::Vector3d>& pts_;
   double cell_;
