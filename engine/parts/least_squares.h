@@ -1,6 +1,6 @@
-// A small, deterministic Levenberg–Marquardt solver with a forward-difference Jacobian,
-// for the geometric refinement of quadric and circle fits (a few parameters, up to a
-// few thousand residuals).
+// A small, deterministic Levenberg–Marquardt solver, with a forward-difference or a given
+// Jacobian, for the geometric refinement of quadric and circle fits (a few parameters, up
+// to a few thousand residuals).
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -9,17 +9,15 @@
 
 namespace fclass {
 
-/// Minimises Σ r_i(x)² from the start `x`. `residuals(x, r)` fills `r` (size m) and may
-/// return false for an invalid parameter vector (the step is then rejected).
-/// Stops after `max_iterations`, when no step lowers the cost, or when an accepted step
-/// lowers it by less than one part in a million (the fits' residuals are metres of
-/// sensor noise; a smaller gain moves no parameter visibly).
-/// Returns the final parameters; `final_rms` (optional) receives sqrt(mean r²).
-template <class F>
-Eigen::VectorXd levenbergMarquardt(F residuals, Eigen::VectorXd x, int m, int max_iterations = 30,
-                                   double* final_rms = nullptr) {
+namespace detail {
+
+/// The damped Gauss–Newton iteration shared by both solvers below. `jacobian(x, r, J)`
+/// fills J (m × n) at x, whose residuals r are already known.
+template <class F, class G>
+Eigen::VectorXd levenbergMarquardtWith(F residuals, G jacobian, Eigen::VectorXd x, int m,
+                                       int max_iterations, double* final_rms) {
   const int n = static_cast<int>(x.size());
-  Eigen::VectorXd r(m), r_try(m), r_h(m);
+  Eigen::VectorXd r(m), r_try(m);
   if (!residuals(x, r)) {
     if (final_rms) *final_rms = INFINITY;
     return x;
@@ -28,13 +26,7 @@ Eigen::VectorXd levenbergMarquardt(F residuals, Eigen::VectorXd x, int m, int ma
   double lambda = 1e-3;
   Eigen::MatrixXd J(m, n);
   for (int it = 0; it < max_iterations; ++it) {
-    for (int j = 0; j < n; ++j) {
-      const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
-      Eigen::VectorXd xh = x;
-      xh[j] += h;
-      if (!residuals(xh, r_h)) r_h = r;
-      J.col(j) = (r_h - r) / h;
-    }
+    jacobian(x, r, J);
     const Eigen::MatrixXd JtJ = J.transpose() * J;
     const Eigen::VectorXd g = J.transpose() * r;
     bool improved = false;
@@ -59,6 +51,44 @@ Eigen::VectorXd levenbergMarquardt(F residuals, Eigen::VectorXd x, int m, int ma
   }
   if (final_rms) *final_rms = std::sqrt(cost / std::max(1, m));
   return x;
+}
+
+}  // namespace detail
+
+/// Minimises Σ r_i(x)² from the start `x`. `residuals(x, r)` fills `r` (size m) and may
+/// return false for an invalid parameter vector (the step is then rejected).
+/// Stops after `max_iterations`, when no step lowers the cost, or when an accepted step
+/// lowers it by less than one part in a million (the fits' residuals are metres of
+/// sensor noise; a smaller gain moves no parameter visibly).
+/// Returns the final parameters; `final_rms` (optional) receives sqrt(mean r²).
+template <class F>
+Eigen::VectorXd levenbergMarquardt(F residuals, Eigen::VectorXd x, int m, int max_iterations = 30,
+                                   double* final_rms = nullptr) {
+  Eigen::VectorXd r_h(m);
+  auto forward_difference = [&](const Eigen::VectorXd& at, const Eigen::VectorXd& r,
+                                Eigen::MatrixXd& J) {
+    for (int j = 0; j < static_cast<int>(at.size()); ++j) {
+      const double h = 1e-6 * std::max(1.0, std::abs(at[j]));
+      Eigen::VectorXd xh = at;
+      xh[j] += h;
+      if (!residuals(xh, r_h)) r_h = r;
+      J.col(j) = (r_h - r) / h;
+    }
+  };
+  return detail::levenbergMarquardtWith(residuals, forward_difference, std::move(x), m,
+                                        max_iterations, final_rms);
+}
+
+/// As levenbergMarquardt, with the Jacobian given: `jacobian(x, J)` fills J (m × n) at x
+/// (a valid parameter vector). One evaluation per iteration instead of n + 1.
+template <class F, class G>
+Eigen::VectorXd levenbergMarquardtAnalytic(F residuals, G jacobian, Eigen::VectorXd x, int m,
+                                           int max_iterations = 30, double* final_rms = nullptr) {
+  auto given = [&](const Eigen::VectorXd& at, const Eigen::VectorXd&, Eigen::MatrixXd& J) {
+    jacobian(at, J);
+  };
+  return detail::levenbergMarquardtWith(residuals, given, std::move(x), m, max_iterations,
+                                        final_rms);
 }
 
 }  // namespace fclass

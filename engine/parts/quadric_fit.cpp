@@ -146,8 +146,29 @@ QuadricFit cylinderFrom(const std::vector<Eigen::Vector3d>& pts, const Eigen::Ve
     }
     return true;
   };
+  // r_i = |d_i − (d_i·a)a| − R with d_i = p_i − c and a = w/|w|, w = a0 + x0·u0 + x1·v0:
+  // ∂r/∂c = −e, ∂r/∂a = −(d·a)e with e the unit radial direction (e ⟂ a), ∂a/∂w = (I − aaᵀ)/|w|.
+  auto jac = [&](const Eigen::VectorXd& xx, Eigen::MatrixXd& J) {
+    const Eigen::Vector3d w = cp.a0 + xx[0] * cp.u0 + xx[1] * cp.v0;
+    const double w_norm = w.norm();
+    const Eigen::Vector3d a = w / w_norm, c = cp.point(xx);
+    for (int i = 0; i < m; ++i) {
+      const Eigen::Vector3d d = pts[i] - c;
+      const double h = d.dot(a);
+      const Eigen::Vector3d radial = d - h * a;
+      const double len = radial.norm();
+      const Eigen::Vector3d e =
+          len > 1e-15 ? Eigen::Vector3d(radial / len) : Eigen::Vector3d::Zero();
+      const double eu = e.dot(cp.u0), ev = e.dot(cp.v0);
+      J(i, 0) = -h * eu / w_norm;
+      J(i, 1) = -h * ev / w_norm;
+      J(i, 2) = -eu;
+      J(i, 3) = -ev;
+      J(i, 4) = -1;
+    }
+  };
   double rms;
-  x = levenbergMarquardt(res, x, m, 40, &rms);
+  x = levenbergMarquardtAnalytic(res, jac, x, m, 40, &rms);
   q.type = QuadricType::kCylinder;
   q.axis = cp.axis(x);
   // Report the axis point at the points' mean height.
@@ -245,7 +266,16 @@ QuadricFit fitSphere(const std::vector<Eigen::Vector3d>& all, const QuadricFitOp
     for (int i = 0; i < m; ++i) r[i] = (pts[i] - mean - xx.head<3>()).norm() - xx[3];
     return true;
   };
-  x = levenbergMarquardt(res, x, m, 30);
+  // r_i = |p_i − mean − c| − R: ∂r/∂c = −(unit direction from the centre), ∂r/∂R = −1.
+  auto jac = [&](const Eigen::VectorXd& xx, Eigen::MatrixXd& J) {
+    for (int i = 0; i < m; ++i) {
+      const Eigen::Vector3d d = pts[i] - mean - xx.head<3>();
+      const double len = d.norm();
+      const Eigen::Vector3d e = len > 1e-15 ? Eigen::Vector3d(d / len) : Eigen::Vector3d::Zero();
+      J.row(i) << -e.x(), -e.y(), -e.z(), -1;
+    }
+  };
+  x = levenbergMarquardtAnalytic(res, jac, x, m, 30);
   q.type = QuadricType::kSphere;
   q.center = mean + x.head<3>();
   q.radius = x[3];
