@@ -27,7 +27,8 @@ Eigen::VectorXd levenbergMarquardtWith(F residuals, G jacobian, Eigen::VectorXd 
   Eigen::MatrixXd J(m, n);
   for (int it = 0; it < max_iterations; ++it) {
     jacobian(x, r, J);
-    const Eigen::MatrixXd JtJ = J.transpose() * J;
+    // A coefficient-wise product: for n ≤ 10 columns faster than the blocked one.
+    const Eigen::MatrixXd JtJ = J.transpose().lazyProduct(J);
     const Eigen::VectorXd g = J.transpose() * r;
     bool improved = false;
     for (int tries = 0; tries < 10 && !improved; ++tries) {

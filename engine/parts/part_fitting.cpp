@@ -36,9 +36,19 @@ Frame principalFrame(const std::vector<Eigen::Vector3d>& pts) {
 /// Trimmed [lo, hi] of values (sorted copy), dropping `trim` of the count at each end.
 std::pair<double, double> trimmedRange(std::vector<double> v, double trim) {
   if (v.empty()) return {0, 0};
-  std::sort(v.begin(), v.end());
-  const size_t k = static_cast<size_t>(std::floor(trim * v.size()));
-  return {v[std::min(k, v.size() - 1)], v[v.size() - 1 - std::min(k, v.size() - 1)]};
+  const size_t k = std::min(static_cast<size_t>(std::floor(trim * v.size())), v.size() - 1);
+  const size_t k_hi = v.size() - 1 - k;
+  if (k_hi < k) {  // trim beyond the middle
+    std::sort(v.begin(), v.end());
+    return {v[k], v[k_hi]};
+  }
+  // Two selections instead of a sort: the k-th smallest and the k-th largest.
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  const double lo = v[k];
+  if (k_hi > k)
+    std::nth_element(v.begin() + static_cast<std::ptrdiff_t>(k) + 1,
+                     v.begin() + static_cast<std::ptrdiff_t>(k_hi), v.end());
+  return {lo, v[k_hi]};
 }
 
 struct Geodesic {

@@ -8,41 +8,43 @@ namespace fclass {
 PointGrid::PointGrid(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& indices,
                      double cell)
     : pts_(points), cell_(cell > 0 ? cell : 1e-3) {
-  auto add = [&](int i) {
-    const Key k = keyOf(points[i]);
-    auto it = index_.find(k);
-    int v;
-    if (it == index_.end()) {
-      v = static_cast<int>(voxels_.size());
-      index_.emplace(k, v);
-      voxels_.push_back(Voxel{k, {}, Eigen::Vector3d::Zero()});
-    } else {
-      v = it->second;
-    }
-    voxels_[v].points.push_back(i);
-    voxels_[v].centroid += points[i];
-  };
+  std::vector<int> all;
   if (indices.empty()) {
-    for (int i = 0; i < static_cast<int>(points.size()); ++i) add(i);
-  } else {
-    for (int i : indices) add(i);
+    all.resize(points.size());
+    for (int i = 0; i < static_cast<int>(points.size()); ++i) all[i] = i;
+  }
+  const std::vector<int>& members = indices.empty() ? all : indices;
+  if (members.empty()) return;
+  std::vector<Key> keys(members.size());
+  for (size_t k = 0; k < members.size(); ++k) keys[k] = keyOf(points[members[k]]);
+  Key lo = keys[0], hi = lo;
+  for (const Key& key : keys)
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], key[a]), hi[a] = std::max(hi[a], key[a]);
+  long cells = 1;
+  for (int a = 0; a < 3 && cells <= kMaxDenseCells; ++a) cells *= hi[a] - lo[a] + 1;
+  const bool dense = cells <= kMaxDenseCells;
+  if (dense) {
+    dense_min_ = lo;
+    for (int a = 0; a < 3; ++a) dense_size_[a] = hi[a] - lo[a] + 1;
+    dense_.assign(static_cast<size_t>(cells), -1);
+  }
+  // Voxels in first-seen order, found through the dense index or the hash.
+  for (size_t k = 0; k < members.size(); ++k) {
+    int* slot;
+    if (dense) {
+      slot = &dense_[static_cast<size_t>(denseSlot(keys[k]))];
+    } else {
+      slot = &index_.try_emplace(keys[k], -1).first->second;
+    }
+    if (*slot < 0) {
+      *slot = static_cast<int>(voxels_.size());
+      voxels_.push_back(Voxel{keys[k], {}, Eigen::Vector3d::Zero()});
+    }
+    Voxel& v = voxels_[*slot];
+    v.points.push_back(members[k]);
+    v.centroid += points[members[k]];
   }
   for (Voxel& v : voxels_) v.centroid /= static_cast<double>(v.points.size());
-  if (voxels_.empty()) return;
-  Key lo = voxels_[0].key, hi = lo;
-  for (const Voxel& v : voxels_)
-    for (int a = 0; a < 3; ++a)
-      lo[a] = std::min(lo[a], v.key[a]), hi[a] = std::max(hi[a], v.key[a]);
-  long cells = 1;
-  for (int a = 0; a < 3; ++a) {
-    dense_size_[a] = hi[a] - lo[a] + 1;
-    cells *= dense_size_[a];
-    if (cells > kMaxDenseCells) return;
-  }
-  dense_min_ = lo;
-  dense_.assign(static_cast<size_t>(cells), -1);
-  for (size_t v = 0; v < voxels_.size(); ++v)
-    dense_[static_cast<size_t>(denseSlot(voxels_[v].key))] = static_cast<int>(v);
 }
 
 PointGrid::Key PointGrid::keyOf(const Eigen::Vector3d& p) const {
