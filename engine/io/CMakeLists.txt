@@ -7,7 +7,7 @@ fclass_add_module(io
     xyz_reader.cpp
     pcd_writer.cpp
   PUBLIC_DEPS fclass::core Eigen3::Eigen
-  PRIVATE_DEPS ${PCL_LIBRARIES})
+  PRIVATE_DEPS ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES})
 # PCL stays private: its headers are only included by .cpp files.
 target_include_directories(fclass_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(fclass_io PRIVATE ${PCL_DEFINITIONS})

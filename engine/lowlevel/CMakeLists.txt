@@ -15,7 +15,7 @@ fclass_add_module(lowlevel
     point_spread.cpp
     region_graph.cpp
   PUBLIC_DEPS fclass::io fclass::core Eigen3::Eigen
-  PRIVATE_DEPS ${PCL_LIBRARIES})
+  PRIVATE_DEPS ${PCL_KDTREE_LIBRARIES} ${PCL_COMMON_LIBRARIES})
 # PCL (k-d tree for unorganized scans) stays private to neighbourhood.cpp.
 target_include_directories(fclass_lowlevel SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(fclass_lowlevel PRIVATE ${PCL_DEFINITIONS})
