@@ -59,13 +59,20 @@ void splitStickRegions(const Scan& scan, const NormalField& field, const Neighbo
     }
   const double cos_split = std::cos(options.stick_split_angle_deg * kPi / 180);
   const int max_window = 3 * options.normal_max_window;
-  std::vector<Eigen::Vector3f> direction(n, Eigen::Vector3f::Zero());
-  std::vector<char> linear(n, 0);
-  std::vector<int> component(n, -1);
+  // Frame-sized scratch, allocated when the first region needs it and reset per region.
+  std::vector<Eigen::Vector3f> direction;
+  std::vector<char> linear;
+  std::vector<int> component, assigned;
   for (const auto& [id, pts] : members) {
     if (static_cast<int>(pts.size()) < 2 * options.min_region_points) continue;
     // A region that fills its principal rectangle is one plate or one straight stick.
     if (rectangleFill(scan, pts) > kMaxFillToSplit) continue;
+    if (linear.empty()) {
+      direction.assign(n, Eigen::Vector3f::Zero());
+      linear.assign(n, 0);
+      component.assign(n, -1);
+      assigned.assign(n, -1);
+    }
     // Local scatter of the region's own points around each point.
     int linear_count = 0;
     for (int i : pts) {
@@ -91,7 +98,8 @@ void splitStickRegions(const Scan& scan, const NormalField& field, const Neighbo
       if (count < 6) continue;
       const Eigen::Vector3d mean = sum / count;
       const Eigen::Matrix3d cov = sq / count - mean * mean.transpose();
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+      es.computeDirect(cov);  // closed form: several times faster than the QR iteration
       const double l1 = es.eigenvalues()(2), l2 = es.eigenvalues()(1);
       if (l1 >= options.stick_linearity * std::max(l2, 1e-12)) {
         linear[i] = 1;
@@ -134,7 +142,6 @@ void splitStickRegions(const Scan& scan, const NormalField& field, const Neighbo
       // small components and non-linear points join the nearest big one.
       std::vector<int> new_id(comps.size(), -1);
       for (std::size_t k = 0; k < big.size(); ++k) new_id[big[k]] = k == 0 ? id : next_id++;
-      std::vector<int> assigned(n, -1);
       queue.clear();
       for (int c : big)
         for (int i : comps[c]) {
@@ -151,7 +158,7 @@ void splitStickRegions(const Scan& scan, const NormalField& field, const Neighbo
         });
       }
       for (int i : pts)
-        if (assigned[i] >= 0) label[i] = assigned[i];
+        if (assigned[i] >= 0) label[i] = assigned[i], assigned[i] = -1;
     }
     for (int i : pts) linear[i] = 0, component[i] = -1;
   }

@@ -195,7 +195,8 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
     }
     m /= n;
     c = c / n - m * m.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(c);  // closed form: several times faster than the QR iteration
     voxel_normal[v] = es.eigenvectors().col(0);
     if (voxel_normal[v].dot(sensor_origin - grid.voxelCentroid(v)) < 0) voxel_normal[v] *= -1;
     if (n >= 6 && nbr[v].size() >= 4)
