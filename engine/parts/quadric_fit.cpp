@@ -137,12 +137,25 @@ QuadricFit cylinderFrom(const std::vector<Eigen::Vector3d>& pts, const Eigen::Ve
   Eigen::VectorXd x(5);
   x << 0, 0, c2.x(), c2.y(), r0;
   const int m = static_cast<int>(pts.size());
+  // The points relative to `mean`, one array per coordinate: the loops below run over
+  // plain arrays, which the compiler vectorizes.
+  std::vector<double> px(m), py(m), pz(m);
+  for (int i = 0; i < m; ++i) {
+    px[i] = pts[i].x() - mean.x();
+    py[i] = pts[i].y() - mean.y();
+    pz[i] = pts[i].z() - mean.z();
+  }
   auto res = [&](const Eigen::VectorXd& xx, Eigen::VectorXd& r) {
     if (!(xx[4] > 0)) return false;
-    const Eigen::Vector3d a = cp.axis(xx), c = cp.point(xx);
+    const Eigen::Vector3d a = cp.axis(xx), c = cp.point(xx) - mean;
+    const double ax = a.x(), ay = a.y(), az = a.z(), cx = c.x(), cy = c.y(), cz = c.z();
+    const double radius = xx[4];
+    double* out = r.data();
     for (int i = 0; i < m; ++i) {
-      const Eigen::Vector3d d = pts[i] - c;
-      r[i] = (d - d.dot(a) * a).norm() - xx[4];
+      const double dx = px[i] - cx, dy = py[i] - cy, dz = pz[i] - cz;
+      const double h = dx * ax + dy * ay + dz * az;
+      const double rx = dx - h * ax, ry = dy - h * ay, rz = dz - h * az;
+      out[i] = std::sqrt(rx * rx + ry * ry + rz * rz) - radius;
     }
     return true;
   };
@@ -151,21 +164,28 @@ QuadricFit cylinderFrom(const std::vector<Eigen::Vector3d>& pts, const Eigen::Ve
   auto jac = [&](const Eigen::VectorXd& xx, Eigen::MatrixXd& J) {
     const Eigen::Vector3d w = cp.a0 + xx[0] * cp.u0 + xx[1] * cp.v0;
     const double w_norm = w.norm();
-    const Eigen::Vector3d a = w / w_norm, c = cp.point(xx);
+    const Eigen::Vector3d a = w / w_norm, c = cp.point(xx) - mean;
+    const double ax = a.x(), ay = a.y(), az = a.z(), cx = c.x(), cy = c.y(), cz = c.z();
+    const double ux = cp.u0.x(), uy = cp.u0.y(), uz = cp.u0.z();
+    const double vx = cp.v0.x(), vy = cp.v0.y(), vz = cp.v0.z();
+    double* j0 = J.col(0).data();
+    double* j1 = J.col(1).data();
+    double* j2 = J.col(2).data();
+    double* j3 = J.col(3).data();
     for (int i = 0; i < m; ++i) {
-      const Eigen::Vector3d d = pts[i] - c;
-      const double h = d.dot(a);
-      const Eigen::Vector3d radial = d - h * a;
-      const double len = radial.norm();
-      const Eigen::Vector3d e =
-          len > 1e-15 ? Eigen::Vector3d(radial / len) : Eigen::Vector3d::Zero();
-      const double eu = e.dot(cp.u0), ev = e.dot(cp.v0);
-      J(i, 0) = -h * eu / w_norm;
-      J(i, 1) = -h * ev / w_norm;
-      J(i, 2) = -eu;
-      J(i, 3) = -ev;
-      J(i, 4) = -1;
+      const double dx = px[i] - cx, dy = py[i] - cy, dz = pz[i] - cz;
+      const double h = dx * ax + dy * ay + dz * az;
+      const double rx = dx - h * ax, ry = dy - h * ay, rz = dz - h * az;
+      const double len = std::sqrt(rx * rx + ry * ry + rz * rz);
+      const double inv = len > 1e-15 ? 1 / len : 0;
+      const double eu = (rx * ux + ry * uy + rz * uz) * inv;
+      const double ev = (rx * vx + ry * vy + rz * vz) * inv;
+      j0[i] = -h * eu / w_norm;
+      j1[i] = -h * ev / w_norm;
+      j2[i] = -eu;
+      j3[i] = -ev;
     }
+    J.col(4).setConstant(-1);
   };
   double rms;
   x = levenbergMarquardtAnalytic(res, jac, x, m, 40, &rms);
