@@ -35,6 +35,7 @@ struct Plane {
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
   double d = 0;
   double height(const Eigen::Vector3f& p) const { return n.dot(p.cast<double>()) + d; }
+  double height(const Eigen::Vector3d& p) const { return n.dot(p) + d; }
 };
 
 /// Least-squares plane through the points `idx` (PCA: normal = smallest eigenvector).
@@ -129,6 +130,21 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
   std::vector<float> band(m);
   for (std::size_t k = 0; k < m; ++k)
     band[k] = static_cast<float>(planeBand(options, ranges[sample[k]]));
+  // The subsample's points and normals side by side: hypotheses are scored by running
+  // over them hundreds of times, and gathering them from the whole frame each time
+  // missed the cache.
+  std::vector<Eigen::Vector3d> sample_point(m);
+  std::vector<Eigen::Vector3f> sample_normal(normals ? m : 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    sample_point[k] = scan.points[sample[k]].cast<double>();
+    if (normals) sample_normal[k] = (*normals)[sample[k]];
+  }
+  auto sampleAgrees = [&](std::size_t k, const Eigen::Vector3d& n) {
+    if (!normals) return true;
+    const Eigen::Vector3f& nk = sample_normal[k];
+    if (!std::isfinite(nk.x())) return false;
+    return std::abs(nk.dot(n.cast<float>())) >= cos_normal;
+  };
 
   Rng rng(options.ransac_seed);
   std::vector<Candidate> candidates;
@@ -158,8 +174,7 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
       h.d = -h.n.dot(pa);
       int count = 0;
       for (int k : remaining)
-        if (std::abs(h.height(scan.points[sample[k]])) <= band[k] && agrees(sample[k], h.n))
-          ++count;
+        if (std::abs(h.height(sample_point[k])) <= band[k] && sampleAgrees(k, h.n)) ++count;
       if (count > best_count) {
         best_count = count;
         best = h;
@@ -176,13 +191,13 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
     for (int pass = 0; pass < 2; ++pass) {
       inl.clear();
       for (std::size_t k = 0; k < m; ++k)
-        if (std::abs(cand.plane.height(scan.points[sample[k]])) <= band[k] &&
-            agrees(sample[k], cand.plane.n))
+        if (std::abs(cand.plane.height(sample_point[k])) <= band[k] &&
+            sampleAgrees(k, cand.plane.n))
           inl.push_back(sample[k]);
       if (!fitPlane(scan, inl, &cand.plane, &cand.rms)) break;
     }
     for (int k : remaining)
-      if (std::abs(cand.plane.height(scan.points[sample[k]])) <= band[k]) used[k] = 1;
+      if (std::abs(cand.plane.height(sample_point[k])) <= band[k]) used[k] = 1;
 
     // Orientation: toward the sensor, or along the given up.
     const bool flip =
@@ -194,11 +209,11 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
     // Judge the candidate on the subsample (scale-free ratios; counts scaled up).
     int in_band = 0;
     for (std::size_t k = 0; k < m; ++k) {
-      const double h = cand.plane.height(scan.points[sample[k]]);
+      const double h = cand.plane.height(sample_point[k]);
       const double t = band[k];
       if (std::abs(h) <= t) {
         ++in_band;
-        cand.support += agrees(sample[k], cand.plane.n);
+        cand.support += sampleAgrees(k, cand.plane.n);
       } else if (h > t) {
         ++cand.above;
       } else if (h < -2 * t) {
