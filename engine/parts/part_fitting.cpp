@@ -51,14 +51,33 @@ std::pair<double, double> trimmedRange(std::vector<double> v, double trim) {
   return {lo, v[k_hi]};
 }
 
+/// Each voxel's occupied 26-neighbours (ascending voxel index), in one flat array.
+class VoxelNeighbours {
+ public:
+  explicit VoxelNeighbours(const PointGrid& g) : offset_(g.voxelCount() + 1, 0) {
+    std::vector<int> one;
+    for (int v = 0; v < g.voxelCount(); ++v) {
+      g.neighbourVoxels(v, &one);
+      flat_.insert(flat_.end(), one.begin(), one.end());
+      offset_[v + 1] = static_cast<int>(flat_.size());
+    }
+  }
+  PointGrid::IndexRange operator[](int v) const {
+    return {flat_.data() + offset_[v], flat_.data() + offset_[v + 1]};
+  }
+
+ private:
+  std::vector<int> offset_, flat_;
+};
+
 struct Geodesic {
   double length = 0;                  // m, along voxel centroids, + one cell
   std::vector<Eigen::Vector3d> path;  // voxel centroids from one end to the other
 };
 
 /// Dijkstra over the 26-connected voxel graph from `src`; fills dist and prev.
-void dijkstra(const PointGrid& g, const std::vector<std::vector<int>>& nbr, int src,
-              std::vector<double>& dist, std::vector<int>& prev) {
+void dijkstra(const PointGrid& g, const VoxelNeighbours& nbr, int src, std::vector<double>& dist,
+              std::vector<int>& prev) {
   const int n = g.voxelCount();
   dist.assign(n, std::numeric_limits<double>::infinity());
   prev.assign(n, -1);
@@ -89,7 +108,7 @@ int farthest(const std::vector<double>& dist) {
 }
 
 /// Geodesic diameter (double sweep) of the largest connected component of the grid.
-Geodesic geodesicDiameter(const PointGrid& g, const std::vector<std::vector<int>>& nbr) {
+Geodesic geodesicDiameter(const PointGrid& g, const VoxelNeighbours& nbr) {
   Geodesic out;
   const int n = g.voxelCount();
   if (n == 0) return out;
@@ -171,8 +190,7 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
   }();
   const PointGrid grid(pts, local_idx, cell);
   const int nv = grid.voxelCount();
-  std::vector<std::vector<int>> nbr(nv);
-  for (int v = 0; v < nv; ++v) nbr[v] = grid.neighbourVoxels(v);
+  const VoxelNeighbours nbr(grid);
   std::vector<Eigen::Vector3d>& voxel_normal = out.voxel_normal;
   voxel_normal.assign(nv, Eigen::Vector3d::Zero());
   std::vector<double> voxel_rough;

@@ -28,7 +28,9 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3d>& points, const std::vect
     for (int a = 0; a < 3; ++a) dense_size_[a] = hi[a] - lo[a] + 1;
     dense_.assign(static_cast<size_t>(cells), -1);
   }
-  // Voxels in first-seen order, found through the dense index or the hash.
+  // Voxels in first-seen order, found through the dense index or the hash; then the
+  // points grouped by voxel (a counting sort, stable: input order within a voxel).
+  std::vector<int> voxel_of(members.size());
   for (size_t k = 0; k < members.size(); ++k) {
     int* slot;
     if (dense) {
@@ -38,13 +40,24 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3d>& points, const std::vect
     }
     if (*slot < 0) {
       *slot = static_cast<int>(voxels_.size());
-      voxels_.push_back(Voxel{keys[k], {}, Eigen::Vector3d::Zero()});
+      voxels_.push_back(Voxel{keys[k], 0, 0, Eigen::Vector3d::Zero()});
     }
-    Voxel& v = voxels_[*slot];
-    v.points.push_back(members[k]);
+    voxel_of[k] = *slot;
+    ++voxels_[*slot].end;  // a count for now
+  }
+  int offset = 0;
+  for (Voxel& v : voxels_) {
+    const int count = v.end;
+    v.begin = v.end = offset;
+    offset += count;
+  }
+  point_order_.resize(members.size());
+  for (size_t k = 0; k < members.size(); ++k) {
+    Voxel& v = voxels_[voxel_of[k]];
+    point_order_[static_cast<size_t>(v.end++)] = members[k];
     v.centroid += points[members[k]];
   }
-  for (Voxel& v : voxels_) v.centroid /= static_cast<double>(v.points.size());
+  for (Voxel& v : voxels_) v.centroid /= static_cast<double>(v.end - v.begin);
 }
 
 PointGrid::Key PointGrid::keyOf(const Eigen::Vector3d& p) const {
@@ -54,16 +67,21 @@ PointGrid::Key PointGrid::keyOf(const Eigen::Vector3d& p) const {
 
 std::vector<int> PointGrid::neighbourVoxels(int v) const {
   std::vector<int> out;
+  neighbourVoxels(v, &out);
+  return out;
+}
+
+void PointGrid::neighbourVoxels(int v, std::vector<int>* out) const {
+  out->clear();
   const Key& k = voxels_[v].key;
   for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dz = -1; dz <= 1; ++dz) {
         if (!dx && !dy && !dz) continue;
         const int n = find({k[0] + dx, k[1] + dy, k[2] + dz});
-        if (n >= 0) out.push_back(n);
+        if (n >= 0) out->push_back(n);
       }
-  std::sort(out.begin(), out.end());
-  return out;
+  std::sort(out->begin(), out->end());
 }
 
 int PointGrid::radiusInCells(double radius) const {

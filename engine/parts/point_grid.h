@@ -15,6 +15,14 @@ namespace fclass {
 class PointGrid {
  public:
   using Key = std::array<int, 3>;
+  /// A voxel's point indices: a view into the grid's flat index array.
+  struct IndexRange {
+    const int* first;
+    const int* last;
+    const int* begin() const { return first; }
+    const int* end() const { return last; }
+    size_t size() const { return static_cast<size_t>(last - first); }
+  };
 
   /// `points`: the point set (not copied; must outlive the grid). `indices`: the subset
   /// to bucket (all points when empty). `cell` > 0.
@@ -24,7 +32,9 @@ class PointGrid {
   double cell() const { return cell_; }
   int voxelCount() const { return static_cast<int>(voxels_.size()); }
   /// Point indices (into the point set) of voxel `v`, in input order.
-  const std::vector<int>& voxelPoints(int v) const { return voxels_[v].points; }
+  IndexRange voxelPoints(int v) const {
+    return {point_order_.data() + voxels_[v].begin, point_order_.data() + voxels_[v].end};
+  }
   const Key& voxelKey(int v) const { return voxels_[v].key; }
   /// Mean of the voxel's points.
   const Eigen::Vector3d& voxelCentroid(int v) const { return voxels_[v].centroid; }
@@ -40,6 +50,8 @@ class PointGrid {
   Key keyOf(const Eigen::Vector3d& p) const;
   /// Voxels in the 3×3×3 block around voxel v (excluding v itself), ascending index.
   std::vector<int> neighbourVoxels(int v) const;
+  /// As neighbourVoxels, into `out` (cleared first): no allocation once it has room.
+  void neighbourVoxels(int v, std::vector<int>* out) const;
   /// Point indices within `radius` (m) of p; radius ≤ cell·r_cells searches r_cells
   /// voxels around p's voxel. Ascending index order.
   std::vector<int> pointsWithin(const Eigen::Vector3d& p, double radius) const;
@@ -50,20 +62,33 @@ class PointGrid {
     const Key k = keyOf(p);
     const int r = radiusInCells(radius);
     const double r2 = radius * radius;
-    for (int dx = -r; dx <= r; ++dx)
-      for (int dy = -r; dy <= r; ++dy)
+    // A voxel whose cube lies farther than `radius` (plus a rounding margin: a point's
+    // key comes from a floating-point division) holds no point within it.
+    const double reach = radius + 1e-6 * cell_;
+    auto gap = [&](int key, double x) {  // distance along one axis from x to the cell `key`
+      const double lo = key * cell_, hi = lo + cell_;
+      return x < lo ? lo - x : x > hi ? x - hi : 0.0;
+    };
+    for (int dx = -r; dx <= r; ++dx) {
+      const double gx = gap(k[0] + dx, p.x());
+      for (int dy = -r; dy <= r; ++dy) {
+        const double gy = gap(k[1] + dy, p.y());
         for (int dz = -r; dz <= r; ++dz) {
+          const double gz = gap(k[2] + dz, p.z());
+          if (gx * gx + gy * gy + gz * gz > reach * reach) continue;
           const int v = find({k[0] + dx, k[1] + dy, k[2] + dz});
           if (v < 0) continue;
-          for (int i : voxels_[v].points)
+          for (int i : voxelPoints(v))
             if ((pts_[i] - p).squaredNorm() <= r2) visit(i);
         }
+      }
+    }
   }
 
  private:
   struct Voxel {
     Key key;
-    std::vector<int> points;
+    int begin = 0, end = 0;  // range of point_order_
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   };
   struct KeyHash {
@@ -88,6 +113,8 @@ class PointGrid {
   const std::vector<Eigen::Vector3d>& pts_;
   double cell_;
   std::vector<Voxel> voxels_;
+  /// The bucketed point indices grouped by voxel, in input order within each voxel.
+  std::vector<int> point_order_;
   std::unordered_map<Key, int, KeyHash> index_;
   /// Voxel index per cell of the occupied keys' bounding box (-1: empty), built when
   /// that box holds at most kMaxDenseCells cells: lookups without hashing.
