@@ -27,8 +27,11 @@ Eigen::VectorXd levenbergMarquardtWith(F residuals, G jacobian, Eigen::VectorXd 
   Eigen::MatrixXd J(m, n);
   for (int it = 0; it < max_iterations; ++it) {
     jacobian(x, r, J);
-    // A coefficient-wise product: for n ≤ 10 columns faster than the blocked one.
-    const Eigen::MatrixXd JtJ = J.transpose().lazyProduct(J);
+    // Jᵀ J from column dot products (contiguous, vectorized): for n ≤ 10 columns much
+    // cheaper than a general matrix product.
+    Eigen::MatrixXd JtJ(n, n);
+    for (int a = 0; a < n; ++a)
+      for (int b = a; b < n; ++b) JtJ(a, b) = JtJ(b, a) = J.col(a).dot(J.col(b));
     const Eigen::VectorXd g = J.transpose() * r;
     bool improved = false;
     for (int tries = 0; tries < 10 && !improved; ++tries) {
