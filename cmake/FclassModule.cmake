@@ -52,7 +52,9 @@ endfunction()
 
 # fclass_add_test_suite(<name> SOURCES ... DEPS ...): a Catch2 v2 executable whose test
 # cases ctest discovers one by one. Tests run from the source tree so that they can
-# reach tests/data and ../shared/data by relative path.
+# reach tests/data and ../shared/data by relative path. `--warn NoTests` fails a ctest
+# entry whose name matches no test case (a ';' in a name splits it into two such
+# entries, which would otherwise pass without running anything).
 function(fclass_add_test_suite name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(test_${name} ${T_SOURCES})
@@ -61,5 +63,5 @@ function(fclass_add_test_suite name)
     FCLASS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FCLASS_BINARY_DIR="${PROJECT_BINARY_DIR}")
   catch_discover_tests(test_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    TEST_PREFIX "${name}: " DISCOVERY_TIMEOUT 60)
+    TEST_PREFIX "${name}: " DISCOVERY_TIMEOUT 60 EXTRA_ARGS --warn NoTests)
 endfunction()

@@ -53,7 +53,7 @@ TEST_CASE("classify --json follows the contract and is reproducible byte for byt
   CHECK(t["timing_ms"].contains("segment"));
 }
 
-TEST_CASE("classify --only verifies the named classes; --trace writes the trees") {
+TEST_CASE("classify --only verifies the named classes, and --trace writes the trees") {
   const std::string scan = corpus() + "/mug_cylindrical_000.pcd";
   const std::string trace = corpus() + "/trace.json";
   const auto r =

@@ -20,7 +20,7 @@ struct Seat {
 }  // namespace
 
 TEST_CASE(
-    "room_for_sitter: an empty seat leaves room; a shelf over it or a board in front does not") {
+    "room_for_sitter: an empty seat leaves room, a shelf over it or a board in front does not") {
   const ParamSet params = ParamSet::defaults(roomForSitterSpec().params);
   const RelationImpl impl = roomForSitterImpl();
   Seat a;

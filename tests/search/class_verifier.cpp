@@ -106,7 +106,7 @@ TEST_CASE("clutter sticks on the floor do not change the verdict, and the reposi
   CHECK(assignment(r, "support_to_ground").hypothesis.primitives == std::vector<int>{1, 2, 3, 4});
 }
 
-TEST_CASE("both part orderings find the chair; the budget makes the verdict undecided") {
+TEST_CASE("both part orderings find the chair, and the budget makes the verdict undecided") {
   auto b = chairScene({0, 1, 2, 3});
   fclass::SearchOptions arbitrary;
   arbitrary.ordering = fclass::PartOrdering::kArbitrary;
