@@ -105,11 +105,12 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
   // A point supports a plane hypothesis when it lies in the band and, if normals are
   // given, its normal agrees with the plane's (either orientation). Points without a
   // normal count only when `unknown_ok` (least-squares refinement over all points).
-  auto agrees = [&](int i, const Eigen::Vector3d& n, bool unknown_ok = false) {
-    if (!normals) return true;
-    const Eigen::Vector3f& ni = (*normals)[i];
+  auto normalAgrees = [&](const Eigen::Vector3f& ni, const Eigen::Vector3d& n, bool unknown_ok) {
     if (!std::isfinite(ni.x())) return unknown_ok;
     return std::abs(ni.dot(n.cast<float>())) >= cos_normal;
+  };
+  auto agrees = [&](int i, const Eigen::Vector3d& n, bool unknown_ok = false) {
+    return !normals || normalAgrees((*normals)[i], n, unknown_ok);
   };
   std::vector<int> valid;
   valid.reserve(scan.points.size());
@@ -140,10 +141,7 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
     if (normals) sample_normal[k] = (*normals)[sample[k]];
   }
   auto sampleAgrees = [&](std::size_t k, const Eigen::Vector3d& n) {
-    if (!normals) return true;
-    const Eigen::Vector3f& nk = sample_normal[k];
-    if (!std::isfinite(nk.x())) return false;
-    return std::abs(nk.dot(n.cast<float>())) >= cos_normal;
+    return !normals || normalAgrees(sample_normal[k], n, false);
   };
 
   Rng rng(options.ransac_seed);

@@ -1,6 +1,7 @@
 fclass_add_module(parts
   SOURCES
     point_grid.cpp
+    trimmed_range.cpp
     quadric_fit.cpp
     circle_fit.cpp
     part_fitting.cpp

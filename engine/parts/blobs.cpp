@@ -4,17 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/parts/trimmed_range.h"
+
 namespace fclass {
-namespace {
-
-std::pair<double, double> trimmedRange(std::vector<double> v, double trim) {
-  if (v.empty()) return {0, 0};
-  std::sort(v.begin(), v.end());
-  const size_t k = std::min(static_cast<size_t>(std::floor(trim * v.size())), v.size() - 1);
-  return {v[k], v[v.size() - 1 - k]};
-}
-
-}  // namespace
 
 Eigen::Vector3d uprightExtents(const std::vector<Eigen::Vector3d>& points,
                                const std::vector<int>& idx, double trim) {

@@ -8,6 +8,7 @@
 #include <queue>
 
 #include "engine/parts/point_grid.h"
+#include "engine/parts/trimmed_range.h"
 
 namespace fclass {
 namespace {
@@ -31,24 +32,6 @@ Frame principalFrame(const std::vector<Eigen::Vector3d>& pts) {
     f.variance[i] = std::max(0.0, es.eigenvalues()[2 - i]);
   }
   return f;
-}
-
-/// Trimmed [lo, hi] of values (sorted copy), dropping `trim` of the count at each end.
-std::pair<double, double> trimmedRange(std::vector<double> v, double trim) {
-  if (v.empty()) return {0, 0};
-  const size_t k = std::min(static_cast<size_t>(std::floor(trim * v.size())), v.size() - 1);
-  const size_t k_hi = v.size() - 1 - k;
-  if (k_hi < k) {  // trim beyond the middle
-    std::sort(v.begin(), v.end());
-    return {v[k], v[k_hi]};
-  }
-  // Two selections instead of a sort: the k-th smallest and the k-th largest.
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  const double lo = v[k];
-  if (k_hi > k)
-    std::nth_element(v.begin() + static_cast<std::ptrdiff_t>(k) + 1,
-                     v.begin() + static_cast<std::ptrdiff_t>(k_hi), v.end());
-  return {lo, v[k_hi]};
 }
 
 /// Each voxel's occupied 26-neighbours (ascending voxel index), in one flat array.

@@ -65,12 +65,6 @@ PointGrid::Key PointGrid::keyOf(const Eigen::Vector3d& p) const {
           static_cast<int>(std::floor(p.z() / cell_))};
 }
 
-std::vector<int> PointGrid::neighbourVoxels(int v) const {
-  std::vector<int> out;
-  neighbourVoxels(v, &out);
-  return out;
-}
-
 void PointGrid::neighbourVoxels(int v, std::vector<int>* out) const {
   out->clear();
   const Key& k = voxels_[v].key;

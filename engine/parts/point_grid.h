@@ -48,9 +48,8 @@ class PointGrid {
     return it == index_.end() ? -1 : it->second;
   }
   Key keyOf(const Eigen::Vector3d& p) const;
-  /// Voxels in the 3×3×3 block around voxel v (excluding v itself), ascending index.
-  std::vector<int> neighbourVoxels(int v) const;
-  /// As neighbourVoxels, into `out` (cleared first): no allocation once it has room.
+  /// Voxels in the 3×3×3 block around voxel v (excluding v itself), ascending index, into
+  /// `out` (cleared first: a reused vector allocates nothing).
   void neighbourVoxels(int v, std::vector<int>* out) const;
   /// Point indices within `radius` (m) of p; radius ≤ cell·r_cells searches r_cells
   /// voxels around p's voxel. Ascending index order.
