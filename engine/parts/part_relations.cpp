@@ -14,18 +14,53 @@ std::vector<int> strided(const std::vector<int>& idx, int max_points) {
   return out;
 }
 
-// Brute-force closest pair of two index lists.
+// Closest pair of two index lists: the first pair (a in order, then b in order) at the
+// smallest squared distance below `best`, as a double loop over both lists would find it.
+// b is swept in x order outward from each point of a, up to where the x gap alone
+// exceeds the best distance so far.
 void closest(const std::vector<Eigen::Vector3d>& p, const std::vector<int>& a,
              const std::vector<int>& b, double& best, int& ia, int& ib) {
-  for (int i : a)
-    for (int j : b) {
-      const double d = (p[i] - p[j]).squaredNorm();
-      if (d < best) {
-        best = d;
-        ia = i;
-        ib = j;
+  struct Entry {
+    double x;
+    int order;  // position in b
+    int index;
+  };
+  std::vector<Entry> by_x(b.size());
+  for (size_t k = 0; k < b.size(); ++k) by_x[k] = {p[b[k]].x(), static_cast<int>(k), b[k]};
+  std::sort(by_x.begin(), by_x.end(), [](const Entry& l, const Entry& r) {
+    return l.x != r.x ? l.x < r.x : l.order < r.order;
+  });
+  for (int i : a) {
+    const Eigen::Vector3d& q = p[i];
+    double local = best;
+    int found_order = -1, found_index = -1;
+    auto consider = [&](const Entry& e) {
+      const double d = (q - p[e.index]).squaredNorm();
+      if (d < local || (d == local && found_order >= 0 && e.order < found_order)) {
+        local = d;
+        found_order = e.order;
+        found_index = e.index;
       }
+    };
+    const auto start = std::lower_bound(by_x.begin(), by_x.end(), q.x(),
+                                        [](const Entry& e, double x) { return e.x < x; });
+    for (auto it = start; it != by_x.end(); ++it) {
+      const double dx = it->x - q.x();
+      if (dx * dx > local) break;
+      consider(*it);
     }
+    for (auto it = start; it != by_x.begin();) {
+      --it;
+      const double dx = q.x() - it->x;
+      if (dx * dx > local) break;
+      consider(*it);
+    }
+    if (found_order >= 0) {
+      best = local;
+      ia = i;
+      ib = found_index;
+    }
+  }
 }
 
 }  // namespace
