@@ -13,3 +13,7 @@ fclass_add_module(parts
     segment_scan.cpp
     segmentation_score.cpp
   PUBLIC_DEPS fclass::lowlevel fclass::io fclass::core Eigen3::Eigen)
+# The fits' inner loops take square roots; with errno to set for a negative argument
+# the compiler cannot vectorize them. Nothing here reads errno, and the values are the
+# same (the vector square root is correctly rounded too).
+target_compile_options(fclass_parts PRIVATE -fno-math-errno)

@@ -172,12 +172,16 @@ QuadricFit cylinderFrom(const std::vector<Eigen::Vector3d>& pts, const Eigen::Ve
     double* j1 = J.col(1).data();
     double* j2 = J.col(2).data();
     double* j3 = J.col(3).data();
+    const double *x_of = px.data(), *y_of = py.data(), *z_of = pz.data();
+#pragma GCC ivdep  // the columns of J and the coordinate arrays do not overlap
     for (int i = 0; i < m; ++i) {
-      const double dx = px[i] - cx, dy = py[i] - cy, dz = pz[i] - cz;
+      const double dx = x_of[i] - cx, dy = y_of[i] - cy, dz = z_of[i] - cz;
       const double h = dx * ax + dy * ay + dz * az;
       const double rx = dx - h * ax, ry = dy - h * ay, rz = dz - h * az;
       const double len = std::sqrt(rx * rx + ry * ry + rz * rz);
-      const double inv = len > 1e-15 ? 1 / len : 0;
+      // 1 / len, or 0 on the axis; written without a branch so that the loop vectorizes.
+      const double on_axis = len <= 1e-15 ? 1.0 : 0.0;
+      const double inv = (1 - on_axis) / (len + on_axis);
       const double eu = (rx * ux + ry * uy + rz * uz) * inv;
       const double ev = (rx * vx + ry * vy + rz * vz) * inv;
       j0[i] = -h * eu / w_norm;
