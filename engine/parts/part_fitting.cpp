@@ -166,12 +166,7 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
   const double spacing = std::sqrt(e0 * e1 / static_cast<double>(pts.size()));
   const double cell =
       std::max({o.voxel_spacing_factor * spacing, e0 / o.max_voxels_per_length, 1e-4});
-  const std::vector<int> local_idx = [&] {
-    std::vector<int> v(pts.size());
-    for (size_t i = 0; i < v.size(); ++i) v[i] = static_cast<int>(i);
-    return v;
-  }();
-  const PointGrid grid(pts, local_idx, cell);
+  const PointGrid grid(pts, {}, cell);  // every point of pts
   const int nv = grid.voxelCount();
   const VoxelNeighbours nbr(grid);
   std::vector<Eigen::Vector3d>& voxel_normal = out.voxel_normal;
