@@ -15,7 +15,8 @@ namespace detail {
 /// fills J (m × n) at x, whose residuals r are already known.
 template <class F, class G>
 Eigen::VectorXd levenbergMarquardtWith(F residuals, G jacobian, Eigen::VectorXd x, int m,
-                                       int max_iterations, double* final_rms) {
+                                       int max_iterations, double* final_rms,
+                                       double min_relative_gain) {
   const int n = static_cast<int>(x.size());
   Eigen::VectorXd r(m), r_try(m);
   if (!residuals(x, r)) {
@@ -46,7 +47,7 @@ Eigen::VectorXd levenbergMarquardtWith(F residuals, G jacobian, Eigen::VectorXd 
         cost = r.squaredNorm();
         lambda = std::max(lambda / 3, 1e-9);
         improved = true;
-        if (gain < 1e-6 * (cost + 1e-30)) it = max_iterations;
+        if (gain < min_relative_gain * (cost + 1e-30)) it = max_iterations;
       } else {
         lambda *= 4;
       }
@@ -62,12 +63,13 @@ Eigen::VectorXd levenbergMarquardtWith(F residuals, G jacobian, Eigen::VectorXd 
 /// Minimises Σ r_i(x)² from the start `x`. `residuals(x, r)` fills `r` (size m) and may
 /// return false for an invalid parameter vector (the step is then rejected).
 /// Stops after `max_iterations`, when no step lowers the cost, or when an accepted step
-/// lowers it by less than one part in a million (the fits' residuals are metres of
-/// sensor noise; a smaller gain moves no parameter visibly).
+/// lowers it by less than `min_relative_gain` of it (one part in a million by default:
+/// the fits' residuals are metres of sensor noise; a smaller gain moves no parameter
+/// visibly).
 /// Returns the final parameters; `final_rms` (optional) receives sqrt(mean r²).
 template <class F>
 Eigen::VectorXd levenbergMarquardt(F residuals, Eigen::VectorXd x, int m, int max_iterations = 30,
-                                   double* final_rms = nullptr) {
+                                   double* final_rms = nullptr, double min_relative_gain = 1e-6) {
   Eigen::VectorXd r_h(m);
   auto forward_difference = [&](const Eigen::VectorXd& at, const Eigen::VectorXd& r,
                                 Eigen::MatrixXd& J) {
@@ -80,19 +82,20 @@ Eigen::VectorXd levenbergMarquardt(F residuals, Eigen::VectorXd x, int m, int ma
     }
   };
   return detail::levenbergMarquardtWith(residuals, forward_difference, std::move(x), m,
-                                        max_iterations, final_rms);
+                                        max_iterations, final_rms, min_relative_gain);
 }
 
 /// As levenbergMarquardt, with the Jacobian given: `jacobian(x, J)` fills J (m × n) at x
 /// (a valid parameter vector). One evaluation per iteration instead of n + 1.
 template <class F, class G>
 Eigen::VectorXd levenbergMarquardtAnalytic(F residuals, G jacobian, Eigen::VectorXd x, int m,
-                                           int max_iterations = 30, double* final_rms = nullptr) {
+                                           int max_iterations = 30, double* final_rms = nullptr,
+                                           double min_relative_gain = 1e-6) {
   auto given = [&](const Eigen::VectorXd& at, const Eigen::VectorXd&, Eigen::MatrixXd& J) {
     jacobian(at, J);
   };
   return detail::levenbergMarquardtWith(residuals, given, std::move(x), m, max_iterations,
-                                        final_rms);
+                                        final_rms, min_relative_gain);
 }
 
 }  // namespace fclass

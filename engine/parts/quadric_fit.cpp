@@ -10,6 +10,13 @@
 namespace fclass {
 namespace {
 
+/// Stopping gain of the cylinder, sphere and ellipsoid refinements: an accepted step that
+/// lowers the squared residual by less than this fraction ends the fit (the rms is then
+/// within about 0.005% of where it would settle). The cone fit keeps the solver's 1e-6:
+/// starting from a cylinder it creeps along its opening angle, and stopping it early
+/// left real cones (a milk carton's rounded side) as worse spheres.
+constexpr double kRefinementGain = 1e-4;
+
 std::vector<Eigen::Vector3d> subsample(const std::vector<Eigen::Vector3d>& pts, int max_points) {
   if (static_cast<int>(pts.size()) <= max_points) return pts;
   std::vector<Eigen::Vector3d> out;
@@ -192,7 +199,7 @@ QuadricFit cylinderFrom(const std::vector<Eigen::Vector3d>& pts, const Eigen::Ve
     J.col(4).setConstant(-1);
   };
   double rms;
-  x = levenbergMarquardtAnalytic(res, jac, x, m, 40, &rms);
+  x = levenbergMarquardtAnalytic(res, jac, x, m, 40, &rms, kRefinementGain);
   q.type = QuadricType::kCylinder;
   q.axis = cp.axis(x);
   // Report the axis point at the points' mean height.
@@ -299,7 +306,7 @@ QuadricFit fitSphere(const std::vector<Eigen::Vector3d>& all, const QuadricFitOp
       J.row(i) << -e.x(), -e.y(), -e.z(), -1;
     }
   };
-  x = levenbergMarquardtAnalytic(res, jac, x, m, 30);
+  x = levenbergMarquardtAnalytic(res, jac, x, m, 30, nullptr, kRefinementGain);
   q.type = QuadricType::kSphere;
   q.center = mean + x.head<3>();
   q.radius = x[3];
@@ -413,7 +420,7 @@ QuadricFit fitEllipsoidFrom(const std::vector<Eigen::Vector3d>& all, const Quadr
     }
     return true;
   };
-  x = levenbergMarquardt(res, x, m, 40);
+  x = levenbergMarquardt(res, x, m, 40, nullptr, kRefinementGain);
   q.type = QuadricType::kEllipsoid;
   q.rotation = rotation(x);
   q.semi_axes = x.tail<3>().array().exp();
