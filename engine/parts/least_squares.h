@@ -33,18 +33,24 @@ Eigen::VectorXd levenbergMarquardtWith(F residuals, G jacobian, Eigen::VectorXd 
     Eigen::MatrixXd JtJ(n, n);
     for (int a = 0; a < n; ++a)
       for (int b = a; b < n; ++b) JtJ(a, b) = JtJ(b, a) = J.col(a).dot(J.col(b));
-    const Eigen::VectorXd g = J.transpose() * r;
+    Eigen::VectorXd g(n);
+    for (int a = 0; a < n; ++a) g[a] = J.col(a).dot(r);
     bool improved = false;
     for (int tries = 0; tries < 10 && !improved; ++tries) {
       Eigen::MatrixXd A = JtJ;
       A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-12).matrix();
       const Eigen::VectorXd dx = A.ldlt().solve(-g);
       const Eigen::VectorXd x_try = x + dx;
-      if (dx.allFinite() && residuals(x_try, r_try) && r_try.squaredNorm() < cost) {
-        const double gain = cost - r_try.squaredNorm();
+      if (!dx.allFinite() || !residuals(x_try, r_try)) {
+        lambda *= 4;
+        continue;
+      }
+      const double cost_try = r_try.squaredNorm();
+      if (cost_try < cost) {
+        const double gain = cost - cost_try;
         x = x_try;
-        r = r_try;
-        cost = r.squaredNorm();
+        r.swap(r_try);
+        cost = cost_try;
         lambda = std::max(lambda / 3, 1e-9);
         improved = true;
         if (gain < min_relative_gain * (cost + 1e-30)) it = max_iterations;
