@@ -3,16 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/parts/strided_sample.h"
+
 namespace fclass {
 namespace {
-
-std::vector<int> strided(const std::vector<int>& idx, int max_points) {
-  if (static_cast<int>(idx.size()) <= max_points) return idx;
-  std::vector<int> out;
-  const double stride = static_cast<double>(idx.size()) / max_points;
-  for (int i = 0; i < max_points; ++i) out.push_back(idx[static_cast<size_t>(i * stride)]);
-  return out;
-}
 
 // Closest pair of two index lists: the first pair (a in order, then b in order) at the
 // smallest squared distance below `best`, as a double loop over both lists would find it.
@@ -79,7 +73,7 @@ ClosestPair closestPair(const std::vector<Eigen::Vector3d>& points, const std::v
   }
   double best = INFINITY;
   int ia = a[0], ib = b[0];
-  closest(points, strided(a, max_points), strided(b, max_points), best, ia, ib);
+  closest(points, stridedSample(a, max_points), stridedSample(b, max_points), best, ia, ib);
   // Refine: all points of each part near the coarse pair.
   const double r = std::sqrt(best) + 0.02;
   std::vector<int> na, nb;
@@ -87,7 +81,8 @@ ClosestPair closestPair(const std::vector<Eigen::Vector3d>& points, const std::v
     if ((points[i] - points[ib]).norm() <= r + 0.02) na.push_back(i);
   for (int j : b)
     if ((points[j] - points[ia]).norm() <= r + 0.02) nb.push_back(j);
-  closest(points, strided(na, 4 * max_points), strided(nb, 4 * max_points), best, ia, ib);
+  closest(points, stridedSample(na, 4 * max_points), stridedSample(nb, 4 * max_points), best, ia,
+          ib);
   cp.distance = std::sqrt(best);
   cp.a = points[ia];
   cp.b = points[ib];

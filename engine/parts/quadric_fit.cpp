@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "engine/parts/least_squares.h"
+#include "engine/parts/strided_sample.h"
 
 namespace fclass {
 namespace {
@@ -17,19 +18,10 @@ namespace {
 /// left real cones (a milk carton's rounded side) as worse spheres.
 constexpr double kRefinementGain = 1e-4;
 
-std::vector<Eigen::Vector3d> subsample(const std::vector<Eigen::Vector3d>& pts, int max_points) {
-  if (static_cast<int>(pts.size()) <= max_points) return pts;
-  std::vector<Eigen::Vector3d> out;
-  out.reserve(max_points);
-  const double stride = static_cast<double>(pts.size()) / max_points;
-  for (int i = 0; i < max_points; ++i) out.push_back(pts[static_cast<size_t>(i * stride)]);
-  return out;
-}
-
 std::vector<Eigen::Vector3d> subsampleLike(const std::vector<Eigen::Vector3d>& v, size_t n_pts,
                                            int max_points) {
   if (v.size() != n_pts) return {};
-  return subsample(v, max_points);
+  return stridedSample(v, max_points);
 }
 
 struct Pca {
@@ -271,7 +263,7 @@ QuadricFit fitPlane(const std::vector<Eigen::Vector3d>& pts) {
 QuadricFit fitSphere(const std::vector<Eigen::Vector3d>& all, const QuadricFitOptions& o) {
   QuadricFit q;
   if (all.size() < 4) return q;
-  const std::vector<Eigen::Vector3d> pts = subsample(all, o.max_fit_points);
+  const std::vector<Eigen::Vector3d> pts = stridedSample(all, o.max_fit_points);
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& p : pts) mean += p;
   mean /= static_cast<double>(pts.size());
@@ -320,7 +312,7 @@ QuadricFit fitCylinder(const std::vector<Eigen::Vector3d>& all,
                        const QuadricFitOptions& o) {
   QuadricFit best;
   if (all.size() < 6) return best;
-  const std::vector<Eigen::Vector3d> pts = subsample(all, o.max_fit_points);
+  const std::vector<Eigen::Vector3d> pts = stridedSample(all, o.max_fit_points);
   const std::vector<Eigen::Vector3d> normals =
       subsampleLike(all_normals, all.size(), o.max_fit_points);
   const Pca p = pca(pts);
@@ -352,7 +344,7 @@ QuadricFit fitConeFrom(const std::vector<Eigen::Vector3d>& all, const QuadricFit
                        const QuadricFitOptions& o) {
   QuadricFit q;
   if (all.size() < 7 || cyl.type != QuadricType::kCylinder) return q;
-  const std::vector<Eigen::Vector3d> pts = subsample(all, o.max_fit_points);
+  const std::vector<Eigen::Vector3d> pts = stridedSample(all, o.max_fit_points);
   CylinderParams cp;
   cp.a0 = cyl.axis;
   basisAround(cp.a0, cp.u0, cp.v0);
@@ -390,7 +382,7 @@ QuadricFit fitEllipsoidFrom(const std::vector<Eigen::Vector3d>& all, const Quadr
                             const QuadricFitOptions& o) {
   QuadricFit q;
   if (all.size() < 10) return q;
-  const std::vector<Eigen::Vector3d> pts = subsample(all, o.max_fit_points);
+  const std::vector<Eigen::Vector3d> pts = stridedSample(all, o.max_fit_points);
   const Pca p = pca(pts);
   const double extent = largestExtent(pts);
   const Eigen::Vector3d c0 =

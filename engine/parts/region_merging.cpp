@@ -11,6 +11,7 @@
 #include "engine/parts/part_fitting.h"
 #include "engine/parts/part_relations.h"
 #include "engine/parts/quadric_fit.h"
+#include "engine/parts/strided_sample.h"
 
 namespace fclass {
 
@@ -58,19 +59,11 @@ struct Surface {
   QuadricFit fit;  // the best of plane / sphere / cylinder by rms
 };
 
-std::vector<int> strided(const std::vector<int>& idx, int max_points) {
-  if (static_cast<int>(idx.size()) <= max_points) return idx;
-  std::vector<int> out;
-  const double stride = static_cast<double>(idx.size()) / max_points;
-  for (int i = 0; i < max_points; ++i) out.push_back(idx[static_cast<size_t>(i * stride)]);
-  return out;
-}
-
 Surface fitSurface(const std::vector<Eigen::Vector3d>& points,
                    const std::vector<Eigen::Vector3d>& normals, const std::vector<int>& idx,
                    const MergeOptions& o) {
   Surface s;
-  const std::vector<int> sub = strided(idx, o.max_fit_points);
+  const std::vector<int> sub = stridedSample(idx, o.max_fit_points);
   if (sub.size() < 8) return s;
   std::vector<Eigen::Vector3d> pts, nrm;
   for (int i : sub) {
@@ -97,7 +90,7 @@ bool twoSided(const Surface& s, const std::vector<Eigen::Vector3d>& points,
   if (normals.empty() ||
       (s.fit.type != QuadricType::kCylinder && s.fit.type != QuadricType::kSphere))
     return false;
-  const std::vector<int> sub = strided(idx, o.max_fit_points);
+  const std::vector<int> sub = stridedSample(idx, o.max_fit_points);
   int out = 0, in = 0, n = 0;
   for (int i : sub) {
     if (!normals[i].allFinite()) continue;
@@ -113,7 +106,7 @@ bool twoSided(const Surface& s, const std::vector<Eigen::Vector3d>& points,
 }
 
 SurfaceShape shapeOf(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& idx) {
-  const std::vector<int> sub = strided(idx, 2000);
+  const std::vector<int> sub = stridedSample(idx, 2000);
   SurfaceShape sh = measureShape(points, sub, Eigen::Vector3d::Zero());
   sh.area *= static_cast<double>(idx.size()) / std::max<size_t>(1, sub.size());
   sh.thickness = sh.area / std::max(sh.length, 1e-9);
@@ -158,7 +151,7 @@ double lateralSpread(const std::vector<Eigen::Vector3d>& points, const std::vect
 /// Principal (longest) axis of the points of `idx` (unit, object frame).
 Eigen::Vector3d principalAxis(const std::vector<Eigen::Vector3d>& points,
                               const std::vector<int>& idx) {
-  const std::vector<int> sub = strided(idx, 400);
+  const std::vector<int> sub = stridedSample(idx, 400);
   Eigen::Vector3d m = Eigen::Vector3d::Zero();
   for (int i : sub) m += points[i];
   m /= static_cast<double>(std::max<size_t>(1, sub.size()));
@@ -262,7 +255,8 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     // itself twice); the straightest junction decides.
     const ClosestPair cp = closestPair(points, pts[ga], pts[gb], 300);
     const double reach = cp.distance + std::max(0.005, 0.5 * tmax);
-    const std::vector<int> sa_idx = strided(pts[ga], 400), sb_idx = strided(pts[gb], 400);
+    const std::vector<int> sa_idx = stridedSample(pts[ga], 400),
+                           sb_idx = stridedSample(pts[gb], 400);
     std::vector<Eigen::Vector3d> near;
     for (int i : sa_idx)
       for (int j : sb_idx)
