@@ -1,3 +1,3 @@
 fclass_add_module(core
-  SOURCES error.cpp units.cpp
+  SOURCES error.cpp units.cpp memory_reuse.cpp
   PUBLIC_DEPS Eigen3::Eigen)

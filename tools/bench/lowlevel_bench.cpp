@@ -19,7 +19,6 @@
 #include <pcl/segmentation/organized_multi_plane_segmentation.h>
 #include <pcl/segmentation/region_growing.h>
 
-#include <malloc.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -30,6 +29,7 @@
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/core/memory_reuse.h"
 #include "engine/io/scan_reader.h"
 #include "engine/lowlevel/low_level.h"
 #include "engine/parts/segment_scan.h"
@@ -225,11 +225,7 @@ int main(int argc, char** argv) {
     else
       files.push_back(a);
   }
-  if (!cold) {
-    // Blocks up to 32 MiB come from the heap, and the heap is never given back.
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  }
+  if (!cold) fclass::keepFreedMemoryForReuse();
   std::printf("memory: %s\n", cold ? "cold (allocator defaults, page faults counted)"
                                    : "warm (freed memory reused across runs)");
   const bool defaults = files.empty();
