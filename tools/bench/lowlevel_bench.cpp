@@ -2,7 +2,8 @@
 // input, PCL's IntegralImageNormalEstimation + OrganizedMultiPlaneSegmentation and
 // pcl::RegionGrowing; prints a table with ratios. Single-threaded; each figure is the
 // median over --runs runs of the thread's CPU time (robust on a shared machine; wall
-// time is printed too). Freed memory is kept for reuse (mallopt), so that every run after
+// time is printed too). The heap is set up as fclass sets it (setUpHeapForFrames: freed
+// memory kept for reuse, huge pages where offered), so that every run after
 // the first computes in memory it already touched: on this kind of virtual machine a fresh
 // page costs microseconds and varies with the host, and large per-run allocations (PCL's
 // integral images) otherwise make the baseline several times slower than its arithmetic.
@@ -29,7 +30,7 @@
 #include <vector>
 
 #include "engine/core/error.h"
-#include "engine/core/memory_reuse.h"
+#include "engine/core/heap_setup.h"
 #include "engine/io/scan_reader.h"
 #include "engine/lowlevel/low_level.h"
 #include "engine/parts/segment_scan.h"
@@ -225,7 +226,7 @@ int main(int argc, char** argv) {
     else
       files.push_back(a);
   }
-  if (!cold) fclass::keepFreedMemoryForReuse();
+  if (!cold) fclass::setUpHeapForFrames();
   std::printf("memory: %s\n", cold ? "cold (allocator defaults, page faults counted)"
                                    : "warm (freed memory reused across runs)");
   const bool defaults = files.empty();

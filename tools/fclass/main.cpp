@@ -5,11 +5,11 @@
 #include <iostream>
 
 #include "engine/core/error.h"
-#include "engine/core/memory_reuse.h"
+#include "engine/core/heap_setup.h"
 #include "tools/fclass/commands.h"
 
 int main(int argc, char** argv) {
-  fclass::keepFreedMemoryForReuse();
+  fclass::setUpHeapForFrames();
   CLI::App app{"fclass - classify objects in raw range images by their function"};
   app.require_subcommand(1);
   for (fclass::cli::AddCommand add : fclass::cli::commandManifest()) add(app);
