@@ -362,7 +362,35 @@ QuadricFit fitConeFrom(const std::vector<Eigen::Vector3d>& all, const QuadricFit
     }
     return true;
   };
-  x = levenbergMarquardt(res, x, m, 40);
+  // r_i = (ρ_i − (R + h_i·t)) / √(1 + t²), ρ_i = |d_i − h_i a|, h_i = d_i·a, d_i = p_i − c,
+  // with e_i the unit radial direction (e ⟂ a) and a = w/|w|:
+  // ∂r/∂c = (−e + t·a)/N, ∂r/∂w = −(h + t·ρ)(I − aaᵀ)e/(|w|·N) = −(h + t·ρ)e/(|w|·N),
+  // ∂r/∂R = −1/N, ∂r/∂t = −h/N − r·t/N², where N = √(1 + t²).
+  auto jac = [&](const Eigen::VectorXd& xx, Eigen::MatrixXd& J) {
+    const Eigen::Vector3d w = cp.a0 + xx[0] * cp.u0 + xx[1] * cp.v0;
+    const double w_norm = w.norm();
+    const Eigen::Vector3d a = w / w_norm, c = cp.point(xx);
+    const double t = xx[5], norm = std::sqrt(1 + t * t);
+    const double au = a.dot(cp.u0), av = a.dot(cp.v0);
+    for (int i = 0; i < m; ++i) {
+      const Eigen::Vector3d d = pts[i] - c;
+      const double h = d.dot(a);
+      const Eigen::Vector3d radial = d - h * a;
+      const double rho = radial.norm();
+      const Eigen::Vector3d e =
+          rho > 1e-15 ? Eigen::Vector3d(radial / rho) : Eigen::Vector3d::Zero();
+      const double eu = e.dot(cp.u0), ev = e.dot(cp.v0);
+      const double r = (rho - (xx[4] + h * t)) / norm;
+      const double tilt = -(h + t * rho) / (w_norm * norm);
+      J(i, 0) = tilt * eu;
+      J(i, 1) = tilt * ev;
+      J(i, 2) = (-eu + t * au) / norm;
+      J(i, 3) = (-ev + t * av) / norm;
+      J(i, 4) = -1 / norm;
+      J(i, 5) = -h / norm - r * t / (norm * norm);
+    }
+  };
+  x = levenbergMarquardtAnalytic(res, jac, x, m, 40);
   q.type = QuadricType::kCone;
   q.axis = cp.axis(x);
   q.center = cp.point(x);
