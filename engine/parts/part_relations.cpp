@@ -11,9 +11,16 @@ namespace {
 // Closest pair of two index lists: the first pair (a in order, then b in order) at the
 // smallest squared distance below `best`, as a double loop over both lists would find it.
 // b is swept in x order outward from each point of a, up to where the x gap alone
-// exceeds the best distance so far.
+// exceeds the best distance so far; a point of a whose distance to b's bounding box
+// already reaches the best is skipped (no point of b can be nearer).
 void closest(const std::vector<Eigen::Vector3d>& p, const std::vector<int>& a,
              const std::vector<int>& b, double& best, int& ia, int& ib) {
+  if (b.empty()) return;
+  Eigen::Vector3d lo = p[b[0]], hi = p[b[0]];
+  for (int j : b) {
+    lo = lo.cwiseMin(p[j]);
+    hi = hi.cwiseMax(p[j]);
+  }
   struct Entry {
     double x;
     int order;  // position in b
@@ -26,6 +33,8 @@ void closest(const std::vector<Eigen::Vector3d>& p, const std::vector<int>& a,
   });
   for (int i : a) {
     const Eigen::Vector3d& q = p[i];
+    const Eigen::Vector3d outside = (lo - q).cwiseMax(q - hi).cwiseMax(0.0);
+    if (outside.squaredNorm() >= best) continue;
     double local = best;
     int found_order = -1, found_index = -1;
     auto consider = [&](const Entry& e) {
