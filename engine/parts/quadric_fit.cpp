@@ -73,6 +73,23 @@ void basisAround(const Eigen::Vector3d& a, Eigen::Vector3d& u, Eigen::Vector3d& 
   v = a.cross(u).normalized();
 }
 
+/// The cross-product matrix of v: skew(v)·u = v × u.
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d k;
+  k << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return k;
+}
+
+/// The right Jacobian of SO(3) at the rotation vector w (rad): exp([w + δ]×) ≈
+/// exp([w]×)·exp([J_r(w)·δ]×) for small δ.
+Eigen::Matrix3d rightJacobianSO3(const Eigen::Vector3d& w) {
+  const double t = w.norm();
+  const Eigen::Matrix3d k = skew(w);
+  if (t < 1e-6) return Eigen::Matrix3d::Identity() - k / 2 + k * k / 6;
+  return Eigen::Matrix3d::Identity() - (1 - std::cos(t)) / (t * t) * k +
+         (t - std::sin(t)) / (t * t * t) * k * k;
+}
+
 /// Kasa algebraic circle fit of 2D points; returns false when degenerate.
 bool circle2d(const std::vector<Eigen::Vector2d>& q, Eigen::Vector2d& c, double& r) {
   if (q.size() < 3) return false;
@@ -440,7 +457,30 @@ QuadricFit fitEllipsoidFrom(const std::vector<Eigen::Vector3d>& all, const Quadr
     }
     return true;
   };
-  x = levenbergMarquardt(res, x, m, 40, nullptr, kRefinementGain);
+  // r_i = |l|(1 − 1/s), l = Rᵀ(p_i − c), s = |l ⊘ ax|, R = R0·exp([w]×), ax = exp(η):
+  // ∂r/∂l = (1 − 1/s)·l/|l| + |l|/s²·∂s/∂l with ∂s/∂l_k = l_k/(ax_k²·s); ∂l/∂c = −Rᵀ;
+  // ∂l/∂w = [l]×·J_r(w) (J_r: the right Jacobian of SO(3)); ∂s/∂η_k = −(l_k/ax_k)²/s.
+  auto jac = [&](const Eigen::VectorXd& xx, Eigen::MatrixXd& J) {
+    const Eigen::Matrix3d R = rotation(xx);
+    const Eigen::Vector3d ax = xx.tail<3>().array().exp();
+    const Eigen::Vector3d c = c0 + xx.segment<3>(3);
+    const Eigen::Matrix3d Jr = rightJacobianSO3(xx.head<3>());
+    for (int i = 0; i < m; ++i) {
+      const Eigen::Vector3d l = R.transpose() * (pts[i] - c);
+      const Eigen::Vector3d scaled = l.cwiseQuotient(ax);
+      const double len = l.norm(), s = scaled.norm();
+      if (s < 1e-12 || len < 1e-15) {  // at the centre: the residual is a constant there
+        J.row(i).setZero();
+        continue;
+      }
+      const double dr_ds = len / (s * s);
+      const Eigen::Vector3d dr_dl = (1 - 1 / s) / len * l + dr_ds / s * scaled.cwiseQuotient(ax);
+      J.block<1, 3>(i, 0) = dr_dl.cross(l).transpose() * Jr;  // dr_dlᵀ·[l]× = (dr_dl × l)ᵀ
+      J.block<1, 3>(i, 3) = -(R * dr_dl).transpose();
+      J.block<1, 3>(i, 6) = (-dr_ds / s) * scaled.cwiseProduct(scaled).transpose();
+    }
+  };
+  x = levenbergMarquardtAnalytic(res, jac, x, m, 40, nullptr, kRefinementGain);
   q.type = QuadricType::kEllipsoid;
   q.rotation = rotation(x);
   q.semi_axes = x.tail<3>().array().exp();

@@ -1,5 +1,7 @@
 #include "engine/parts/quadric_fit.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -57,6 +59,33 @@ TEST_CASE("a cone patch gives its half angle") {
   CHECK(std::abs(c.half_angle) == Approx(20 * M_PI / 180).epsilon(0.05));
   CHECK(c.residual_rms < 1e-4);
   CHECK(fitBestQuadric(pts).type == QuadricType::kCone);
+}
+
+TEST_CASE("an ellipsoid patch gives its semi-axes and orientation") {
+  // Semi-axes 12, 7 and 4 cm along a rotated frame, centre off the origin; the half of
+  // the surface facing +z of the frame (a depth camera sees one side), 1 mm noise-free.
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  const Eigen::Vector3d centre(0.05, -0.02, 0.4), semi(0.12, 0.07, 0.04);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i <= 40; ++i)
+    for (int j = 0; j < 48; ++j) {
+      const double th = 0.05 + 1.45 * i / 40, ph = 2 * M_PI * j / 48;
+      const Eigen::Vector3d unit(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph),
+                                 std::cos(th));
+      pts.push_back(centre + R * unit.cwiseProduct(semi));
+    }
+  const QuadricFit e = fitEllipsoid(pts);
+  REQUIRE(e.type == QuadricType::kEllipsoid);
+  Eigen::Vector3d got = e.semi_axes;
+  std::sort(got.data(), got.data() + 3);
+  CHECK(got[0] == Approx(0.04).epsilon(0.02));
+  CHECK(got[1] == Approx(0.07).epsilon(0.02));
+  CHECK(got[2] == Approx(0.12).epsilon(0.02));
+  CHECK((e.center - centre).norm() < 0.002);
+  CHECK(std::abs(e.axis.dot(R.col(0))) == Approx(1).margin(1e-3));  // longest axis
+  CHECK(e.residual_rms < 2e-4);
 }
 
 TEST_CASE("quadric distances are exact on the surfaces") {
