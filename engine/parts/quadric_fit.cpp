@@ -341,6 +341,8 @@ QuadricFit fitCylinder(const std::vector<Eigen::Vector3d>& all,
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(nn);
     candidates.insert(candidates.begin(), es.eigenvectors().col(0));
   }
+  if (o.cylinder_starts >= 1 && static_cast<size_t>(o.cylinder_starts) < candidates.size())
+    candidates.resize(static_cast<size_t>(o.cylinder_starts));
   const double extent = largestExtent(pts);
   for (const Eigen::Vector3d& a : candidates) {
     QuadricFit q = cylinderFrom(pts, a, p.mean);

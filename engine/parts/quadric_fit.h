@@ -24,6 +24,10 @@ struct QuadricFitOptions {
   /// Fits whose radius (or any ellipsoid semi-axis) exceeds this many times the largest
   /// extent of the points are rejected as degenerate (a plane in disguise).
   double max_radius_factor = 8.0;
+  /// Cylinder fits try at most this many start axes, in this order: the direction the
+  /// normals are most perpendicular to (when normals are given), then the principal
+  /// axes, largest variance first (1-4; 4: all of them).
+  int cylinder_starts = 4;
 };
 
 /// Number of parameters of a quadric type (plane 3, sphere 4, cylinder 5, cone 6,

@@ -24,6 +24,9 @@ bool MergeOptions::IsValid(std::string* why) const {
     return fail("merge.rms_growth = " + std::to_string(rms_growth) + " must be >= 1");
   if (!(noise_rms >= 0))
     return fail("merge.noise_rms = " + std::to_string(noise_rms) + " must be >= 0");
+  if (cylinder_starts < 1 || cylinder_starts > 4)
+    return fail("merge.cylinder_starts = " + std::to_string(cylinder_starts) +
+                " must be in [1, 4]");
   if (max_fit_points < 20)
     return fail("merge.max_fit_points = " + std::to_string(max_fit_points) + " must be >= 20");
   if (!(two_sided_fraction > 0 && two_sided_fraction < 0.5))
@@ -72,6 +75,7 @@ Surface fitSurface(const std::vector<Eigen::Vector3d>& points,
   }
   QuadricFitOptions qo;
   qo.max_fit_points = o.max_fit_points;
+  qo.cylinder_starts = o.cylinder_starts;
   const QuadricFit fits[3] = {fitPlane(pts), fitSphere(pts, qo), fitCylinder(pts, nrm, qo)};
   s.rms = INFINITY;
   for (const QuadricFit& f : fits)

@@ -37,6 +37,11 @@ struct MergeOptions {
   double noise_rms = 0.0025;
   /// Fits use at most this many points per group (deterministic stride).
   int max_fit_points = 300;
+  /// The union's cylinder fit tries this many start axes (QuadricFitOptions::
+  /// cylinder_starts): the normals' axis and the principal one. The two minor principal
+  /// axes, which the final part fits still try, cost as much again and changed 4 of the
+  /// 120 real and CAD segmentations, none for the better on the labelled corpus.
+  int cylinder_starts = 2;
   /// A union whose normals face both outward (≥ this fraction) and inward (≥ this
   /// fraction) of its fitted cylinder/sphere is two sides of a wall: not merged.
   double two_sided_fraction = 0.15;

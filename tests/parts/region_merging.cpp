@@ -213,6 +213,10 @@ TEST_CASE("merge options outside their ranges are named") {
   o.faces_angle_deg = 95;
   CHECK_FALSE(o.IsValid(&why));
   CHECK(why == "merge.faces_angle_deg = 95.000000 must be in (0, 90)");
+  o = MergeOptions{};
+  o.cylinder_starts = 5;
+  CHECK_FALSE(o.IsValid(&why));
+  CHECK(why == "merge.cylinder_starts = 5 must be in [1, 4]");
   CHECK(MergeOptions{}.IsValid(&why));
 }
 
