@@ -69,13 +69,12 @@ Eigen::VectorXd levenbergMarquardtWith(F residuals, G jacobian, Eigen::VectorXd 
 /// Minimises Σ r_i(x)² from the start `x`. `residuals(x, r)` fills `r` (size m) and may
 /// return false for an invalid parameter vector (the step is then rejected).
 /// Stops after `max_iterations`, when no step lowers the cost, or when an accepted step
-/// lowers it by less than `min_relative_gain` of it (one part in a million by default:
-/// the fits' residuals are metres of sensor noise; a smaller gain moves no parameter
-/// visibly).
+/// lowers it by less than one part in a million (the fits' residuals are metres of
+/// sensor noise; a smaller gain moves no parameter visibly).
 /// Returns the final parameters; `final_rms` (optional) receives sqrt(mean r²).
 template <class F>
 Eigen::VectorXd levenbergMarquardt(F residuals, Eigen::VectorXd x, int m, int max_iterations = 30,
-                                   double* final_rms = nullptr, double min_relative_gain = 1e-6) {
+                                   double* final_rms = nullptr) {
   Eigen::VectorXd r_h(m);
   auto forward_difference = [&](const Eigen::VectorXd& at, const Eigen::VectorXd& r,
                                 Eigen::MatrixXd& J) {
@@ -88,11 +87,12 @@ Eigen::VectorXd levenbergMarquardt(F residuals, Eigen::VectorXd x, int m, int ma
     }
   };
   return detail::levenbergMarquardtWith(residuals, forward_difference, std::move(x), m,
-                                        max_iterations, final_rms, min_relative_gain);
+                                        max_iterations, final_rms, 1e-6);
 }
 
 /// As levenbergMarquardt, with the Jacobian given: `jacobian(x, J)` fills J (m × n) at x
 /// (a valid parameter vector). One evaluation per iteration instead of n + 1.
+/// `min_relative_gain` replaces the stopping gain of one part in a million.
 template <class F, class G>
 Eigen::VectorXd levenbergMarquardtAnalytic(F residuals, G jacobian, Eigen::VectorXd x, int m,
                                            int max_iterations = 30, double* final_rms = nullptr,
