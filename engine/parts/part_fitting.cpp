@@ -90,8 +90,9 @@ int farthest(const std::vector<double>& dist) {
   return best;
 }
 
-/// Geodesic diameter (double sweep) of the largest connected component of the grid.
-Geodesic geodesicDiameter(const PointGrid& g, const VoxelNeighbours& nbr) {
+/// Geodesic diameter (double sweep) of the largest connected component of the grid;
+/// the path along it only when `with_path`.
+Geodesic geodesicDiameter(const PointGrid& g, const VoxelNeighbours& nbr, bool with_path) {
   Geodesic out;
   const int n = g.voxelCount();
   if (n == 0) return out;
@@ -128,6 +129,7 @@ Geodesic geodesicDiameter(const PointGrid& g, const VoxelNeighbours& nbr) {
   dijkstra(g, nbr, a, dist, prev);
   const int b = farthest(dist);
   out.length = dist[b] + g.cell();
+  if (!with_path) return out;
   for (int v = b; v >= 0; v = prev[v]) out.path.push_back(g.voxelCentroid(v));
   std::reverse(out.path.begin(), out.path.end());
   return out;
@@ -155,13 +157,21 @@ struct Measures {
   std::vector<int> voxel_of;  // per local point
 };
 
+/// What a caller of measure() reads: everything (fitPart), or only the area and the
+/// geodesic length (measureShape), which needs voxel normals only where it estimates a
+/// local density and no roughness, path or point-to-voxel map.
+enum class MeasureNeeds { kAll, kAreaAndLength };
+
 /// Voxel-grid measurements of a surface patch `pts` whose two largest principal extents
 /// are e0 ≥ e1: local normals (toward the sensor), roughness, area, geodesic diameter.
-/// `local_area` (optional): m² per point of `pts`.
+/// `local_area` (optional): m² per point of `pts`. With kAreaAndLength, voxel_normal
+/// holds only the normals the area needed (others zero) and roughness, voxel_of and the
+/// geodesic path stay empty; area and length are the same as with kAll.
 Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
                  const Eigen::Vector3d& sensor_origin, const PartFitOptions& o,
-                 const std::vector<double>& local_area) {
+                 const std::vector<double>& local_area, MeasureNeeds needs = MeasureNeeds::kAll) {
   Measures out;
+  const bool all = needs == MeasureNeeds::kAll;
   // Voxel grid: local normals, roughness, area, geodesic length.
   const double spacing = std::sqrt(e0 * e1 / static_cast<double>(pts.size()));
   const double cell =
@@ -171,6 +181,7 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
   const VoxelNeighbours nbr(grid);
   std::vector<Eigen::Vector3d>& voxel_normal = out.voxel_normal;
   voxel_normal.assign(nv, Eigen::Vector3d::Zero());
+  std::vector<char> has_normal(nv, 0);
   std::vector<double> voxel_rough;
   // Each voxel's point sums once; a voxel's normal comes from its block's sums.
   std::vector<Eigen::Vector3d> sum_p(nv, Eigen::Vector3d::Zero());
@@ -180,7 +191,10 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
       sum_p[v] += pts[i];
       sum_pp[v] += pts[i] * pts[i].transpose();
     }
-  for (int v = 0; v < nv; ++v) {
+  // The normal of voxel v (and, with kAll, its roughness), computed once on first use.
+  auto normalOf = [&](int v) -> const Eigen::Vector3d& {
+    if (has_normal[v]) return voxel_normal[v];
+    has_normal[v] = 1;
     Eigen::Vector3d m = sum_p[v];
     Eigen::Matrix3d c = sum_pp[v];
     int n = static_cast<int>(grid.voxelPoints(v).size());
@@ -195,8 +209,12 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
     es.computeDirect(c);  // closed form: several times faster than the QR iteration
     voxel_normal[v] = es.eigenvectors().col(0);
     if (voxel_normal[v].dot(sensor_origin - grid.voxelCentroid(v)) < 0) voxel_normal[v] *= -1;
-    if (n >= 6 && nbr[v].size() >= 4)
+    if (all && n >= 6 && nbr[v].size() >= 4)
       voxel_rough.push_back(std::sqrt(std::max(0.0, es.eigenvalues()[0])));
+    return voxel_normal[v];
+  };
+  if (all) {
+    for (int v = 0; v < nv; ++v) normalOf(v);  // in voxel order: the roughness median
   }
   if (!voxel_rough.empty()) {
     std::nth_element(voxel_rough.begin(), voxel_rough.begin() + voxel_rough.size() / 2,
@@ -221,7 +239,7 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
       interior[v] = in;
       if (!in) continue;
       const Eigen::Vector3d& c = grid.voxelCentroid(v);
-      const Eigen::Vector3d& n = voxel_normal[v];
+      const Eigen::Vector3d& n = normalOf(v);
       int k = 0;
       grid.forEachPointWithin(c, R * 1.2, [&](int i) {
         const Eigen::Vector3d d = pts[i] - c;
@@ -241,15 +259,16 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
     for (int v = 0; v < nv; ++v) {
       const double rho = interior[v] ? density[v] : median_density;
       const double count = static_cast<double>(grid.voxelPoints(v).size());
-      out.area +=
-          rho > 0 ? count / rho : cell * cell / std::max(1.0, voxel_normal[v].cwiseAbs().sum());
+      out.area += rho > 0 ? count / rho : cell * cell / std::max(1.0, normalOf(v).cwiseAbs().sum());
     }
   }
 
-  out.geo = geodesicDiameter(grid, nbr);
-  out.voxel_of.assign(pts.size(), -1);
-  for (int v = 0; v < nv; ++v)
-    for (int i : grid.voxelPoints(v)) out.voxel_of[i] = v;
+  out.geo = geodesicDiameter(grid, nbr, all);
+  if (all) {
+    out.voxel_of.assign(pts.size(), -1);
+    for (int v = 0; v < nv; ++v)
+      for (int i : grid.voxelPoints(v)) out.voxel_of[i] = v;
+  }
   return out;
 }
 
@@ -271,7 +290,7 @@ SurfaceShape measureShape(const std::vector<Eigen::Vector3d>& points,
     ext[k] = hi - lo;
   }
   const double e0 = std::max(ext[0], 1e-9), e1 = std::max(ext[1], 1e-9);
-  const Measures m = measure(pts, e0, e1, sensor_origin, o, {});
+  const Measures m = measure(pts, e0, e1, sensor_origin, o, {}, MeasureNeeds::kAreaAndLength);
   sh.area = m.area;
   sh.length = std::max(m.geo.length, 1e-9);
   sh.thickness = sh.area / sh.length;

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -150,6 +151,21 @@ double lateralSpread(const std::vector<Eigen::Vector3d>& points, const std::vect
     ++count;
   }
   return count > 0 ? std::sqrt(sum / count) : 0;
+}
+
+/// The indices of `a` and `b` together in ascending order: a linear merge when both are
+/// already ascending (every group after its first merge), else a sort.
+std::vector<int> sortedUnion(const std::vector<int>& a, const std::vector<int>& b) {
+  std::vector<int> u;
+  u.reserve(a.size() + b.size());
+  if (std::is_sorted(a.begin(), a.end()) && std::is_sorted(b.begin(), b.end())) {
+    std::merge(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(u));
+  } else {
+    u = a;
+    u.insert(u.end(), b.begin(), b.end());
+    std::sort(u.begin(), u.end());
+  }
+  return u;
 }
 
 /// Principal (longest) axis of the points of `idx` (unit, object frame).
@@ -324,9 +340,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
   auto evaluate = [&](int ga, int gb) -> const Candidate& {
     auto it = cache.find({ga, gb});
     if (it != cache.end()) return it->second;
-    std::vector<int> u = pts[ga];
-    u.insert(u.end(), pts[gb].begin(), pts[gb].end());
-    std::sort(u.begin(), u.end());
+    const std::vector<int> u = sortedUnion(pts[ga], pts[gb]);
     const Surface s = fitSurface(points, normals, u, o);
     const double own_rms = std::sqrt((own_sq[ga] + own_sq[gb]) / static_cast<double>(u.size()));
     const double allowed = std::max(o.noise_rms, o.rms_growth * own_rms);
@@ -359,8 +373,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     // Merge b into a (a < b keeps the smallest region id as representative).
     for (int r : members[best_b]) group_of[r] = best_a;
     members[best_a].insert(members[best_a].end(), members[best_b].begin(), members[best_b].end());
-    pts[best_a].insert(pts[best_a].end(), pts[best_b].begin(), pts[best_b].end());
-    std::sort(pts[best_a].begin(), pts[best_a].end());
+    pts[best_a] = sortedUnion(pts[best_a], pts[best_b]);
     members[best_b].clear();
     pts[best_b].clear();
     surf[best_a] = best_s;
@@ -398,8 +411,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     if (target >= 0) {
       for (int r : members[small]) group_of[r] = target;
       members[target].insert(members[target].end(), members[small].begin(), members[small].end());
-      pts[target].insert(pts[target].end(), pts[small].begin(), pts[small].end());
-      std::sort(pts[target].begin(), pts[target].end());
+      pts[target] = sortedUnion(pts[target], pts[small]);
     }
     for (int r : members[small])
       if (group_of[r] == small) group_of[r] = -1;
