@@ -38,12 +38,19 @@ Frame principalFrame(const std::vector<Eigen::Vector3d>& pts) {
 class VoxelNeighbours {
  public:
   explicit VoxelNeighbours(const PointGrid& g) : offset_(g.voxelCount() + 1, 0) {
-    std::vector<int> one;
-    for (int v = 0; v < g.voxelCount(); ++v) {
-      g.neighbourVoxels(v, &one);
-      flat_.insert(flat_.end(), one.begin(), one.end());
-      offset_[v + 1] = static_cast<int>(flat_.size());
-    }
+    // Every pair (w, v) of neighbours with w ascending, then bucketed by v (a stable
+    // counting sort): each voxel's list comes out ascending without sorting it.
+    std::vector<int> from, to;
+    for (int w = 0; w < g.voxelCount(); ++w)
+      g.forEachNeighbourVoxel(w, [&](int v) {
+        from.push_back(w);
+        to.push_back(v);
+        ++offset_[v + 1];
+      });
+    for (int v = 0; v < g.voxelCount(); ++v) offset_[v + 1] += offset_[v];
+    flat_.resize(from.size());
+    std::vector<int> fill(offset_.begin(), offset_.end() - 1);
+    for (size_t e = 0; e < from.size(); ++e) flat_[fill[to[e]]++] = from[e];
   }
   PointGrid::IndexRange operator[](int v) const {
     return {flat_.data() + offset_[v], flat_.data() + offset_[v + 1]};

@@ -65,19 +65,6 @@ PointGrid::Key PointGrid::keyOf(const Eigen::Vector3d& p) const {
           static_cast<int>(std::floor(p.z() / cell_))};
 }
 
-void PointGrid::neighbourVoxels(int v, std::vector<int>* out) const {
-  out->clear();
-  const Key& k = voxels_[v].key;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz) {
-        if (!dx && !dy && !dz) continue;
-        const int n = find({k[0] + dx, k[1] + dy, k[2] + dz});
-        if (n >= 0) out->push_back(n);
-      }
-  std::sort(out->begin(), out->end());
-}
-
 int PointGrid::radiusInCells(double radius) const {
   return std::max(1, static_cast<int>(std::ceil(radius / cell_)));
 }

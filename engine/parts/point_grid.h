@@ -48,9 +48,38 @@ class PointGrid {
     return it == index_.end() ? -1 : it->second;
   }
   Key keyOf(const Eigen::Vector3d& p) const;
-  /// Voxels in the 3×3×3 block around voxel v (excluding v itself), ascending index, into
-  /// `out` (cleared first: a reused vector allocates nothing).
-  void neighbourVoxels(int v, std::vector<int>* out) const;
+  /// Calls visit(w) for every occupied voxel w of the 3×3×3 block around voxel v
+  /// (excluding v), in the block's scan order (dx, then dy, then dz; not by index).
+  template <class Visit>
+  void forEachNeighbourVoxel(int v, Visit visit) const {
+    const Key& k = voxels_[v].key;
+    if (dense_.empty()) {
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            if (!dx && !dy && !dz) continue;
+            const int w = find({k[0] + dx, k[1] + dy, k[2] + dz});
+            if (w >= 0) visit(w);
+          }
+      return;
+    }
+    // Straight from the dense index: v's own coordinates once, then a bounds check per
+    // axis instead of a full lookup per cell.
+    const int x = k[0] - dense_min_[0], y = k[1] - dense_min_[1], z = k[2] - dense_min_[2];
+    const long sy = dense_size_[2], sx = static_cast<long>(dense_size_[1]) * sy;
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (x + dx < 0 || x + dx >= dense_size_[0]) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        if (y + dy < 0 || y + dy >= dense_size_[1]) continue;
+        const long row = (x + dx) * sx + (y + dy) * sy;
+        for (int dz = -1; dz <= 1; ++dz) {
+          if ((!dx && !dy && !dz) || z + dz < 0 || z + dz >= dense_size_[2]) continue;
+          const int w = dense_[static_cast<size_t>(row + z + dz)];
+          if (w >= 0) visit(w);
+        }
+      }
+    }
+  }
   /// Point indices within `radius` (m) of p; radius ≤ cell·r_cells searches r_cells
   /// voxels around p's voxel. Ascending index order.
   std::vector<int> pointsWithin(const Eigen::Vector3d& p, double radius) const;

@@ -1,6 +1,8 @@
 #include "engine/parts/point_grid.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <random>
 
 namespace {
@@ -25,6 +27,20 @@ void checkAgainstBruteForce(const std::vector<Eigen::Vector3d>& pts, double cell
   CHECK(total == static_cast<int>(pts.size()));
   const fclass::PointGrid::Key outside = {grid.voxelKey(0)[0] + 100000, 0, 0};
   CHECK(grid.find(outside) == -1);
+  // Each voxel's neighbours: exactly the other voxels whose keys differ by at most one
+  // along every axis, each once.
+  for (int v = 0; v < grid.voxelCount(); v += 7) {
+    std::vector<int> seen, expected;
+    grid.forEachNeighbourVoxel(v, [&](int w) { seen.push_back(w); });
+    for (int w = 0; w < grid.voxelCount(); ++w) {
+      bool near = w != v;
+      for (int a = 0; a < 3; ++a)
+        near = near && std::abs(grid.voxelKey(w)[a] - grid.voxelKey(v)[a]) <= 1;
+      if (near) expected.push_back(w);
+    }
+    std::sort(seen.begin(), seen.end());
+    REQUIRE(seen == expected);
+  }
   for (size_t k = 0; k < pts.size(); k += 37)
     for (double r : {0.5 * cell, 1.8 * cell, 3.0 * cell})
       REQUIRE(grid.pointsWithin(pts[k], r) == within(pts, pts[k], r));
@@ -32,7 +48,9 @@ void checkAgainstBruteForce(const std::vector<Eigen::Vector3d>& pts, double cell
 
 }  // namespace
 
-TEST_CASE("PointGrid: lookups and radius queries match brute force, compact or spread out") {
+TEST_CASE(
+    "PointGrid: lookups, neighbour voxels and radius queries match brute force, compact or spread "
+    "out") {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-0.1, 0.1);
   // A compact patch (its voxels' bounding box is small: a dense index)...
