@@ -496,6 +496,22 @@ QuadricFit fitEllipsoidFrom(const std::vector<Eigen::Vector3d>& all, const Quadr
   return q;
 }
 
+namespace {
+
+/// The fit's score, or NaN when it is left out (no fit, or degenerate).
+double scoreOf(const QuadricFit& q, double extent, const QuadricFitOptions& o) {
+  if (q.type == QuadricType::kNone || !sane(q, extent, o)) return NAN;
+  return std::max(q.residual_rms, o.noise_floor) *
+         (1 + o.complexity_penalty * (quadricDof(q.type) - 3));
+}
+
+/// The lowest score a fit of type `t` can have (its residual at the noise floor).
+double scoreFloor(QuadricType t, const QuadricFitOptions& o) {
+  return o.noise_floor * (1 + o.complexity_penalty * (quadricDof(t) - 3));
+}
+
+}  // namespace
+
 std::vector<QuadricFit> fitQuadrics(const std::vector<Eigen::Vector3d>& pts,
                                     const std::vector<Eigen::Vector3d>& normals,
                                     const QuadricFitOptions& o) {
@@ -507,10 +523,8 @@ std::vector<QuadricFit> fitQuadrics(const std::vector<Eigen::Vector3d>& pts,
   const double extent = largestExtent(pts);
   std::vector<QuadricFit> out;
   for (QuadricFit& q : fits) {
-    if (q.type == QuadricType::kNone || !sane(q, extent, o)) continue;
-    q.score = std::max(q.residual_rms, o.noise_floor) *
-              (1 + o.complexity_penalty * (quadricDof(q.type) - 3));
-    out.push_back(q);
+    q.score = scoreOf(q, extent, o);
+    if (!std::isnan(q.score)) out.push_back(q);
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const QuadricFit& a, const QuadricFit& b) { return a.score < b.score; });
@@ -519,8 +533,30 @@ std::vector<QuadricFit> fitQuadrics(const std::vector<Eigen::Vector3d>& pts,
 
 QuadricFit fitBestQuadric(const std::vector<Eigen::Vector3d>& pts,
                           const std::vector<Eigen::Vector3d>& normals, const QuadricFitOptions& o) {
-  std::vector<QuadricFit> fits = fitQuadrics(pts, normals, o);
-  return fits.empty() ? QuadricFit{} : fits.front();
+  // fitQuadrics' first entry without fitting what cannot be it: the models in order of
+  // their score floors (plane, sphere, cylinder, cone, ellipsoid, as fitQuadrics lists
+  // them), stopping once the best so far scores no more than the next model's floor (an
+  // equal score loses to the earlier model there too).
+  const double extent = largestExtent(pts);
+  QuadricFit best;
+  best.score = INFINITY;
+  auto consider = [&](QuadricFit q) {
+    q.score = scoreOf(q, extent, o);
+    if (q.score < best.score) best = q;
+  };
+  auto worthFitting = [&](QuadricType t) { return best.score > scoreFloor(t, o); };
+  consider(fitPlane(pts));
+  if (worthFitting(QuadricType::kSphere)) {
+    const QuadricFit sphere = fitSphere(pts, o);
+    consider(sphere);
+    if (worthFitting(QuadricType::kCylinder)) {
+      const QuadricFit cylinder = fitCylinder(pts, normals, o);
+      consider(cylinder);
+      if (worthFitting(QuadricType::kCone)) consider(fitConeFrom(pts, cylinder, o));
+      if (worthFitting(QuadricType::kEllipsoid)) consider(fitEllipsoidFrom(pts, sphere, o));
+    }
+  }
+  return std::isfinite(best.score) ? best : QuadricFit{};
 }
 
 }  // namespace fclass

@@ -19,7 +19,8 @@ struct QuadricFitOptions {
   /// m; residuals below this are sensor noise and do not distinguish models.
   double noise_floor = 0.002;
   /// Score factor per parameter beyond the plane's 3 (sphere 4, cylinder 5, cone 6,
-  /// ellipsoid 9): score = max(rms, noise_floor) · (1 + penalty · (dof − 3)).
+  /// ellipsoid 9): score = max(rms, noise_floor) · (1 + penalty · (dof − 3)). At least 0:
+  /// fitBestQuadric relies on the lowest possible score growing with the parameters.
   double complexity_penalty = 0.15;
   /// Fits whose radius (or any ellipsoid semi-axis) exceeds this many times the largest
   /// extent of the points are rejected as degenerate (a plane in disguise).
@@ -76,7 +77,9 @@ std::vector<QuadricFit> fitQuadrics(const std::vector<Eigen::Vector3d>& pts,
                                     const std::vector<Eigen::Vector3d>& normals = {},
                                     const QuadricFitOptions& options = {});
 
-/// The best of fitQuadrics, or type kNone when nothing fits (fewer than 3 points).
+/// The best of fitQuadrics, or type kNone when nothing fits (fewer than 3 points). Models
+/// that cannot beat the best so far, even with a residual at the noise floor, are not
+/// fitted: a flat plate costs one plane fit.
 QuadricFit fitBestQuadric(const std::vector<Eigen::Vector3d>& pts,
                           const std::vector<Eigen::Vector3d>& normals = {},
                           const QuadricFitOptions& options = {});

@@ -105,3 +105,27 @@ TEST_CASE("quadric distances are exact on the surfaces") {
 TEST_CASE("too few points give no quadric") {
   CHECK(fitBestQuadric({{0, 0, 0}, {1, 0, 0}}).type == QuadricType::kNone);
 }
+
+TEST_CASE("the best quadric is fitQuadrics' first, also where fits that cannot win are skipped") {
+  // Residuals below every floor (only the plane is fitted), between the floors (some
+  // models skipped) and above them all (every model fitted).
+  const std::vector<std::vector<Eigen::Vector3d>> shapes = {
+      rectangle(0.3, 0.2, 0.005, oblique(), {0, 0, 0.2}, 0.0005),
+      rectangle(0.3, 0.2, 0.005, oblique(), {0, 0, 0.2}, 0.0045),
+      rectangle(0.3, 0.2, 0.005, oblique(), {0, 0, 0.2}, 0.0070),
+      cylinderPatch(0.04, M_PI / 3, 0.1, 0.002, 0.0005),
+      cylinderPatch(0.04, M_PI / 2, 0.1, 0.002, 0.0030),
+      cylinderPatch(0.03, M_PI, 0.2, 0.002, 0.0060)};
+  int pruned = 0;
+  for (const auto& pts : shapes) {
+    const std::vector<QuadricFit> all = fitQuadrics(pts);
+    REQUIRE_FALSE(all.empty());
+    const QuadricFit best = fitBestQuadric(pts);
+    CHECK(best.type == all.front().type);
+    CHECK(best.score == all.front().score);
+    CHECK(best.residual_rms == all.front().residual_rms);
+    CHECK(best.radius == all.front().radius);
+    pruned += all.front().score <= 0.002 * (1 + 0.15 * 6);  // the ellipsoid was skipped
+  }
+  CHECK(pruned >= 2);  // the skipping was exercised
+}
