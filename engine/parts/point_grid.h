@@ -91,20 +91,43 @@ class PointGrid {
     const int r = radiusInCells(radius);
     const double r2 = radius * radius;
     // A voxel whose cube lies farther than `radius` (plus a rounding margin: a point's
-    // key comes from a floating-point division) holds no point within it.
+    // key comes from a floating-point division) holds no point within it. The squared
+    // distances along each axis from p to the block's cells, once per query.
     const double reach = radius + 1e-6 * cell_;
-    auto gap = [&](int key, double x) {  // distance along one axis from x to the cell `key`
-      const double lo = key * cell_, hi = lo + cell_;
-      return x < lo ? lo - x : x > hi ? x - hi : 0.0;
-    };
+    const double reach2 = reach * reach;
+    const int side = 2 * r + 1;
+    double local[3 * 9];  // blocks up to 9 cells a side; wider ones on the heap
+    std::vector<double> wide(side > 9 ? 3 * side : 0);
+    double* const gap2 = side > 9 ? wide.data() : local;
+    for (int a = 0; a < 3; ++a)
+      for (int d = -r; d <= r; ++d) {
+        const double lo = (k[a] + d) * cell_, hi = lo + cell_;
+        const double x = p[a];
+        const double g = x < lo ? lo - x : x > hi ? x - hi : 0.0;
+        gap2[a * side + d + r] = g * g;
+      }
+    const bool dense = !dense_.empty();
+    const long sz = dense_size_[2], sy = static_cast<long>(dense_size_[1]) * sz;
     for (int dx = -r; dx <= r; ++dx) {
-      const double gx = gap(k[0] + dx, p.x());
+      const double gx = gap2[dx + r];
+      if (gx > reach2) continue;
+      const int x = k[0] + dx - dense_min_[0];
+      if (dense && (x < 0 || x >= dense_size_[0])) continue;
       for (int dy = -r; dy <= r; ++dy) {
-        const double gy = gap(k[1] + dy, p.y());
+        const double gxy = gx + gap2[side + dy + r];
+        if (gxy > reach2) continue;
+        const int y = k[1] + dy - dense_min_[1];
+        if (dense && (y < 0 || y >= dense_size_[1])) continue;
         for (int dz = -r; dz <= r; ++dz) {
-          const double gz = gap(k[2] + dz, p.z());
-          if (gx * gx + gy * gy + gz * gz > reach * reach) continue;
-          const int v = find({k[0] + dx, k[1] + dy, k[2] + dz});
+          if (gxy + gap2[2 * side + dz + r] > reach2) continue;
+          int v;
+          if (dense) {
+            const int z = k[2] + dz - dense_min_[2];
+            if (z < 0 || z >= dense_size_[2]) continue;
+            v = dense_[static_cast<size_t>(x * sy + y * sz + z)];
+          } else {
+            v = find({k[0] + dx, k[1] + dy, k[2] + dz});
+          }
           if (v < 0) continue;
           for (int i : voxelPoints(v))
             if ((pts_[i] - p).squaredNorm() <= r2) visit(i);
