@@ -41,6 +41,8 @@ class VoxelNeighbours {
     // Every pair (w, v) of neighbours with w ascending, then bucketed by v (a stable
     // counting sort): each voxel's list comes out ascending without sorting it.
     std::vector<int> from, to;
+    from.reserve(static_cast<size_t>(g.voxelCount()) * 9);  // a surface: about 8 each
+    to.reserve(from.capacity());
     for (int w = 0; w < g.voxelCount(); ++w)
       g.forEachNeighbourVoxel(w, [&](int v) {
         from.push_back(w);

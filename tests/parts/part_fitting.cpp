@@ -99,3 +99,28 @@ TEST_CASE("a half-ring handle is a deformed stick measured along its curve") {
   // The middle representative point is the top of the arc.
   CHECK(p.representative_points[1].z() == Approx(0.08).margin(0.004));
 }
+
+TEST_CASE("measureShape gives the area and geodesic length that fitPart measures") {
+  // The half-ring strip (a deformed stick: length along the curve = area / thickness)
+  // and a bent plate, each with noise so that the voxel normals and densities vary.
+  std::vector<Eigen::Vector3d> ring;
+  for (int i = 0; i <= 150; ++i)
+    for (int j = 0; j <= 5; ++j) {
+      const double a = M_PI * i / 150;
+      ring.emplace_back(0.03 * std::cos(a), -0.005 + 0.002 * j, 0.05 + 0.03 * std::sin(a));
+    }
+  auto bent = rectangle(0.2, 0.3, 0.004, Eigen::Matrix3d::Identity(), {-0.1, 0, 0}, 0.0005);
+  const Eigen::Matrix3d bend =
+      Eigen::AngleAxisd(50 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  for (const auto& p : rectangle(0.2, 0.3, 0.004, Eigen::Matrix3d::Identity(), {0.1, 0, 0}, 0.0005))
+    bent.push_back(bend * p);
+  for (const auto* pts : {&ring, &bent}) {
+    const Eigen::Vector3d origin(0, -1, 0.5);
+    const PrimitivePart part = fitPart(*pts, allIndices(pts->size()), origin);
+    const SurfaceShape shape = measureShape(*pts, allIndices(pts->size()), origin);
+    CHECK(shape.area > 0);
+    CHECK(shape.area == part.area);  // the same voxel estimate, bit for bit
+    if (part.kind == PartKind::kStick && part.deformed) CHECK(shape.length == part.length);
+    CHECK(shape.elongation == part.elongation);
+  }
+}
