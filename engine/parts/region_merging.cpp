@@ -250,40 +250,29 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     if (!slot) slot = shapeOf(points, u);
     return *slot;
   };
-  // Bent-stick continuation test; returns its cost (≥ 1, after every smooth merge) or -1.
-  auto tubeCost = [&](int ga, int gb, const std::vector<int>& u, double max_junction_deg,
-                      std::optional<SurfaceShape>& union_shape) -> double {
-    if (pts[ga].size() < 8 || pts[gb].size() < 8) return -1;
-    const SurfaceShape& sa = shapeOfGroup(ga);
-    const SurfaceShape& sb = shapeOfGroup(gb);
-    const double tmax = std::max(sa.thickness, sb.thickness);
-    const double tmin = std::min(sa.thickness, sb.thickness);
-    if (!(tmin > 0) || tmax > o.tube_thickness_ratio * tmin) return -1;
-    const SurfaceShape& su = unionShape(u, union_shape);
-    if (su.elongation < o.tube_elongation) return -1;
-    if (su.thickness > o.tube_thickness_growth * tmax) {
-      // Not one continuing piece; perhaps two faces of one stick split at its crease: as
-      // long as each other, the union no longer than either and as thick as both.
-      const double lmax = std::max(sa.length, sb.length), lmin = std::min(sa.length, sb.length);
-      const bool side_by_side =
-          lmin >= o.faces_length_ratio * lmax && su.length <= o.faces_length_growth * lmax &&
-          directionAngle(axisOfGroup(ga), axisOfGroup(gb)) <= o.faces_angle_deg * M_PI / 180 &&
-          su.thickness <= o.tube_thickness_growth * (sa.thickness + sb.thickness);
-      return side_by_side ? 1.0 + 1e-6 + M_PI : -1;
-    }
-    // Junctions: points of a next to b, grouped by proximity (a ring cut in two meets
-    // itself twice); the straightest junction decides.
+  // The angle (rad) between the directions in which pieces a and b leave their
+  // straightest junction (0: one straight continuation), or infinity when no junction
+  // is a cross-section of both. Junctions: points of a next to b, grouped by proximity
+  // (a ring cut in two meets itself twice). `tmax`: the thicker piece's thickness (m).
+  auto junctionAngle = [&](int ga, int gb, double tmax) -> double {
     const ClosestPair cp = closestPair(points, pts[ga], pts[gb], 300);
     const double reach = cp.distance + std::max(0.005, 0.5 * tmax);
     const std::vector<int> sa_idx = stridedSample(pts[ga], 400),
                            sb_idx = stridedSample(pts[gb], 400);
+    // A point of a farther than `reach` from b's bounding box is farther from every
+    // point of b (each coordinate difference to the box is at most the one to any point
+    // of b, also when rounded), so it is skipped without the search.
+    Eigen::Vector3d lo = points[sb_idx.front()], hi = lo;
+    for (int j : sb_idx) lo = lo.cwiseMin(points[j]), hi = hi.cwiseMax(points[j]);
     std::vector<Eigen::Vector3d> near;
-    for (int i : sa_idx)
+    for (int i : sa_idx) {
+      if ((lo - points[i]).cwiseMax(points[i] - hi).cwiseMax(0.0).norm() > reach) continue;
       for (int j : sb_idx)
         if ((points[i] - points[j]).norm() <= reach) {
           near.push_back((points[i] + points[j]) / 2);
           break;
         }
+    }
     const double r = std::max(tmax, 0.004);
     double angle = INFINITY;
     std::vector<char> done(near.size(), 0);
@@ -313,6 +302,30 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
         continue;
       angle = std::min(angle, std::acos(std::clamp(-da.dot(db), -1.0, 1.0)));
     }
+    return angle;
+  };
+  // Bent-stick continuation test; returns its cost (≥ 1, after every smooth merge) or -1.
+  auto tubeCost = [&](int ga, int gb, const std::vector<int>& u, double max_junction_deg,
+                      std::optional<SurfaceShape>& union_shape) -> double {
+    if (pts[ga].size() < 8 || pts[gb].size() < 8) return -1;
+    const SurfaceShape& sa = shapeOfGroup(ga);
+    const SurfaceShape& sb = shapeOfGroup(gb);
+    const double tmax = std::max(sa.thickness, sb.thickness);
+    const double tmin = std::min(sa.thickness, sb.thickness);
+    if (!(tmin > 0) || tmax > o.tube_thickness_ratio * tmin) return -1;
+    const SurfaceShape& su = unionShape(u, union_shape);
+    if (su.elongation < o.tube_elongation) return -1;
+    if (su.thickness > o.tube_thickness_growth * tmax) {
+      // Not one continuing piece; perhaps two faces of one stick split at its crease: as
+      // long as each other, the union no longer than either and as thick as both.
+      const double lmax = std::max(sa.length, sb.length), lmin = std::min(sa.length, sb.length);
+      const bool side_by_side =
+          lmin >= o.faces_length_ratio * lmax && su.length <= o.faces_length_growth * lmax &&
+          directionAngle(axisOfGroup(ga), axisOfGroup(gb)) <= o.faces_angle_deg * M_PI / 180 &&
+          su.thickness <= o.tube_thickness_growth * (sa.thickness + sb.thickness);
+      return side_by_side ? 1.0 + 1e-6 + M_PI : -1;
+    }
+    const double angle = junctionAngle(ga, gb, tmax);
     if (!(angle <= max_junction_deg * M_PI / 180)) return -1;
     return 1.0 + 1e-6 + angle;
   };
