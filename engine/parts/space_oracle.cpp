@@ -48,6 +48,7 @@ SpaceOracle::SpaceOracle(const Scan& scan, const Eigen::Isometry3d& sensor_to_ob
   // 1. Organized grid: try a pinhole camera.
   if (scan.organized()) {
     std::vector<double> tx, ty, us, vs;
+    for (auto* column : {&tx, &ty, &us, &vs}) column->reserve(n_valid);
     bool all_front = true;
     for (int v = 0; v < scan.height; ++v)
       for (int u = 0; u < scan.width; ++u) {
