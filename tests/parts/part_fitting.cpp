@@ -9,6 +9,33 @@ using Catch::Detail::Approx;
 using namespace fclass;
 using namespace fclass::test;
 
+namespace {
+
+/// Two 0.2 × 0.3 m halves meeting at x = 0, the second bent by 50° about the y axis;
+/// `sigma`: noise (m, per coordinate).
+std::vector<Eigen::Vector3d> bentPlate(double sigma = 0) {
+  auto pts = rectangle(0.2, 0.3, 0.004, Eigen::Matrix3d::Identity(), {-0.1, 0, 0}, sigma);
+  const Eigen::Matrix3d bend =
+      Eigen::AngleAxisd(50 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  for (const auto& p : rectangle(0.2, 0.3, 0.004, Eigen::Matrix3d::Identity(), {0.1, 0, 0}, sigma))
+    pts.push_back(bend * p);
+  return pts;
+}
+
+/// A semicircle of radius 3 cm in the x-z plane around (0, 0, 0.05) m, as a strip 1 cm
+/// wide along y.
+std::vector<Eigen::Vector3d> halfRingStrip() {
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i <= 150; ++i)
+    for (int j = 0; j <= 5; ++j) {
+      const double a = M_PI * i / 150;
+      pts.emplace_back(0.03 * std::cos(a), -0.005 + 0.002 * j, 0.05 + 0.03 * std::sin(a));
+    }
+  return pts;
+}
+
+}  // namespace
+
 TEST_CASE("a 0.4 x 0.3 m plane is a proper plate with the right extents") {
   const Eigen::Matrix3d R = oblique();
   const Eigen::Vector3d at(0.1, -0.2, 0.5);
@@ -70,11 +97,7 @@ TEST_CASE("a 0.5 m x 2 cm stick is a proper stick with the right length") {
 }
 
 TEST_CASE("a plate bent by 50 degrees along its middle is a deformed plate") {
-  auto a = rectangle(0.2, 0.3, 0.004, Eigen::Matrix3d::Identity(), {-0.1, 0, 0});
-  const Eigen::Matrix3d bend =
-      Eigen::AngleAxisd(50 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  for (const auto& p : rectangle(0.2, 0.3, 0.004, Eigen::Matrix3d::Identity(), {0.1, 0, 0}))
-    a.push_back(bend * p);
+  const auto a = bentPlate();
   const PrimitivePart p = fitPart(a, allIndices(a.size()), {0, 0, 1});
   CHECK(p.kind == PartKind::kPlate);
   CHECK(p.deformed);
@@ -84,13 +107,7 @@ TEST_CASE("a plate bent by 50 degrees along its middle is a deformed plate") {
 }
 
 TEST_CASE("a half-ring handle is a deformed stick measured along its curve") {
-  // Semicircle of radius 3 cm, a 1 cm wide strip.
-  std::vector<Eigen::Vector3d> pts;
-  for (int i = 0; i <= 150; ++i)
-    for (int j = 0; j <= 5; ++j) {
-      const double a = M_PI * i / 150;
-      pts.emplace_back(0.03 * std::cos(a), -0.005 + 0.002 * j, 0.05 + 0.03 * std::sin(a));
-    }
+  const auto pts = halfRingStrip();
   const PrimitivePart p = fitPart(pts, allIndices(pts.size()), {0, -1, 0.05});
   CHECK(p.kind == PartKind::kStick);
   CHECK(p.deformed);
@@ -101,19 +118,10 @@ TEST_CASE("a half-ring handle is a deformed stick measured along its curve") {
 }
 
 TEST_CASE("measureShape gives the area and geodesic length that fitPart measures") {
-  // The half-ring strip (a deformed stick: length along the curve = area / thickness)
-  // and a bent plate, each with noise so that the voxel normals and densities vary.
-  std::vector<Eigen::Vector3d> ring;
-  for (int i = 0; i <= 150; ++i)
-    for (int j = 0; j <= 5; ++j) {
-      const double a = M_PI * i / 150;
-      ring.emplace_back(0.03 * std::cos(a), -0.005 + 0.002 * j, 0.05 + 0.03 * std::sin(a));
-    }
-  auto bent = rectangle(0.2, 0.3, 0.004, Eigen::Matrix3d::Identity(), {-0.1, 0, 0}, 0.0005);
-  const Eigen::Matrix3d bend =
-      Eigen::AngleAxisd(50 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  for (const auto& p : rectangle(0.2, 0.3, 0.004, Eigen::Matrix3d::Identity(), {0.1, 0, 0}, 0.0005))
-    bent.push_back(bend * p);
+  // The half-ring strip (a deformed stick, whose length is measured along its curve) and
+  // a noisy bent plate (so that the voxel normals and densities vary).
+  const auto ring = halfRingStrip();
+  const auto bent = bentPlate(0.0005);
   for (const auto* pts : {&ring, &bent}) {
     const Eigen::Vector3d origin(0, -1, 0.5);
     const PrimitivePart part = fitPart(*pts, allIndices(pts->size()), origin);
