@@ -16,11 +16,7 @@ namespace {
 void closest(const std::vector<Eigen::Vector3d>& p, const std::vector<int>& a,
              const std::vector<int>& b, double& best, int& ia, int& ib) {
   if (b.empty()) return;
-  Eigen::Vector3d lo = p[b[0]], hi = p[b[0]];
-  for (int j : b) {
-    lo = lo.cwiseMin(p[j]);
-    hi = hi.cwiseMax(p[j]);
-  }
+  const IndexedPointBox box(p, b);
   struct Entry {
     double x;
     int order;  // position in b
@@ -33,8 +29,7 @@ void closest(const std::vector<Eigen::Vector3d>& p, const std::vector<int>& a,
   });
   for (int i : a) {
     const Eigen::Vector3d& q = p[i];
-    const Eigen::Vector3d outside = (lo - q).cwiseMax(q - hi).cwiseMax(0.0);
-    if (outside.squaredNorm() >= best) continue;
+    if (box.squaredGapTo(q) >= best) continue;
     double local = best;
     int found_order = -1, found_index = -1;
     auto consider = [&](const Entry& e) {
@@ -67,6 +62,15 @@ void closest(const std::vector<Eigen::Vector3d>& p, const std::vector<int>& a,
 }
 
 }  // namespace
+
+IndexedPointBox::IndexedPointBox(const std::vector<Eigen::Vector3d>& points,
+                                 const std::vector<int>& indices)
+    : lo(points[indices.front()]), hi(points[indices.front()]) {
+  for (int i : indices) {
+    lo = lo.cwiseMin(points[i]);
+    hi = hi.cwiseMax(points[i]);
+  }
+}
 
 double directionAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const double c = std::abs(a.normalized().dot(b.normalized()));

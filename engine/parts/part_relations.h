@@ -27,6 +27,18 @@ struct ClosestPair {
 ClosestPair closestPair(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& a,
                         const std::vector<int>& b, int max_points = 400);
 
+/// Axis-aligned bounding box (scan frame, m) of the points `points[i]` for i in a non-empty
+/// index list. Its squared gap to a point bounds the squared distance to every point in
+/// the box from below, also after rounding (rounded subtraction is monotone).
+struct IndexedPointBox {
+  IndexedPointBox(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& indices);
+  /// Squared distance (m²) from q to the box; 0 inside.
+  double squaredGapTo(const Eigen::Vector3d& q) const {
+    return (lo - q).cwiseMax(q - hi).cwiseMax(0.0).squaredNorm();
+  }
+  Eigen::Vector3d lo, hi;
+};
+
 /// The relation of parts `a` and `b` (a.id < b.id expected; swapped otherwise) with the
 /// given connection and shared boundary length. `points` is the SegmentedScan point set.
 PartRelation relateParts(const PrimitivePart& a, const PrimitivePart& b,

@@ -260,13 +260,11 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     const std::vector<int> sa_idx = stridedSample(pts[ga], 400),
                            sb_idx = stridedSample(pts[gb], 400);
     // A point of a farther than `reach` from b's bounding box is farther from every
-    // point of b (each coordinate difference to the box is at most the one to any point
-    // of b, also when rounded), so it is skipped without the search.
-    Eigen::Vector3d lo = points[sb_idx.front()], hi = lo;
-    for (int j : sb_idx) lo = lo.cwiseMin(points[j]), hi = hi.cwiseMax(points[j]);
+    // point of b, so it is skipped without the search.
+    const IndexedPointBox sb_box(points, sb_idx);
     std::vector<Eigen::Vector3d> near;
     for (int i : sa_idx) {
-      if ((lo - points[i]).cwiseMax(points[i] - hi).cwiseMax(0.0).norm() > reach) continue;
+      if (std::sqrt(sb_box.squaredGapTo(points[i])) > reach) continue;
       for (int j : sb_idx)
         if ((points[i] - points[j]).norm() <= reach) {
           near.push_back((points[i] + points[j]) / 2);
