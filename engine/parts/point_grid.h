@@ -52,33 +52,11 @@ class PointGrid {
   /// (excluding v), in the block's scan order (dx, then dy, then dz; not by index).
   template <class Visit>
   void forEachNeighbourVoxel(int v, Visit visit) const {
-    const Key& k = voxels_[v].key;
-    if (dense_.empty()) {
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dz = -1; dz <= 1; ++dz) {
-            if (!dx && !dy && !dz) continue;
-            const int w = find({k[0] + dx, k[1] + dy, k[2] + dz});
-            if (w >= 0) visit(w);
-          }
-      return;
-    }
-    // Straight from the dense index: v's own coordinates once, then a bounds check per
-    // axis instead of a full lookup per cell.
-    const int x = k[0] - dense_min_[0], y = k[1] - dense_min_[1], z = k[2] - dense_min_[2];
-    const long sy = dense_size_[2], sx = static_cast<long>(dense_size_[1]) * sy;
-    for (int dx = -1; dx <= 1; ++dx) {
-      if (x + dx < 0 || x + dx >= dense_size_[0]) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        if (y + dy < 0 || y + dy >= dense_size_[1]) continue;
-        const long row = (x + dx) * sx + (y + dy) * sy;
-        for (int dz = -1; dz <= 1; ++dz) {
-          if ((!dx && !dy && !dz) || z + dz < 0 || z + dz >= dense_size_[2]) continue;
-          const int w = dense_[static_cast<size_t>(row + z + dz)];
-          if (w >= 0) visit(w);
-        }
-      }
-    }
+    const auto keep_slab = [](int) { return true; };
+    const auto keep_row = [](int, int) { return true; };
+    forEachVoxelInBlock(
+        voxels_[v].key, 1, keep_slab, keep_row,
+        [](int dx, int dy, int dz) { return dx || dy || dz; }, visit);
   }
   /// Point indices within `radius` (m) of p; radius ≤ cell·r_cells searches r_cells
   /// voxels around p's voxel. Ascending index order.
@@ -106,34 +84,16 @@ class PointGrid {
         const double g = x < lo ? lo - x : x > hi ? x - hi : 0.0;
         gap2[a * side + d + r] = g * g;
       }
-    const bool dense = !dense_.empty();
-    const long sz = dense_size_[2], sy = static_cast<long>(dense_size_[1]) * sz;
-    for (int dx = -r; dx <= r; ++dx) {
-      const double gx = gap2[dx + r];
-      if (gx > reach2) continue;
-      const int x = k[0] + dx - dense_min_[0];
-      if (dense && (x < 0 || x >= dense_size_[0])) continue;
-      for (int dy = -r; dy <= r; ++dy) {
-        const double gxy = gx + gap2[side + dy + r];
-        if (gxy > reach2) continue;
-        const int y = k[1] + dy - dense_min_[1];
-        if (dense && (y < 0 || y >= dense_size_[1])) continue;
-        for (int dz = -r; dz <= r; ++dz) {
-          if (gxy + gap2[2 * side + dz + r] > reach2) continue;
-          int v;
-          if (dense) {
-            const int z = k[2] + dz - dense_min_[2];
-            if (z < 0 || z >= dense_size_[2]) continue;
-            v = dense_[static_cast<size_t>(x * sy + y * sz + z)];
-          } else {
-            v = find({k[0] + dx, k[1] + dy, k[2] + dz});
-          }
-          if (v < 0) continue;
+    forEachVoxelInBlock(
+        k, r, [&](int dx) { return gap2[dx + r] <= reach2; },
+        [&](int dx, int dy) { return gap2[dx + r] + gap2[side + dy + r] <= reach2; },
+        [&](int dx, int dy, int dz) {
+          return gap2[dx + r] + gap2[side + dy + r] + gap2[2 * side + dz + r] <= reach2;
+        },
+        [&](int v) {
           for (int i : voxelPoints(v))
             if ((pts_[i] - p).squaredNorm() <= r2) visit(i);
-        }
-      }
-    }
+        });
   }
 
  private:
@@ -148,6 +108,49 @@ class PointGrid {
              (static_cast<size_t>(k[2]) * 83492791u);
     }
   };
+  /// The block walk both queries share: calls visit(w) for every occupied voxel w whose
+  /// key is centre + (dx, dy, dz) with |dx|, |dy|, |dz| ≤ r, in scan order (dx, then dy,
+  /// then dz), skipping the offsets that keep_slab(dx), keep_row(dx, dy) or
+  /// keep_cell(dx, dy, dz) reject (tests cheaper than a lookup, outermost first). With
+  /// the dense index: centre's coordinates once, a bounds check per axis, no hashing.
+  template <class KeepSlab, class KeepRow, class KeepCell, class Visit>
+  void forEachVoxelInBlock(const Key& centre, int r, KeepSlab keep_slab, KeepRow keep_row,
+                           KeepCell keep_cell, Visit visit) const {
+    if (dense_.empty())
+      walkBlock<false>(centre, r, keep_slab, keep_row, keep_cell, visit);
+    else
+      walkBlock<true>(centre, r, keep_slab, keep_row, keep_cell, visit);
+  }
+  /// forEachVoxelInBlock with the index kind fixed at compile time: chosen once per walk,
+  /// not tested per cell.
+  template <bool kDense, class KeepSlab, class KeepRow, class KeepCell, class Visit>
+  void walkBlock(const Key& centre, int r, KeepSlab& keep_slab, KeepRow& keep_row,
+                 KeepCell& keep_cell, Visit& visit) const {
+    const long sz = dense_size_[2], sy = static_cast<long>(dense_size_[1]) * sz;
+    for (int dx = -r; dx <= r; ++dx) {
+      if (!keep_slab(dx)) continue;
+      const int x = centre[0] + dx - dense_min_[0];
+      if (kDense && (x < 0 || x >= dense_size_[0])) continue;
+      for (int dy = -r; dy <= r; ++dy) {
+        if (!keep_row(dx, dy)) continue;
+        const int y = centre[1] + dy - dense_min_[1];
+        if (kDense && (y < 0 || y >= dense_size_[1])) continue;
+        const long row = x * sy + y * sz;
+        for (int dz = -r; dz <= r; ++dz) {
+          if (!keep_cell(dx, dy, dz)) continue;
+          int w;
+          if constexpr (kDense) {
+            const int z = centre[2] + dz - dense_min_[2];
+            if (z < 0 || z >= dense_size_[2]) continue;
+            w = dense_[static_cast<size_t>(row + z)];
+          } else {
+            w = find({centre[0] + dx, centre[1] + dy, centre[2] + dz});
+          }
+          if (w >= 0) visit(w);
+        }
+      }
+    }
+  }
   /// Voxels searched either side of a query point's voxel for `radius` (m): at least 1.
   int radiusInCells(double radius) const;
   /// Index into dense_ of `key`, or -1 outside the occupied keys' bounding box.
