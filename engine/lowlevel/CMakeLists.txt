@@ -13,6 +13,7 @@ fclass_add_module(lowlevel
     region_growing.cpp
     stick_splitting.cpp
     point_spread.cpp
+    pixel_hull.cpp
     region_graph.cpp
   PUBLIC_DEPS fclass::io fclass::core Eigen3::Eigen
   PRIVATE_DEPS ${PCL_KDTREE_LIBRARIES} ${PCL_COMMON_LIBRARIES})

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "engine/lowlevel/jump_edges.h"
+#include "engine/lowlevel/pixel_hull.h"
 #include "engine/lowlevel/point_spread.h"
 
 namespace fclass {
@@ -68,47 +69,6 @@ struct PieceShape {
   double fill = 0;      ///< pixels / area of their convex hull in the image (px²)
 };
 
-using Pixel = std::pair<long, long>;  // (u, v) corner of a pixel square
-
-long cross(const Pixel& o, const Pixel& a, const Pixel& b) {
-  return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
-}
-
-/// Convex hull (counter-clockwise in (u, v), monotone chain) of the pixel squares of idx.
-std::vector<Pixel> pixelHull(int width, const std::vector<int>& idx) {
-  std::vector<Pixel> pts;
-  pts.reserve(idx.size() * 4);
-  for (int i : idx) {
-    const long u = i % width, v = i / width;
-    for (int c = 0; c < 4; ++c) pts.push_back({u + (c & 1), v + (c >> 1)});
-  }
-  std::sort(pts.begin(), pts.end());
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return {};
-  std::vector<Pixel> hull(2 * pts.size());
-  size_t k = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) --k;
-    hull[k++] = pts[i - 1];
-  }
-  hull.resize(k - 1);
-  return hull;
-}
-
-double hullArea(const std::vector<Pixel>& hull) {
-  long twice = 0;
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const Pixel& a = hull[i];
-    const Pixel& b = hull[(i + 1) % hull.size()];
-    twice += a.first * b.second - b.first * a.second;
-  }
-  return std::abs(static_cast<double>(twice)) / 2;
-}
-
 /// Pixels of any cluster (cluster_of ≥ 0) whose centres lie inside `hull`.
 long pixelsInside(const std::vector<Pixel>& hull, int width, const std::vector<int>& cluster_of) {
   if (hull.size() < 3) return 0;
@@ -128,7 +88,7 @@ long pixelsInside(const std::vector<Pixel>& hull, int width, const std::vector<i
         const Pixel a{2 * hull[i].first, 2 * hull[i].second};
         const Pixel b{2 * hull[(i + 1) % hull.size()].first,
                       2 * hull[(i + 1) % hull.size()].second};
-        inside = cross(a, b, c) >= 0;
+        inside = turn(a, b, c) >= 0;
       }
       n += inside ? 1 : 0;
     }
