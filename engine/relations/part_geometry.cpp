@@ -11,9 +11,49 @@ namespace {
 double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
+
+/// Akl–Toussaint: drops the points that lie inside the polygon of the extreme points
+/// along x, x + y, y, y − x (both ways) by more than a rounding margin. None of them can
+/// be a hull corner, and a part's points are mostly such: the sort below then sees the
+/// outline's few, not thousands. Order of the kept points is preserved.
+void dropInteriorPoints(std::vector<Eigen::Vector2d>& p) {
+  if (p.size() < 64) return;
+  // Extremes by support direction, counter-clockwise from -y: min y, max x−y, max x,
+  // max x+y, max y, max y−x, min x, min x+y.
+  const Eigen::Vector2d dirs[8] = {{0, -1}, {1, -1}, {1, 0},  {1, 1},
+                                   {0, 1},  {-1, 1}, {-1, 0}, {-1, -1}};
+  Eigen::Vector2d corner[8];
+  double best[8];
+  for (int d = 0; d < 8; ++d) best[d] = -std::numeric_limits<double>::infinity();
+  double scale = 0;
+  for (const Eigen::Vector2d& q : p) {
+    scale = std::max(scale, q.cwiseAbs().maxCoeff());
+    for (int d = 0; d < 8; ++d) {
+      const double s = dirs[d].dot(q);
+      if (s > best[d]) best[d] = s, corner[d] = q;
+    }
+  }
+  if (!std::isfinite(scale)) return;
+  std::vector<Eigen::Vector2d> poly;
+  for (const Eigen::Vector2d& c : corner)
+    if (poly.empty() || c != poly.back()) poly.push_back(c);
+  while (poly.size() > 1 && poly.back() == poly.front()) poly.pop_back();
+  if (poly.size() < 3) return;
+  // Inside by a margin far above the hull's collinearity tolerance and the rounding of
+  // these cross products (relative to the coordinates' magnitude squared).
+  const double margin = 1e-9 * std::max(scale * scale, 1e-12);
+  auto deepInside = [&](const Eigen::Vector2d& q) {
+    for (size_t i = 0; i < poly.size(); ++i)
+      if (!(cross(poly[i], poly[(i + 1) % poly.size()], q) > margin)) return false;
+    return true;
+  };
+  p.erase(std::remove_if(p.begin(), p.end(), deepInside), p.end());
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p) {
+  dropInteriorPoints(p);
   std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
   });

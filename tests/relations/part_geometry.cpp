@@ -1,8 +1,10 @@
 // Convex hulls, polygons and part-set summaries.
 #include "engine/relations/part_geometry.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "tests/recognizers/scene_builder.h"
 
@@ -27,6 +29,56 @@ TEST_CASE("part_geometry: collinear points give a degenerate polygon that contai
   CHECK(hull.size() == 2);
   CHECK(polygonArea(hull) == 0.0);
   CHECK_FALSE(insideConvex(hull, {1, 0}));
+}
+
+TEST_CASE("part_geometry: hulls of thousands of points, most of them inside") {
+  SECTION("a grid: the four corners, counter-clockwise from the lowest-left") {
+    std::vector<Eigen::Vector2d> grid;
+    for (int i = 0; i <= 60; ++i)
+      for (int j = 0; j <= 40; ++j) grid.emplace_back(0.3 + 0.005 * i, -0.1 + 0.005 * j);
+    const std::vector<Eigen::Vector2d> hull = convexHull(grid);
+    REQUIRE(hull.size() == 4);
+    CHECK(hull[0] == grid.front());
+    CHECK(hull[1] == grid[60 * 41]);
+    CHECK(hull[2] == grid.back());
+    CHECK(hull[3] == grid[40]);
+  }
+  SECTION("random blobs, discs and rings: the strict hull of every point") {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (int trial = 0; trial < 30; ++trial) {
+      std::vector<Eigen::Vector2d> pts;
+      const int n = 100 + 150 * trial;
+      const Eigen::Vector2d centre(unit(rng) - 0.5, unit(rng) - 0.5);
+      for (int k = 0; k < n; ++k) {
+        const double a = 2 * M_PI * unit(rng);
+        // Filled discs, thin rings and squashed blobs (a plate seen from above).
+        const double r = trial % 3 == 0   ? std::sqrt(unit(rng))
+                         : trial % 3 == 1 ? 1 - 0.01 * unit(rng)
+                                          : unit(rng);
+        pts.push_back(centre +
+                      0.2 * r *
+                          Eigen::Vector2d(std::cos(a), (trial % 3 == 2 ? 0.3 : 1) * std::sin(a)));
+      }
+      const std::vector<Eigen::Vector2d> hull = convexHull(pts);
+      REQUIRE(hull.size() >= 3);
+      const auto lowest =
+          std::min_element(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+            return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
+          });
+      CHECK(hull.front() == *lowest);
+      const size_t h = hull.size();
+      for (size_t i = 0; i < h; ++i) {
+        const Eigen::Vector2d &a = hull[i], &b = hull[(i + 1) % h], &c = hull[(i + 2) % h];
+        CHECK(std::find(pts.begin(), pts.end(), a) != pts.end());
+        CHECK((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x() > 0);  // turns left
+        double outside = 0;  // no point right of the edge a -> b
+        for (const Eigen::Vector2d& q : pts)
+          outside = std::max(outside, -((b - a).x() * (q - a).y() - (b - a).y() * (q - a).x()));
+        CHECK(outside <= 1e-14);
+      }
+    }
+  }
 }
 
 TEST_CASE("part_geometry: a set of side-by-side sticks has a surface normal") {
