@@ -2,9 +2,12 @@
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
+#include <pcl/io/lzf.h>
 #include <pcl/io/pcd_io.h>
 
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -27,6 +30,7 @@ struct PcdHeader {
   std::vector<int> counts;
   long long width = -1, height = -1, points = -1;
   std::string data;
+  Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();  ///< VIEWPOINT's translation (file units)
   std::size_t data_offset = 0;  ///< bytes from the file start to the first data byte
   int data_line = 0;            ///< 1-based line of the DATA entry
   std::size_t pointBytes() const {
@@ -94,6 +98,13 @@ PcdHeader readHeader(const std::string& path, std::ifstream& in) {
       (key == "WIDTH" ? h.width : key == "HEIGHT" ? h.height : h.points) = v;
     } else if (key == "VIEWPOINT") {
       if (tok.size() != 7) fail(path, "VIEWPOINT needs 7 values", line_no);
+      for (int k = 0; k < 7; ++k) {
+        char* end = nullptr;
+        const float v = std::strtof(tok[k].c_str(), &end);
+        if (end != tok[k].c_str() + tok[k].size() || !std::isfinite(v))
+          fail(path, "VIEWPOINT value '" + tok[k] + "' is not a number", line_no);
+        if (k < 3) h.viewpoint[k] = v;
+      }
     } else if (key == "DATA") {
       if (tok.size() != 1) fail(path, "DATA needs one value", line_no);
       h.data = tok[0];
@@ -187,52 +198,88 @@ void checkData(const std::string& path, const PcdHeader& h, std::ifstream& in,
   }
 }
 
-/// Reads a value of the given PCL datatype at `p` as double.
-double readValue(const std::uint8_t* p, std::uint8_t datatype) {
-  switch (datatype) {
-    case pcl::PCLPointField::INT8: {
-      std::int8_t v;
-      std::memcpy(&v, p, 1);
-      return v;
+/// Reads a value of PCD TYPE `type` (F, I, U) and SIZE `size` (bytes) at `p` as double.
+double readValue(const std::uint8_t* p, char type, int size) {
+  auto get = [p](auto v) {
+    std::memcpy(&v, p, sizeof v);
+    return static_cast<double>(v);
+  };
+  if (type == 'F') return size == 4 ? get(float{}) : get(double{});
+  if (type == 'I') {
+    switch (size) {
+      case 1:
+        return get(std::int8_t{});
+      case 2:
+        return get(std::int16_t{});
+      case 4:
+        return get(std::int32_t{});
+      default:
+        return get(std::int64_t{});
     }
-    case pcl::PCLPointField::UINT8: {
-      std::uint8_t v;
-      std::memcpy(&v, p, 1);
-      return v;
-    }
-    case pcl::PCLPointField::INT16: {
-      std::int16_t v;
-      std::memcpy(&v, p, 2);
-      return v;
-    }
-    case pcl::PCLPointField::UINT16: {
-      std::uint16_t v;
-      std::memcpy(&v, p, 2);
-      return v;
-    }
-    case pcl::PCLPointField::INT32: {
-      std::int32_t v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-    case pcl::PCLPointField::UINT32: {
-      std::uint32_t v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-    case pcl::PCLPointField::FLOAT32: {
-      float v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-    case pcl::PCLPointField::FLOAT64: {
-      double v;
-      std::memcpy(&v, p, 8);
-      return v;
-    }
-    default:
-      return std::numeric_limits<double>::quiet_NaN();
   }
+  switch (size) {
+    case 1:
+      return get(std::uint8_t{});
+    case 2:
+      return get(std::uint16_t{});
+    case 4:
+      return get(std::uint32_t{});
+    default:
+      return get(std::uint64_t{});
+  }
+}
+
+/// The points of a binary or binary_compressed body, decoded here (PCL's generic reader
+/// copies every field of every point one by one, most of the time of reading a frame).
+/// binary: points one after the other, fields in header order. binary_compressed: one
+/// LZF block (compressed and unpacked sizes first, checked by checkData) that unpacks to
+/// each field's values for all points, field after field.
+Scan decodeBinary(const std::string& path, const PcdHeader& h) {
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(h.data_offset));
+  const std::size_t n = static_cast<std::size_t>(h.points), point_bytes = h.pointBytes();
+  std::vector<std::uint8_t> body(n * point_bytes);
+  if (h.data == "binary") {
+    if (!in.read(reinterpret_cast<char*>(body.data()), static_cast<std::streamsize>(body.size())))
+      fail(path, "could not read the point data");
+  } else {
+    std::uint32_t sizes[2] = {0, 0};
+    in.read(reinterpret_cast<char*>(sizes), 8);
+    std::vector<char> packed(sizes[0]);
+    if (!in || !in.read(packed.data(), static_cast<std::streamsize>(packed.size())))
+      fail(path, "could not read the compressed block");
+    if (pcl::lzfDecompress(packed.data(), sizes[0], body.data(), sizes[1]) != sizes[1])
+      fail(path, "the compressed block is corrupt (LZF data does not unpack to " +
+                     std::to_string(sizes[1]) + " bytes)");
+  }
+  // Field f of point i is at base[f] + i * stride[f].
+  const bool by_field = h.data == "binary_compressed";
+  std::vector<std::size_t> base(h.fields.size()), stride(h.fields.size());
+  std::size_t offset = 0;
+  for (size_t f = 0; f < h.fields.size(); ++f) {
+    const std::size_t bytes = static_cast<std::size_t>(h.sizes[f]) * h.counts[f];
+    base[f] = by_field ? offset * n : offset;
+    stride[f] = by_field ? bytes : point_bytes;
+    offset += bytes;
+  }
+  const int fx = h.fieldIndex("x"), fy = h.fieldIndex("y"), fz = h.fieldIndex("z");
+  const int fl = h.fieldIndex("label");
+  const bool labels = fl >= 0 && h.types[fl] != 'F';
+  Scan scan;
+  scan.width = static_cast<int>(h.width);
+  scan.height = static_cast<int>(h.height);
+  scan.points.resize(n);
+  if (labels) scan.labels.resize(n);
+  scan.sensor_origin = h.viewpoint;
+  auto at = [&](int f, std::size_t i) { return body.data() + base[f] + i * stride[f]; };
+  for (std::size_t i = 0; i < n; ++i) {
+    scan.points[i] = Eigen::Vector3f(static_cast<float>(readValue(at(fx, i), 'F', h.sizes[fx])),
+                                     static_cast<float>(readValue(at(fy, i), 'F', h.sizes[fy])),
+                                     static_cast<float>(readValue(at(fz, i), 'F', h.sizes[fz])));
+    if (labels)
+      scan.labels[i] = static_cast<std::int32_t>(readValue(at(fl, i), h.types[fl], h.sizes[fl]));
+  }
+  return scan;
 }
 
 /// Silences PCL's console for the lifetime of the object (our errors are one line).
@@ -262,6 +309,7 @@ Scan readPcd(const std::string& path, const ReadOptions& options) {
                    std::to_string(options.max_points));
   checkData(path, h, in, file_size);
   in.close();
+  if (h.data != "ascii") return decodeBinary(path, h);
 
   pcl::PCLPointCloud2 cloud;
   Eigen::Vector4f origin = Eigen::Vector4f::Zero();
@@ -297,14 +345,19 @@ Scan readPcd(const std::string& path, const ReadOptions& options) {
   scan.height = static_cast<int>(cloud.height);
   scan.points.resize(n);
   if (flabel) scan.labels.resize(n);
-  scan.sensor_origin = origin.head<3>();
+  scan.sensor_origin = h.viewpoint;
+  // PCL keeps each field's header TYPE and SIZE.
+  const int hx = h.fieldIndex("x"), hy = h.fieldIndex("y"), hz = h.fieldIndex("z");
+  const int hl = h.fieldIndex("label");
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t* p = cloud.data.data() + i * cloud.point_step;
-    scan.points[i] = Eigen::Vector3f(static_cast<float>(readValue(p + fx->offset, fx->datatype)),
-                                     static_cast<float>(readValue(p + fy->offset, fy->datatype)),
-                                     static_cast<float>(readValue(p + fz->offset, fz->datatype)));
+    scan.points[i] =
+        Eigen::Vector3f(static_cast<float>(readValue(p + fx->offset, 'F', h.sizes[hx])),
+                        static_cast<float>(readValue(p + fy->offset, 'F', h.sizes[hy])),
+                        static_cast<float>(readValue(p + fz->offset, 'F', h.sizes[hz])));
     if (flabel)
-      scan.labels[i] = static_cast<std::int32_t>(readValue(p + flabel->offset, flabel->datatype));
+      scan.labels[i] =
+          static_cast<std::int32_t>(readValue(p + flabel->offset, h.types[hl], h.sizes[hl]));
   }
   return scan;
 }

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "engine/core/error.h"
@@ -48,16 +49,22 @@ void checkGrid(const Scan& s, float scale) {
 const char* kHeader3 =
     "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
 
+/// `cloud` written as a.pcd (ascii), b.pcd (binary) and c.pcd (binary_compressed) in dir.
+template <class Cloud>
+std::vector<std::string> savedInEveryEncoding(const TempDir& dir, const Cloud& cloud) {
+  const std::string a = dir.file("a.pcd"), b = dir.file("b.pcd"), c = dir.file("c.pcd");
+  REQUIRE(pcl::io::savePCDFileASCII(a, cloud) == 0);
+  REQUIRE(pcl::io::savePCDFileBinary(b, cloud) == 0);
+  REQUIRE(pcl::io::savePCDFileBinaryCompressed(c, cloud) == 0);
+  return {a, b, c};
+}
+
 }  // namespace
 
 TEST_CASE("PCD ascii, binary and binary_compressed organized scans read alike", "[io][pcd]") {
   TempDir dir;
   const auto cloud = gridCloud();
-  const std::string a = dir.file("a.pcd"), b = dir.file("b.pcd"), c = dir.file("c.pcd");
-  REQUIRE(pcl::io::savePCDFileASCII(a, cloud) == 0);
-  REQUIRE(pcl::io::savePCDFileBinary(b, cloud) == 0);
-  REQUIRE(pcl::io::savePCDFileBinaryCompressed(c, cloud) == 0);
-  for (const auto& path : {a, b, c}) {
+  for (const std::string& path : savedInEveryEncoding(dir, cloud)) {
     INFO(path);
     const Scan s = readScan(path);
     checkGrid(s, 1.0f);
@@ -108,6 +115,53 @@ TEST_CASE("unorganized PCD drops holes and keeps labels", "[io][pcd]") {
   REQUIRE(s.labels.size() == 4);
   CHECK(s.labels[2] == 13);
   CHECK(s.points[2].x() == 3.0f);
+}
+
+TEST_CASE("PCD fields around x, y, z and a label read the same in every encoding", "[io][pcd]") {
+  TempDir dir;
+  // x y z rgb label: the colour sits between the coordinates and the label.
+  pcl::PointCloud<pcl::PointXYZRGBL> cloud(5, 2);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    auto& p = cloud[i];
+    p.x = 0.25f * static_cast<float>(i);
+    p.y = -0.5f + 0.125f * static_cast<float>(i);
+    p.z = 1.5f + 0.0625f * static_cast<float>(i);
+    p.r = static_cast<std::uint8_t>(20 * i);
+    p.label = static_cast<std::uint32_t>(100 + 7 * i);
+  }
+  cloud.sensor_origin_ = Eigen::Vector4f(0.5f, -1.25f, 2, 0);
+  for (const std::string& path : savedInEveryEncoding(dir, cloud)) {
+    INFO(path);
+    const Scan s = readScan(path);
+    REQUIRE(s.organized());
+    REQUIRE(s.points.size() == 10);
+    REQUIRE(s.labels.size() == 10);
+    CHECK(s.points[7] == Eigen::Vector3f(1.75f, 0.375f, 1.9375f));
+    CHECK(s.labels[7] == 149);
+    CHECK(s.sensor_origin == Eigen::Vector3f(0.5f, -1.25f, 2));
+  }
+}
+
+TEST_CASE("PCD with 8-byte coordinates and a 2-byte signed label", "[io][pcd]") {
+  TempDir dir;
+  const std::string path = dir.file("f8.pcd");
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << "VERSION 0.7\nFIELDS label x y z\nSIZE 2 8 8 8\nTYPE I F F F\nCOUNT 1 1 1 1\n"
+         "WIDTH 3\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA binary\n";
+    for (int i = 0; i < 3; ++i) {
+      const std::int16_t label = static_cast<std::int16_t>(-2 + i);
+      const double xyz[3] = {0.1 * i, 0.2, 1.0 + 0.3 * i};
+      f.write(reinterpret_cast<const char*>(&label), 2);
+      f.write(reinterpret_cast<const char*>(xyz), 24);
+    }
+  }
+  const Scan s = readScan(path);
+  REQUIRE(s.points.size() == 3);
+  CHECK(s.points[2] == Eigen::Vector3f(0.2f, 0.2f, 1.6f));
+  REQUIRE(s.labels.size() == 3);
+  CHECK(s.labels[0] == -2);
+  CHECK(s.labels[2] == 0);
 }
 
 TEST_CASE("PCD headers that lie are clear errors", "[io][pcd]") {
