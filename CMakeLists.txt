@@ -24,7 +24,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-# PCL stays inside a few .cpp files of io/ and lowlevel/: its headers are slow to compile.
+# PCL stays inside a few .cpp files of lowlevel/ (its k-d tree): its headers are slow to
+# compile. Its io, features and segmentation serve the tests and the benchmarks only.
 set(FCLASS_PCL_COMPONENTS common io kdtree search features filters sample_consensus segmentation)
 find_package(PCL 1.13 REQUIRED COMPONENTS ${FCLASS_PCL_COMPONENTS})
 find_package(embree 3 REQUIRED)

@@ -1,10 +1,5 @@
 #include "engine/io/pcd_reader.h"
 
-#include <pcl/PCLPointCloud2.h>
-#include <pcl/console/print.h>
-#include <pcl/io/lzf.h>
-#include <pcl/io/pcd_io.h>
-
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -15,6 +10,7 @@
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/io/lzf.h"
 
 namespace fclass {
 namespace {
@@ -150,7 +146,8 @@ PcdHeader readHeader(const std::string& path, std::ifstream& in) {
   return h;
 }
 
-/// Checks that the bytes after the header can hold what the header promises.
+/// Checks that the bytes after a binary header can hold what the header promises (ascii
+/// bodies are checked line by line as they are read).
 void checkData(const std::string& path, const PcdHeader& h, std::ifstream& in,
                std::uintmax_t file_size) {
   const std::uintmax_t remaining = file_size - h.data_offset;
@@ -171,30 +168,6 @@ void checkData(const std::string& path, const PcdHeader& h, std::ifstream& in,
     if (sizes[0] > remaining - 8)
       fail(path, "the compressed block claims " + std::to_string(sizes[0]) + " bytes but only " +
                      std::to_string(remaining - 8) + " follow (truncated file)");
-  } else {  // ascii: one non-empty line per point, each with every value
-    std::size_t values = 0;
-    for (int c : h.counts) values += static_cast<std::size_t>(c);
-    std::string line;
-    long long lines = 0;
-    int line_no = h.data_line;
-    while (std::getline(in, line)) {
-      ++line_no;
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      ++lines;
-      if (lines > h.points) break;
-      std::istringstream ss(line);
-      std::size_t n = 0;
-      for (std::string t; ss >> t;) ++n;
-      if (n != values)
-        fail(path,
-             "data line has " + std::to_string(n) + " values; FIELDS/COUNT need " +
-                 std::to_string(values),
-             line_no);
-    }
-    if (lines != h.points)
-      fail(path, promise + " but the file holds " +
-                     (lines > h.points ? std::string("more") : std::to_string(lines)) +
-                     " data lines");
   }
 }
 
@@ -229,11 +202,24 @@ double readValue(const std::uint8_t* p, char type, int size) {
   }
 }
 
-/// The points of a binary or binary_compressed body, decoded here (PCL's generic reader
-/// copies every field of every point one by one, most of the time of reading a frame).
-/// binary: points one after the other, fields in header order. binary_compressed: one
-/// LZF block (compressed and unpacked sizes first, checked by checkData) that unpacks to
-/// each field's values for all points, field after field.
+/// The index of the integer `label` field, or -1 (none, or a float one: not part labels).
+int labelField(const PcdHeader& h) {
+  const int f = h.fieldIndex("label");
+  return f >= 0 && h.types[f] != 'F' ? f : -1;
+}
+
+/// A scan with the header's grid and viewpoint, without points yet.
+Scan emptyScan(const PcdHeader& h) {
+  Scan scan;
+  scan.width = static_cast<int>(h.width);
+  scan.height = static_cast<int>(h.height);
+  scan.sensor_origin = h.viewpoint;
+  return scan;
+}
+
+/// The points of a binary or binary_compressed body. binary: points one after the other, fields in
+/// header order. binary_compressed: one LZF block (compressed and unpacked sizes first, checked by
+/// checkData) that unpacks to each field's values for all points, field after field.
 Scan decodeBinary(const std::string& path, const PcdHeader& h) {
   std::ifstream in(path, std::ios::binary);
   in.seekg(static_cast<std::streamoff>(h.data_offset));
@@ -248,7 +234,8 @@ Scan decodeBinary(const std::string& path, const PcdHeader& h) {
     std::vector<char> packed(sizes[0]);
     if (!in || !in.read(packed.data(), static_cast<std::streamsize>(packed.size())))
       fail(path, "could not read the compressed block");
-    if (pcl::lzfDecompress(packed.data(), sizes[0], body.data(), sizes[1]) != sizes[1])
+    if (lzfDecompress(reinterpret_cast<const std::uint8_t*>(packed.data()), sizes[0], body.data(),
+                      sizes[1]) != sizes[1])
       fail(path, "the compressed block is corrupt (LZF data does not unpack to " +
                      std::to_string(sizes[1]) + " bytes)");
   }
@@ -263,14 +250,11 @@ Scan decodeBinary(const std::string& path, const PcdHeader& h) {
     offset += bytes;
   }
   const int fx = h.fieldIndex("x"), fy = h.fieldIndex("y"), fz = h.fieldIndex("z");
-  const int fl = h.fieldIndex("label");
-  const bool labels = fl >= 0 && h.types[fl] != 'F';
-  Scan scan;
-  scan.width = static_cast<int>(h.width);
-  scan.height = static_cast<int>(h.height);
+  const int fl = labelField(h);
+  const bool labels = fl >= 0;
+  Scan scan = emptyScan(h);
   scan.points.resize(n);
   if (labels) scan.labels.resize(n);
-  scan.sensor_origin = h.viewpoint;
   auto at = [&](int f, std::size_t i) { return body.data() + base[f] + i * stride[f]; };
   for (std::size_t i = 0; i < n; ++i) {
     scan.points[i] = Eigen::Vector3f(static_cast<float>(readValue(at(fx, i), 'F', h.sizes[fx])),
@@ -282,17 +266,62 @@ Scan decodeBinary(const std::string& path, const PcdHeader& h) {
   return scan;
 }
 
-/// Silences PCL's console for the lifetime of the object (our errors are one line).
-class QuietPcl {
- public:
-  QuietPcl() : saved_(pcl::console::getVerbosityLevel()) {
-    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+/// The points of an ascii body: one non-empty line per point with every value of every
+/// field (COUNT values each), in header order.
+Scan decodeAscii(const std::string& path, const PcdHeader& h) {
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(h.data_offset));
+  std::size_t values = 0;
+  std::vector<std::size_t> first(h.fields.size());  // index of a field's first value
+  for (size_t f = 0; f < h.fields.size(); ++f) {
+    first[f] = values;
+    values += static_cast<std::size_t>(h.counts[f]);
   }
-  ~QuietPcl() { pcl::console::setVerbosityLevel(saved_); }
-
- private:
-  pcl::console::VERBOSITY_LEVEL saved_;
-};
+  const int fx = h.fieldIndex("x"), fy = h.fieldIndex("y"), fz = h.fieldIndex("z");
+  const int fl = labelField(h);
+  const bool labels = fl >= 0;
+  Scan scan = emptyScan(h);
+  scan.points.reserve(static_cast<std::size_t>(h.points));
+  const std::string promise = "the header promises " + std::to_string(h.points) + " points";
+  std::string line;
+  std::vector<std::string> tok;
+  int line_no = h.data_line;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (static_cast<long long>(scan.points.size()) == h.points)
+      fail(path, promise + " but the file holds more data lines");
+    std::istringstream ss(line);
+    tok.clear();
+    for (std::string t; ss >> t;) tok.push_back(t);
+    if (tok.size() != values)
+      fail(path,
+           "data line has " + std::to_string(tok.size()) + " values; FIELDS/COUNT need " +
+               std::to_string(values),
+           line_no);
+    // A field's first value, as the header types it ("nan" and "inf" are numbers).
+    auto value = [&](int f) -> double {
+      const std::string& t = tok[first[f]];
+      char* end = nullptr;
+      double v = 0;
+      if (h.types[f] != 'F')
+        v = h.types[f] == 'I' ? static_cast<double>(std::strtoll(t.c_str(), &end, 10))
+                              : static_cast<double>(std::strtoull(t.c_str(), &end, 10));
+      else
+        v = h.sizes[f] == 4 ? std::strtof(t.c_str(), &end) : std::strtod(t.c_str(), &end);
+      if (end != t.c_str() + t.size())
+        fail(path, "field '" + h.fields[f] + "' value '" + t + "' is not a number", line_no);
+      return v;
+    };
+    scan.points.emplace_back(static_cast<float>(value(fx)), static_cast<float>(value(fy)),
+                             static_cast<float>(value(fz)));
+    if (labels) scan.labels.push_back(static_cast<std::int32_t>(value(fl)));
+  }
+  if (static_cast<long long>(scan.points.size()) != h.points)
+    fail(path,
+         promise + " but the file holds " + std::to_string(scan.points.size()) + " data lines");
+  return scan;
+}
 
 }  // namespace
 
@@ -309,57 +338,7 @@ Scan readPcd(const std::string& path, const ReadOptions& options) {
                    std::to_string(options.max_points));
   checkData(path, h, in, file_size);
   in.close();
-  if (h.data != "ascii") return decodeBinary(path, h);
-
-  pcl::PCLPointCloud2 cloud;
-  Eigen::Vector4f origin = Eigen::Vector4f::Zero();
-  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
-  int version = 0;
-  {
-    QuietPcl quiet;
-    pcl::PCDReader reader;
-    if (reader.read(path, cloud, origin, orientation, version) < 0)
-      fail(path, "PCL could not read the point data (corrupt file)");
-  }
-  const std::size_t n = static_cast<std::size_t>(cloud.width) * cloud.height;
-  if (n != static_cast<std::size_t>(h.points) || cloud.data.size() < n * cloud.point_step)
-    fail(path, "PCL read " + std::to_string(n) + " points where the header promises " +
-                   std::to_string(h.points));
-
-  const pcl::PCLPointField* fx = nullptr;
-  const pcl::PCLPointField* fy = nullptr;
-  const pcl::PCLPointField* fz = nullptr;
-  const pcl::PCLPointField* flabel = nullptr;
-  for (const auto& f : cloud.fields) {
-    if (f.name == "x") fx = &f;
-    if (f.name == "y") fy = &f;
-    if (f.name == "z") fz = &f;
-    if (f.name == "label" && f.datatype != pcl::PCLPointField::FLOAT32 &&
-        f.datatype != pcl::PCLPointField::FLOAT64)
-      flabel = &f;
-  }
-  if (!fx || !fy || !fz) fail(path, "PCL found no x, y, z fields");
-
-  Scan scan;
-  scan.width = static_cast<int>(cloud.width);
-  scan.height = static_cast<int>(cloud.height);
-  scan.points.resize(n);
-  if (flabel) scan.labels.resize(n);
-  scan.sensor_origin = h.viewpoint;
-  // PCL keeps each field's header TYPE and SIZE.
-  const int hx = h.fieldIndex("x"), hy = h.fieldIndex("y"), hz = h.fieldIndex("z");
-  const int hl = h.fieldIndex("label");
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t* p = cloud.data.data() + i * cloud.point_step;
-    scan.points[i] =
-        Eigen::Vector3f(static_cast<float>(readValue(p + fx->offset, 'F', h.sizes[hx])),
-                        static_cast<float>(readValue(p + fy->offset, 'F', h.sizes[hy])),
-                        static_cast<float>(readValue(p + fz->offset, 'F', h.sizes[hz])));
-    if (flabel)
-      scan.labels[i] =
-          static_cast<std::int32_t>(readValue(p + flabel->offset, h.types[hl], h.sizes[hl]));
-  }
-  return scan;
+  return h.data == "ascii" ? decodeAscii(path, h) : decodeBinary(path, h);
 }
 
 }  // namespace fclass

@@ -188,6 +188,26 @@ TEST_CASE("PCD headers that lie are clear errors", "[io][pcd]") {
     REQUIRE_THROWS_WITH(readScan(p),
                         Contains("short.pcd:12:1: data line has 2 values; FIELDS/COUNT need 3"));
   }
+  SECTION("ascii with more lines than POINTS") {
+    const auto p =
+        dir.write("many.pcd", std::string(kHeader3) +
+                                  "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n4 5 6\n");
+    REQUIRE_THROWS_WITH(
+        readScan(p), Contains("the header promises 1 points but the file holds more data lines"));
+  }
+  SECTION("ascii value that is not a number") {
+    const auto p =
+        dir.write("word.pcd", std::string(kHeader3) +
+                                  "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n4 five 6\n");
+    REQUIRE_THROWS_WITH(readScan(p),
+                        Contains("word.pcd:12:1: field 'y' value 'five' is not a number"));
+  }
+  SECTION("VIEWPOINT that is not a pose") {
+    const auto p = dir.write("view.pcd", std::string(kHeader3) +
+                                             "WIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 x 1 0 0 0\nPOINTS "
+                                             "1\nDATA ascii\n1 2 3\n");
+    REQUIRE_THROWS_WITH(readScan(p), Contains("view.pcd:9:1: VIEWPOINT value 'x' is not a number"));
+  }
   SECTION("impossible field sizes") {
     const auto p = dir.write("size.pcd",
                              "FIELDS x y z\nSIZE 2 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT "
