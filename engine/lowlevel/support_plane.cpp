@@ -154,6 +154,33 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
     if (remaining.size() < 3 ||
         remaining.size() < options.min_plane_fraction * static_cast<double>(m))
       break;
+    // The remaining points, normals and bands as plain arrays: each hypothesis counts its
+    // support over them without branches (hundreds of hypotheses per plane).
+    const std::size_t r = remaining.size();
+    std::vector<double> rx(r), ry(r), rz(r), rband(r);
+    std::vector<float> rnx(r), rny(r), rnz(r);
+    for (std::size_t j = 0; j < r; ++j) {
+      const auto k = static_cast<std::size_t>(remaining[j]);
+      rx[j] = sample_point[k].x(), ry[j] = sample_point[k].y(), rz[j] = sample_point[k].z();
+      rband[j] = band[k];
+      if (normals)
+        rnx[j] = sample_normal[k].x(), rny[j] = sample_normal[k].y(), rnz[j] = sample_normal[k].z();
+    }
+    // Points of `remaining` in h's band whose normal agrees (sampleAgrees, term by term:
+    // a missing normal is NaN and agrees with nothing).
+    auto support = [&](const Plane& h) {
+      const double nx = h.n.x(), ny = h.n.y(), nz = h.n.z(), d = h.d;
+      const Eigen::Vector3f nf = h.n.cast<float>();
+      const float fx = nf.x(), fy = nf.y(), fz = nf.z();
+      double count = 0;  // a double: the loop is then all floating point
+      for (std::size_t j = 0; j < r; ++j) {
+        const bool in_band = std::abs(nx * rx[j] + ny * ry[j] + nz * rz[j] + d) <= rband[j];
+        const bool normal_ok =
+            !normals || std::abs(rnx[j] * fx + rny[j] * fy + rnz[j] * fz) >= cos_normal;
+        count += in_band & normal_ok ? 1.0 : 0.0;
+      }
+      return static_cast<int>(count);
+    };
     Plane best;
     int best_count = 0;
     const double log_fail = std::log(1 - 0.999);
@@ -170,9 +197,7 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
       Plane h;
       h.n = nrm.normalized();
       h.d = -h.n.dot(pa);
-      int count = 0;
-      for (int k : remaining)
-        if (std::abs(h.height(sample_point[k])) <= band[k] && sampleAgrees(k, h.n)) ++count;
+      const int count = support(h);
       if (count > best_count) {
         best_count = count;
         best = h;
