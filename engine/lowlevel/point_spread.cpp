@@ -2,6 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "engine/core/scatter.h"
+
 namespace fclass {
 
 PointSpread pointSpread(const Scan& scan, const std::vector<int>& idx) {
@@ -9,12 +11,9 @@ PointSpread pointSpread(const Scan& scan, const std::vector<int>& idx) {
   if (idx.empty()) return out;
   for (int i : idx) out.mean += scan.points[i].cast<double>();
   out.mean /= static_cast<double>(idx.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (int i : idx) {
-    const Eigen::Vector3d d = scan.points[i].cast<double>() - out.mean;
-    cov += d * d.transpose();
-  }
-  cov /= static_cast<double>(idx.size());
+  Scatter3 scatter;
+  for (int i : idx) scatter.add(scan.points[i].cast<double>() - out.mean);
+  const Eigen::Matrix3d cov = scatter.matrix() / static_cast<double>(idx.size());
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
   out.axes = es.eigenvectors();
   out.variances = es.eigenvalues();

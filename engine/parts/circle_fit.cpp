@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "engine/core/scatter.h"
 #include "engine/parts/least_squares.h"
 
 namespace fclass {
@@ -55,9 +56,9 @@ Circle3d fitCircle(const std::vector<Eigen::Vector3d>& pts) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& p : pts) mean += p;
   mean /= static_cast<double>(pts.size());
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (const auto& p : pts) C += (p - mean) * (p - mean).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  Scatter3 scatter;
+  for (const auto& p : pts) scatter.add(p - mean);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(scatter.matrix());
   return fitCircleWithNormal(pts, es.eigenvectors().col(0));
 }
 

@@ -7,6 +7,7 @@
 #include <limits>
 #include <queue>
 
+#include "engine/core/scatter.h"
 #include "engine/parts/point_grid.h"
 #include "engine/parts/trimmed_range.h"
 
@@ -23,9 +24,9 @@ Frame principalFrame(const std::vector<Eigen::Vector3d>& pts) {
   Frame f;
   for (const auto& p : pts) f.mean += p;
   f.mean /= static_cast<double>(std::max<size_t>(1, pts.size()));
-  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
-  for (const auto& p : pts) c += (p - f.mean) * (p - f.mean).transpose();
-  c /= static_cast<double>(std::max<size_t>(1, pts.size()));
+  Scatter3 scatter;
+  for (const auto& p : pts) scatter.add(p - f.mean);
+  const Eigen::Matrix3d c = scatter.matrix() / static_cast<double>(std::max<size_t>(1, pts.size()));
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c);
   for (int i = 0; i < 3; ++i) {
     f.axes.col(i) = es.eigenvectors().col(2 - i);
@@ -194,26 +195,26 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
   std::vector<double> voxel_rough;
   // Each voxel's point sums once; a voxel's normal comes from its block's sums.
   std::vector<Eigen::Vector3d> sum_p(nv, Eigen::Vector3d::Zero());
-  std::vector<Eigen::Matrix3d> sum_pp(nv, Eigen::Matrix3d::Zero());
+  std::vector<Scatter3> sum_pp(nv);
   for (int v = 0; v < nv; ++v)
     for (int i : grid.voxelPoints(v)) {
       sum_p[v] += pts[i];
-      sum_pp[v] += pts[i] * pts[i].transpose();
+      sum_pp[v].add(pts[i]);
     }
   // The normal of voxel v (and, with kAll, its roughness), computed once on first use.
   auto normalOf = [&](int v) -> const Eigen::Vector3d& {
     if (has_normal[v]) return voxel_normal[v];
     has_normal[v] = 1;
     Eigen::Vector3d m = sum_p[v];
-    Eigen::Matrix3d c = sum_pp[v];
+    Scatter3 scatter = sum_pp[v];
     int n = static_cast<int>(grid.voxelPoints(v).size());
     for (int w : nbr[v]) {
       m += sum_p[w];
-      c += sum_pp[w];
+      scatter += sum_pp[w];
       n += static_cast<int>(grid.voxelPoints(w).size());
     }
     m /= n;
-    c = c / n - m * m.transpose();
+    const Eigen::Matrix3d c = scatter.matrix() / n - m * m.transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
     es.computeDirect(c);  // closed form: several times faster than the QR iteration
     voxel_normal[v] = es.eigenvectors().col(0);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/core/scatter.h"
 #include "engine/parts/least_squares.h"
 #include "engine/parts/strided_sample.h"
 
@@ -35,9 +36,9 @@ Pca pca(const std::vector<Eigen::Vector3d>& pts) {
   r.mean.setZero();
   for (const auto& p : pts) r.mean += p;
   r.mean /= static_cast<double>(std::max<size_t>(1, pts.size()));
-  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
-  for (const auto& p : pts) c += (p - r.mean) * (p - r.mean).transpose();
-  c /= static_cast<double>(std::max<size_t>(1, pts.size()));
+  Scatter3 scatter;
+  for (const auto& p : pts) scatter.add(p - r.mean);
+  const Eigen::Matrix3d c = scatter.matrix() / static_cast<double>(std::max<size_t>(1, pts.size()));
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c);
   for (int i = 0; i < 3; ++i) {
     r.axes.col(i) = es.eigenvectors().col(2 - i);
@@ -335,10 +336,10 @@ QuadricFit fitCylinder(const std::vector<Eigen::Vector3d>& all,
   const Pca p = pca(pts);
   std::vector<Eigen::Vector3d> candidates = {p.axes.col(0), p.axes.col(1), p.axes.col(2)};
   if (!normals.empty()) {
-    Eigen::Matrix3d nn = Eigen::Matrix3d::Zero();
+    Scatter3 nn;
     for (const auto& n : normals)
-      if (n.allFinite()) nn += n * n.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(nn);
+      if (n.allFinite()) nn.add(n);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(nn.matrix());
     candidates.insert(candidates.begin(), es.eigenvectors().col(0));
   }
   if (o.cylinder_starts >= 1 && static_cast<size_t>(o.cylinder_starts) < candidates.size())

@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "engine/core/scatter.h"
 #include "engine/parts/part_fitting.h"
 #include "engine/parts/part_relations.h"
 #include "engine/parts/quadric_fit.h"
@@ -175,9 +176,9 @@ Eigen::Vector3d principalAxis(const std::vector<Eigen::Vector3d>& points,
   Eigen::Vector3d m = Eigen::Vector3d::Zero();
   for (int i : sub) m += points[i];
   m /= static_cast<double>(std::max<size_t>(1, sub.size()));
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (int i : sub) C += (points[i] - m) * (points[i] - m).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  Scatter3 scatter;
+  for (int i : sub) scatter.add(points[i] - m);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(scatter.matrix());
   return es.eigenvectors().col(2);
 }
 

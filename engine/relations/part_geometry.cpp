@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/core/scatter.h"
+
 namespace fclass {
 
 namespace {
@@ -151,13 +153,10 @@ PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& id
     s.box_center = s.centroid;
   } else {
     s.centroid = sum / n;
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    Scatter3 scatter;
     for (int id : ids)
-      for (int i : scan.parts[id].point_indices) {
-        const Eigen::Vector3d d = scan.points[i] - s.centroid;
-        cov += d * d.transpose();
-      }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov / n);
+      for (int i : scan.parts[id].point_indices) scatter.add(scan.points[i] - s.centroid);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(scatter.matrix() / n);
     for (int c = 0; c < 3; ++c) s.axes.col(c) = es.eigenvectors().col(2 - c);
     if (s.axes.determinant() < 0) s.axes.col(2) = -s.axes.col(2);
     // The smallest rectangle holding the projection on the plane of axes 0 and 1
