@@ -31,4 +31,26 @@ class Scatter3 {
   double xx_ = 0, xy_ = 0, xz_ = 0, yy_ = 0, yz_ = 0, zz_ = 0;
 };
 
+/// Σ p and Σ p·pᵀ of 3-vectors (a point set's raw first and second moments), as plain
+/// numbers for the same reason as Scatter3: `sum += p` on an Eigen vector built from
+/// scalars in a loop stalls the same way. Same sums, bit for bit.
+class Moments3 {
+ public:
+  void add(const Eigen::Vector3d& p) {
+    x_ += p.x(), y_ += p.y(), z_ += p.z();
+    scatter_.add(p);
+  }
+  Moments3& operator+=(const Moments3& o) {
+    x_ += o.x_, y_ += o.y_, z_ += o.z_;
+    scatter_ += o.scatter_;
+    return *this;
+  }
+  Eigen::Vector3d sum() const { return {x_, y_, z_}; }
+  const Scatter3& scatter() const { return scatter_; }
+
+ private:
+  double x_ = 0, y_ = 0, z_ = 0;
+  Scatter3 scatter_;
+};
+
 }  // namespace fclass

@@ -84,21 +84,18 @@ void splitStickRegions(const Scan& scan, const NormalField& field, const Neighbo
           1, max_window);
       const int step = std::max(1, w / 4);  // about 9 × 9 samples whatever the window
       const int u = i % width, v = i / width;
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      Scatter3 sq;
+      Moments3 moments;
       int count = 0;
       for (int vv = std::max(0, v - w); vv <= std::min(scan.height - 1, v + w); vv += step)
         for (int uu = std::max(0, u - w); uu <= std::min(width - 1, u + w); uu += step) {
           const int j = vv * width + uu;
           if (label[j] != id) continue;
-          const Eigen::Vector3d p = scan.points[j].cast<double>();
-          sum += p;
-          sq.add(p);
+          moments.add(scan.points[j].cast<double>());
           ++count;
         }
       if (count < 6) continue;
-      const Eigen::Vector3d mean = sum / count;
-      const Eigen::Matrix3d cov = sq.matrix() / count - mean * mean.transpose();
+      const Eigen::Vector3d mean = moments.sum() / count;
+      const Eigen::Matrix3d cov = moments.scatter().matrix() / count - mean * mean.transpose();
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
       es.computeDirect(cov);  // closed form: several times faster than the QR iteration
       const double l1 = es.eigenvalues()(2), l2 = es.eigenvalues()(1);

@@ -194,27 +194,21 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
   std::vector<char> has_normal(nv, 0);
   std::vector<double> voxel_rough;
   // Each voxel's point sums once; a voxel's normal comes from its block's sums.
-  std::vector<Eigen::Vector3d> sum_p(nv, Eigen::Vector3d::Zero());
-  std::vector<Scatter3> sum_pp(nv);
+  std::vector<Moments3> voxel_moments(nv);
   for (int v = 0; v < nv; ++v)
-    for (int i : grid.voxelPoints(v)) {
-      sum_p[v] += pts[i];
-      sum_pp[v].add(pts[i]);
-    }
+    for (int i : grid.voxelPoints(v)) voxel_moments[v].add(pts[i]);
   // The normal of voxel v (and, with kAll, its roughness), computed once on first use.
   auto normalOf = [&](int v) -> const Eigen::Vector3d& {
     if (has_normal[v]) return voxel_normal[v];
     has_normal[v] = 1;
-    Eigen::Vector3d m = sum_p[v];
-    Scatter3 scatter = sum_pp[v];
+    Moments3 block = voxel_moments[v];
     int n = static_cast<int>(grid.voxelPoints(v).size());
     for (int w : nbr[v]) {
-      m += sum_p[w];
-      scatter += sum_pp[w];
+      block += voxel_moments[w];
       n += static_cast<int>(grid.voxelPoints(w).size());
     }
-    m /= n;
-    const Eigen::Matrix3d c = scatter.matrix() / n - m * m.transpose();
+    const Eigen::Vector3d m = block.sum() / n;
+    const Eigen::Matrix3d c = block.scatter().matrix() / n - m * m.transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
     es.computeDirect(c);  // closed form: several times faster than the QR iteration
     voxel_normal[v] = es.eigenvectors().col(0);
