@@ -1,4 +1,6 @@
-// The scatter matrix Σ d·dᵀ of 3-vectors, for principal axes and plane fits.
+// Sums of 3-vectors and of their outer products (means, scatter matrices), for
+// principal axes, plane fits and normals, kept as plain numbers so that hot loops do not
+// stall on Eigen temporaries.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,25 +33,39 @@ class Scatter3 {
   double xx_ = 0, xy_ = 0, xz_ = 0, yy_ = 0, yz_ = 0, zz_ = 0;
 };
 
-/// Σ p and Σ p·pᵀ of 3-vectors (a point set's raw first and second moments), as plain
-/// numbers for the same reason as Scatter3: `sum += p` on an Eigen vector built from
-/// scalars in a loop stalls the same way. Same sums, bit for bit.
-class Moments3 {
+/// Σ p of 3-vectors as three plain sums: `sum += p` on an Eigen vector built from
+/// scalars (a cast from floats) in a loop is stored in halves and reloaded whole, a
+/// failed store forward per addition. Same sums, bit for bit.
+class Sum3 {
  public:
-  void add(const Eigen::Vector3d& p) {
-    x_ += p.x(), y_ += p.y(), z_ += p.z();
-    scatter_.add(p);
-  }
-  Moments3& operator+=(const Moments3& o) {
+  void add(const Eigen::Vector3d& p) { x_ += p.x(), y_ += p.y(), z_ += p.z(); }
+  Sum3& operator+=(const Sum3& o) {
     x_ += o.x_, y_ += o.y_, z_ += o.z_;
-    scatter_ += o.scatter_;
     return *this;
   }
-  Eigen::Vector3d sum() const { return {x_, y_, z_}; }
-  const Scatter3& scatter() const { return scatter_; }
+  Eigen::Vector3d value() const { return {x_, y_, z_}; }
 
  private:
   double x_ = 0, y_ = 0, z_ = 0;
+};
+
+/// Σ p and Σ p·pᵀ of 3-vectors: a point set's raw first and second moments.
+class Moments3 {
+ public:
+  void add(const Eigen::Vector3d& p) {
+    sum_.add(p);
+    scatter_.add(p);
+  }
+  Moments3& operator+=(const Moments3& o) {
+    sum_ += o.sum_;
+    scatter_ += o.scatter_;
+    return *this;
+  }
+  Eigen::Vector3d sum() const { return sum_.value(); }
+  const Scatter3& scatter() const { return scatter_; }
+
+ private:
+  Sum3 sum_;
   Scatter3 scatter_;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "engine/core/scatter.h"
 #include "engine/lowlevel/jump_edges.h"
 #include "engine/lowlevel/support_plane.h"
 
@@ -142,14 +143,14 @@ Isolation isolateObjects(const Scan& scan, const std::vector<float>& ranges,
     if (static_cast<int>(members[c].size()) < options.min_cluster_points) break;
     Cluster cl;
     cl.point_indices = std::move(members[c]);
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Sum3 sum;
     double top = -1e300;
     for (int i : cl.point_indices) {
-      sum += scan.points[i].cast<double>();
+      sum.add(scan.points[i].cast<double>());
       top = std::max(top, ground.height(scan.points[i].cast<double>()));
       out.cluster_of[i] = static_cast<int>(out.clusters.size());
     }
-    cl.centroid = sum / static_cast<double>(cl.point_indices.size());
+    cl.centroid = sum.value() / static_cast<double>(cl.point_indices.size());
     cl.max_height = top;
     out.clusters.push_back(std::move(cl));
   }

@@ -9,8 +9,9 @@ namespace fclass {
 PointSpread pointSpread(const Scan& scan, const std::vector<int>& idx) {
   PointSpread out;
   if (idx.empty()) return out;
-  for (int i : idx) out.mean += scan.points[i].cast<double>();
-  out.mean /= static_cast<double>(idx.size());
+  Sum3 sum;
+  for (int i : idx) sum.add(scan.points[i].cast<double>());
+  out.mean = sum.value() / static_cast<double>(idx.size());
   Scatter3 scatter;
   for (int i : idx) scatter.add(scan.points[i].cast<double>() - out.mean);
   const Eigen::Matrix3d cov = scatter.matrix() / static_cast<double>(idx.size());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "engine/core/scatter.h"
 #include "engine/lowlevel/jump_edges.h"
 #include "engine/lowlevel/stick_splitting.h"
 
@@ -135,28 +136,27 @@ std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& rang
     Region& r = regions[k];
     r.id = static_cast<int>(k);
     r.cluster = cluster_of[r.point_indices.front()];
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero(), nsum = Eigen::Vector3d::Zero();
-    Eigen::Vector3d core_nsum = Eigen::Vector3d::Zero();
+    Sum3 sum, nsum, core_nsum;
     double csum = 0, rsum = 0;
     int with_normal = 0, core = 0;
     for (int i : r.point_indices) {
-      sum += scan.points[i].cast<double>();
+      sum.add(scan.points[i].cast<double>());
       rsum += ranges[i];
       if (hasNormal(i)) {
-        nsum += field.normals[i].cast<double>();
+        nsum.add(field.normals[i].cast<double>());
         csum += field.curvature[i];
         ++with_normal;
-        if (!flags[i]) core_nsum += field.normals[i].cast<double>(), ++core;
+        if (!flags[i]) core_nsum.add(field.normals[i].cast<double>()), ++core;
       }
       if (flags[i] & kJumpEdge) ++r.jump_edge_points;
       if (flags[i] & kCreaseEdge) ++r.crease_edge_points;
     }
     const double cnt = static_cast<double>(r.point_indices.size());
-    r.centroid = sum / cnt;
+    r.centroid = sum.value() / cnt;
     r.mean_range = rsum / cnt;
     if (with_normal > 0) {
       // Edge points' normals blend both sides of a crease: average the core when any.
-      r.mean_normal = core > 0 ? core_nsum.normalized() : nsum.normalized();
+      r.mean_normal = core > 0 ? core_nsum.value().normalized() : nsum.value().normalized();
       r.mean_curvature = csum / with_normal;
     }
   }

@@ -25,3 +25,30 @@ TEST_CASE("Scatter3 sums the same outer products as a Matrix3d, bit for bit", "[
   CHECK(first.matrix() == a + b);
   CHECK(fclass::Scatter3().matrix() == Eigen::Matrix3d::Zero());
 }
+
+TEST_CASE("Sum3 and Moments3 give the sums of Eigen accumulation, bit for bit", "[core]") {
+  std::mt19937 rng(9);
+  std::normal_distribution<double> g(0, 1);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  fclass::Sum3 s;
+  fclass::Moments3 m, first, second;
+  for (int k = 0; k < 500; ++k) {
+    // Floats cast to double, as scan points are.
+    const Eigen::Vector3d p =
+        Eigen::Vector3f(static_cast<float>(g(rng)), static_cast<float>(2 + g(rng)),
+                        static_cast<float>(1e2 * g(rng)))
+            .cast<double>();
+    sum += p;
+    scatter += p * p.transpose();
+    s.add(p);
+    m.add(p);
+    (k < 200 ? first : second).add(p);
+  }
+  CHECK(s.value() == sum);
+  CHECK(m.sum() == sum);
+  CHECK(m.scatter().matrix() == scatter);
+  first += second;
+  CHECK(first.sum().isApprox(sum, 1e-15));
+  CHECK(fclass::Sum3().value() == Eigen::Vector3d::Zero());
+}
