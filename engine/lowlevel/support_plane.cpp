@@ -170,16 +170,22 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
     // a missing normal is NaN and agrees with nothing).
     auto support = [&](const Plane& h) {
       const double nx = h.n.x(), ny = h.n.y(), nz = h.n.z(), d = h.d;
+      int count = 0;  // comparisons combined as integers: no branch to mispredict
+      if (!normals) {
+        for (std::size_t j = 0; j < r; ++j)
+          count += static_cast<int>(std::abs(nx * rx[j] + ny * ry[j] + nz * rz[j] + d) <= rband[j]);
+        return count;
+      }
       const Eigen::Vector3f nf = h.n.cast<float>();
       const float fx = nf.x(), fy = nf.y(), fz = nf.z();
-      double count = 0;  // a double: the loop is then all floating point
       for (std::size_t j = 0; j < r; ++j) {
-        const bool in_band = std::abs(nx * rx[j] + ny * ry[j] + nz * rz[j] + d) <= rband[j];
-        const bool normal_ok =
-            !normals || std::abs(rnx[j] * fx + rny[j] * fy + rnz[j] * fz) >= cos_normal;
-        count += in_band & normal_ok ? 1.0 : 0.0;
+        const int in_band =
+            static_cast<int>(std::abs(nx * rx[j] + ny * ry[j] + nz * rz[j] + d) <= rband[j]);
+        const int normal_ok =
+            static_cast<int>(std::abs(rnx[j] * fx + rny[j] * fy + rnz[j] * fz) >= cos_normal);
+        count += in_band & normal_ok;
       }
-      return static_cast<int>(count);
+      return count;
     };
     Plane best;
     int best_count = 0;
