@@ -244,11 +244,10 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
       if (!in) continue;
       const Eigen::Vector3d& c = grid.voxelCentroid(v);
       const Eigen::Vector3d& n = normalOf(v);
-      int k = 0;
-      grid.forEachPointWithin(c, R * 1.2, [&](int i) {
-        const Eigen::Vector3d d = pts[i] - c;
+      const int k = grid.countPointsWithin(c, R * 1.2, [&](const Eigen::Vector3d& d) {
         const double dn = d.dot(n);
-        if (std::abs(dn) <= cell && (d - dn * n).squaredNorm() <= R * R) ++k;
+        return static_cast<int>(std::abs(dn) <= cell) &
+               static_cast<int>((d - dn * n).squaredNorm() <= R * R);
       });
       density[v] = k / (M_PI * R * R);
       interior_density.push_back(density[v]);

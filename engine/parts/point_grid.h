@@ -65,9 +65,46 @@ class PointGrid {
   /// scan order of the search block (not sorted): for counts and sums that need no order.
   template <class Visit>
   void forEachPointWithin(const Eigen::Vector3d& p, double radius, Visit visit) const {
+    const double r2 = radius * radius;
+    forEachVoxelNear(p, radius, [&](int v) {
+      for (int i : voxelPoints(v))
+        if ((pts_[i] - p).squaredNorm() <= r2) visit(i);
+    });
+  }
+  /// The number of points within `radius` (m) of p whose offset d = point − p (m) also
+  /// passes keep(d) (0 or 1): forEachPointWithin's count with that test in its visit,
+  /// the two tests combined as integers so that no branch is mispredicted.
+  template <class Keep>
+  int countPointsWithin(const Eigen::Vector3d& p, double radius, Keep keep) const {
+    const double r2 = radius * radius;
+    int count = 0;
+    forEachVoxelNear(p, radius, [&](int v) {
+      for (int i : voxelPoints(v)) {
+        const Eigen::Vector3d d = pts_[i] - p;
+        count += static_cast<int>(d.squaredNorm() <= r2) & keep(d);
+      }
+    });
+    return count;
+  }
+
+ private:
+  struct Voxel {
+    Key key;
+    int begin = 0, end = 0;  // range of point_order_
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const {
+      return (static_cast<size_t>(k[0]) * 73856093u) ^ (static_cast<size_t>(k[1]) * 19349663u) ^
+             (static_cast<size_t>(k[2]) * 83492791u);
+    }
+  };
+  /// Calls visit(v) for every occupied voxel v that may hold a point within `radius` (m)
+  /// of p, in scan order of the search block around p's voxel.
+  template <class Visit>
+  void forEachVoxelNear(const Eigen::Vector3d& p, double radius, Visit visit) const {
     const Key k = keyOf(p);
     const int r = radiusInCells(radius);
-    const double r2 = radius * radius;
     // A voxel whose cube lies farther than `radius` (plus a rounding margin: a point's
     // key comes from a floating-point division) holds no point within it. The squared
     // distances along each axis from p to the block's cells, once per query.
@@ -90,24 +127,8 @@ class PointGrid {
         [&](int dx, int dy, int dz) {
           return gap2[dx + r] + gap2[side + dy + r] + gap2[2 * side + dz + r] <= reach2;
         },
-        [&](int v) {
-          for (int i : voxelPoints(v))
-            if ((pts_[i] - p).squaredNorm() <= r2) visit(i);
-        });
+        visit);
   }
-
- private:
-  struct Voxel {
-    Key key;
-    int begin = 0, end = 0;  // range of point_order_
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  };
-  struct KeyHash {
-    size_t operator()(const Key& k) const {
-      return (static_cast<size_t>(k[0]) * 73856093u) ^ (static_cast<size_t>(k[1]) * 19349663u) ^
-             (static_cast<size_t>(k[2]) * 83492791u);
-    }
-  };
   /// The block walk both queries share: calls visit(w) for every occupied voxel w whose
   /// key is centre + (dx, dy, dz) with |dx|, |dy|, |dz| ≤ r, in scan order (dx, then dy,
   /// then dz), skipping the offsets that keep_slab(dx), keep_row(dx, dy) or

@@ -42,8 +42,16 @@ void checkAgainstBruteForce(const std::vector<Eigen::Vector3d>& pts, double cell
     REQUIRE(seen == expected);
   }
   for (size_t k = 0; k < pts.size(); k += 37)
-    for (double r : {0.5 * cell, 1.8 * cell, 3.0 * cell})
-      REQUIRE(grid.pointsWithin(pts[k], r) == within(pts, pts[k], r));
+    for (double r : {0.5 * cell, 1.8 * cell, 3.0 * cell}) {
+      const std::vector<int> expected = within(pts, pts[k], r);
+      REQUIRE(grid.pointsWithin(pts[k], r) == expected);
+      // Counting with a further test (here: above the query point) counts the same points.
+      const int above = static_cast<int>(std::count_if(
+          expected.begin(), expected.end(), [&](int i) { return pts[i].z() > pts[k].z(); }));
+      REQUIRE(grid.countPointsWithin(pts[k], r, [](const Eigen::Vector3d& d) {
+        return static_cast<int>(d.z() > 0);
+      }) == above);
+    }
 }
 
 }  // namespace
