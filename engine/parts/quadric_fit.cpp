@@ -302,19 +302,39 @@ QuadricFit fitSphere(const std::vector<Eigen::Vector3d>& all, const QuadricFitOp
   Eigen::VectorXd x(4);
   x << c.x(), c.y(), c.z(), std::sqrt(r2);
   const int m = static_cast<int>(pts.size());
+  // The points relative to `mean`, one array per coordinate (as in cylinderFrom): plain
+  // loops that write the residuals and Jacobian columns directly.
+  std::vector<double> qx(m), qy(m), qz(m);
+  for (int i = 0; i < m; ++i) {
+    qx[i] = pts[i].x() - mean.x();
+    qy[i] = pts[i].y() - mean.y();
+    qz[i] = pts[i].z() - mean.z();
+  }
   auto res = [&](const Eigen::VectorXd& xx, Eigen::VectorXd& r) {
     if (!(xx[3] > 0)) return false;
-    for (int i = 0; i < m; ++i) r[i] = (pts[i] - mean - xx.head<3>()).norm() - xx[3];
+    const double cx = xx[0], cy = xx[1], cz = xx[2], radius = xx[3];
+    double* out = r.data();
+    for (int i = 0; i < m; ++i) {
+      const double dx = qx[i] - cx, dy = qy[i] - cy, dz = qz[i] - cz;
+      out[i] = std::sqrt(dx * dx + dy * dy + dz * dz) - radius;
+    }
     return true;
   };
   // r_i = |p_i − mean − c| − R: ∂r/∂c = −(unit direction from the centre), ∂r/∂R = −1.
   auto jac = [&](const Eigen::VectorXd& xx, Eigen::MatrixXd& J) {
+    const double cx = xx[0], cy = xx[1], cz = xx[2];
+    double* j0 = J.col(0).data();
+    double* j1 = J.col(1).data();
+    double* j2 = J.col(2).data();
     for (int i = 0; i < m; ++i) {
-      const Eigen::Vector3d d = pts[i] - mean - xx.head<3>();
-      const double len = d.norm();
-      const Eigen::Vector3d e = len > 1e-15 ? Eigen::Vector3d(d / len) : Eigen::Vector3d::Zero();
-      J.row(i) << -e.x(), -e.y(), -e.z(), -1;
+      const double dx = qx[i] - cx, dy = qy[i] - cy, dz = qz[i] - cz;
+      const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const bool away = len > 1e-15;  // on the centre: no direction
+      j0[i] = away ? -(dx / len) : -0.0;
+      j1[i] = away ? -(dy / len) : -0.0;
+      j2[i] = away ? -(dz / len) : -0.0;
     }
+    J.col(3).setConstant(-1);
   };
   x = levenbergMarquardtAnalytic(res, jac, x, m, 30, nullptr, kRefinementGain);
   q.type = QuadricType::kSphere;
