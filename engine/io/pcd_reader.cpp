@@ -1,5 +1,7 @@
 #include "engine/io/pcd_reader.h"
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -14,6 +16,10 @@
 
 namespace fclass {
 namespace {
+
+/// The largest ratio of unpacked to packed bytes an LZF stream can reach (a 264-byte
+/// reference in 3 bytes is 88; rounded up).
+constexpr std::uintmax_t kMaxLzfRatio = 100;
 
 [[noreturn]] void fail(const std::string& path, const std::string& message, int line = 0) {
   throw InputError(SourceLocation{path, line, line > 0 ? 1 : 0}, message);
@@ -168,6 +174,11 @@ void checkData(const std::string& path, const PcdHeader& h, std::ifstream& in,
     if (sizes[0] > remaining - 8)
       fail(path, "the compressed block claims " + std::to_string(sizes[0]) + " bytes but only " +
                      std::to_string(remaining - 8) + " follow (truncated file)");
+    // LZF packs at most 264 bytes into a 3-byte reference: a block claiming more than
+    // kMaxLzfRatio times its size is a lie, refused before the buffer is allocated.
+    if (static_cast<std::uintmax_t>(sizes[0]) * kMaxLzfRatio < sizes[1])
+      fail(path, "the compressed block of " + std::to_string(sizes[0]) +
+                     " bytes cannot unpack to " + std::to_string(sizes[1]) + " bytes");
   }
 }
 
@@ -200,6 +211,17 @@ double readValue(const std::uint8_t* p, char type, int size) {
     default:
       return get(std::uint64_t{});
   }
+}
+
+/// A part label read as the number `v` from a field of PCD TYPE I or U and SIZE `size`.
+/// 4-byte unsigned labels are taken as their 32-bit two's complement (0xFFFFFFFF is -1,
+/// "no part", as tools with unsigned labels write it); other values outside the 32-bit
+/// range are an error.
+std::int32_t labelValue(const std::string& path, double v, char type, int size, int line = 0) {
+  if (type == 'U' && size == 4 && v > INT32_MAX && v <= UINT32_MAX) v -= 4294967296.0;
+  if (!(v >= INT32_MIN && v <= INT32_MAX))
+    fail(path, "label " + std::to_string(v) + " is outside the 32-bit range", line);
+  return static_cast<std::int32_t>(v);
 }
 
 /// The index of the integer `label` field, or -1 (none, or a float one: not part labels).
@@ -261,7 +283,8 @@ Scan decodeBinary(const std::string& path, const PcdHeader& h) {
                                      static_cast<float>(readValue(at(fy, i), 'F', h.sizes[fy])),
                                      static_cast<float>(readValue(at(fz, i), 'F', h.sizes[fz])));
     if (labels)
-      scan.labels[i] = static_cast<std::int32_t>(readValue(at(fl, i), h.types[fl], h.sizes[fl]));
+      scan.labels[i] = labelValue(path, readValue(at(fl, i), h.types[fl], h.sizes[fl]), h.types[fl],
+                                  h.sizes[fl]);
   }
   return scan;
 }
@@ -281,7 +304,8 @@ Scan decodeAscii(const std::string& path, const PcdHeader& h) {
   const int fl = labelField(h);
   const bool labels = fl >= 0;
   Scan scan = emptyScan(h);
-  scan.points.reserve(static_cast<std::size_t>(h.points));
+  // Not all of POINTS up front: a short file may promise millions.
+  scan.points.reserve(static_cast<std::size_t>(std::min<long long>(h.points, 1 << 20)));
   const std::string promise = "the header promises " + std::to_string(h.points) + " points";
   std::string line;
   std::vector<std::string> tok;
@@ -315,7 +339,8 @@ Scan decodeAscii(const std::string& path, const PcdHeader& h) {
     };
     scan.points.emplace_back(static_cast<float>(value(fx)), static_cast<float>(value(fy)),
                              static_cast<float>(value(fz)));
-    if (labels) scan.labels.push_back(static_cast<std::int32_t>(value(fl)));
+    if (labels)
+      scan.labels.push_back(labelValue(path, value(fl), h.types[fl], h.sizes[fl], line_no));
   }
   if (static_cast<long long>(scan.points.size()) != h.points)
     fail(path,

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -273,6 +274,40 @@ TEST_CASE("truncated and corrupt compressed PCD are errors, not crashes", "[io][
     }
     REQUIRE_THROWS_AS(readScan(good), InputError);
   }
+}
+
+TEST_CASE("a compressed block too small for what it claims is refused before unpacking",
+          "[io][pcd]") {
+  TempDir dir;
+  std::string body(8, '\0');
+  const std::uint32_t sizes[2] = {10, 12000000};
+  std::memcpy(body.data(), sizes, 8);
+  body += std::string(10, '\x01');
+  const auto p = dir.write("bomb.pcd", std::string(kHeader3) +
+                                           "WIDTH 1000000\nHEIGHT 1\nPOINTS 1000000\nDATA "
+                                           "binary_compressed\n" +
+                                           body);
+  REQUIRE_THROWS_WITH(readScan(p),
+                      Contains("bomb.pcd: the compressed block of 10 bytes cannot unpack to "
+                               "12000000 bytes"));
+}
+
+TEST_CASE("unsigned 32-bit labels wrap to signed ones and wider ones must fit", "[io][pcd]") {
+  TempDir dir;
+  auto file = [&](const std::string& name, const char* type, int size, std::uint64_t label) {
+    std::string f = "VERSION 0.7\nFIELDS x y z label\nSIZE 4 4 4 " + std::to_string(size) +
+                    "\nTYPE F F F " + type +
+                    "\nCOUNT 1 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary\n";
+    const float xyz[3] = {0.1f, 0.2f, 1.0f};
+    f.append(reinterpret_cast<const char*>(xyz), 12);
+    f.append(reinterpret_cast<const char*>(&label), static_cast<std::size_t>(size));
+    return dir.write(name, f);
+  };
+  CHECK(readScan(file("u4.pcd", "U", 4, 0xFFFFFFFFu)).labels == std::vector<std::int32_t>{-1});
+  CHECK(readScan(file("u4b.pcd", "U", 4, 7)).labels == std::vector<std::int32_t>{7});
+  CHECK(readScan(file("i8.pcd", "I", 8, 12)).labels == std::vector<std::int32_t>{12});
+  REQUIRE_THROWS_WITH(readScan(file("u8.pcd", "U", 8, 1ull << 40)),
+                      Contains("u8.pcd: label 1099511627776.000000 is outside the 32-bit range"));
 }
 
 TEST_CASE("a PCD of NaN only is an error", "[io][pcd]") {
