@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "engine/core/error.h"
+#include "engine/core/scatter.h"
 #include "engine/lowlevel/neighbourhood.h"
 
 namespace fclass {
@@ -43,22 +44,11 @@ bool fitPlane(const Scan& scan, const std::vector<int>& idx, Plane* plane, doubl
   if (idx.size() < 3) return false;
   // One pass: moments relative to the first point (well conditioned).
   const Eigen::Vector3d ref = scan.points[idx.front()].cast<double>();
-  double m[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-  for (int i : idx) {
-    const Eigen::Vector3f& p = scan.points[i];
-    const double x = p.x() - ref.x(), y = p.y() - ref.y(), z = p.z() - ref.z();
-    m[0] += x, m[1] += y, m[2] += z;
-    m[3] += x * x, m[4] += x * y, m[5] += x * z, m[6] += y * y, m[7] += y * z, m[8] += z * z;
-  }
+  Moments3 moments;
+  for (int i : idx) moments.add(scan.points[i].cast<double>() - ref);
   const double n = static_cast<double>(idx.size());
-  const Eigen::Vector3d mean(m[0] / n, m[1] / n, m[2] / n);
-  Eigen::Matrix3d cov;
-  cov(0, 0) = m[3] / n - mean.x() * mean.x();
-  cov(0, 1) = cov(1, 0) = m[4] / n - mean.x() * mean.y();
-  cov(0, 2) = cov(2, 0) = m[5] / n - mean.x() * mean.z();
-  cov(1, 1) = m[6] / n - mean.y() * mean.y();
-  cov(1, 2) = cov(2, 1) = m[7] / n - mean.y() * mean.z();
-  cov(2, 2) = m[8] / n - mean.z() * mean.z();
+  const Eigen::Vector3d mean = moments.sum() / n;
+  const Eigen::Matrix3d cov = moments.scatter().matrix() / n - mean * mean.transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
   if (es.info() != Eigen::Success) return false;
   const Eigen::Vector3d normal = es.eigenvectors().col(0).normalized();
