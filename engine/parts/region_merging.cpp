@@ -210,7 +210,6 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
   // Union-find style groups: group id = representative region; members and points.
   std::vector<int> group_of(n);
   std::vector<std::vector<int>> members(n), pts(n);
-  std::vector<Surface> surf(n);
   // Σ over a group's original regions of points × (the region's own fit rms)²: how
   // smooth its pieces are. A union is judged against this, not against the rms of
   // earlier unions, so that one loose merge cannot license the next.
@@ -219,8 +218,8 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     group_of[r] = r;
     members[r] = {r};
     pts[r] = regions[r];
-    surf[r] = fitSurface(points, normals, pts[r], o);
-    own_sq[r] = static_cast<double>(pts[r].size()) * surf[r].rms * surf[r].rms;
+    const double rms = fitSurface(points, normals, pts[r], o).rms;
+    own_sq[r] = static_cast<double>(pts[r].size()) * rms * rms;
   }
   // Group adjacency through connected links: (g1, g2) -> boundary length.
   auto adjacency = [&]() {
@@ -240,7 +239,6 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     if (!axis[g]) axis[g] = principalAxis(points, pts[g]);
     return *axis[g];
   };
-  std::vector<char> tube(n, 0);
   auto shapeOfGroup = [&](int g) -> const SurfaceShape& {
     if (!shape[g]) shape[g] = shapeOf(points, pts[g]);
     return *shape[g];
@@ -341,46 +339,65 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
       return true;
     return unionShape(u, union_shape).elongation < o.tube_elongation;
   };
-  // Cache of evaluated candidate unions: cost (< 0: rejected), the union's fit and, when
-  // a test measured it, its shape (kept as the merged group's shape).
+  // Cache of evaluated candidate unions: cost (< 0: rejected) and, when a test measured it, its
+  // shape (kept as the merged group's shape). A union that fails the smooth test keeps its
+  // bent-stick tests pending: their cost is always above 1, the most a smooth union costs, so they
+  // run only when no smooth union is left to win, and never for a pair one of whose groups merges
+  // first.
   struct Candidate {
     double cost = -1;
-    Surface surface;
+    bool tube_pending = false;
+    double junction_deg = 0;  // the pending tests' junction limit (deg)
     std::optional<SurfaceShape> shape;
   };
   std::map<std::pair<int, int>, Candidate> cache;
-  auto evaluate = [&](int ga, int gb) -> const Candidate& {
+  auto evaluate = [&](int ga, int gb) -> Candidate& {
     auto it = cache.find({ga, gb});
     if (it != cache.end()) return it->second;
     const std::vector<int> u = sortedUnion(pts[ga], pts[gb]);
     const Surface s = fitSurface(points, normals, u, o);
+    Candidate c;
     const double own_rms = std::sqrt((own_sq[ga] + own_sq[gb]) / static_cast<double>(u.size()));
     const double allowed = std::max(o.noise_rms, o.rms_growth * own_rms);
-    double cost = s.rms / std::max(allowed, 1e-12);
-    std::optional<SurfaceShape> union_shape;
-    if (twoSided(s, points, normals, u, o))  // a wall's two sides, or a tube bent round
-      cost = tubeCost(ga, gb, u, o.tube_two_sided_junction_deg, union_shape);
-    else if (s.rms > allowed || twoSticks(ga, gb, u, union_shape))
-      cost = tubeCost(ga, gb, u, o.tube_junction_deg, union_shape);
-    return cache[{ga, gb}] = Candidate{cost, s, union_shape};
+    c.cost = s.rms / std::max(allowed, 1e-12);
+    if (twoSided(s, points, normals, u, o)) {  // a wall's two sides, or a tube bent round
+      c.tube_pending = true;
+      c.junction_deg = o.tube_two_sided_junction_deg;
+    } else if (s.rms > allowed || twoSticks(ga, gb, u, c.shape)) {
+      c.tube_pending = true;
+      c.junction_deg = o.tube_junction_deg;
+    }
+    return cache[{ga, gb}] = std::move(c);
+  };
+  auto runTubeTests = [&](int ga, int gb, Candidate& c) {
+    if (!c.tube_pending) return;
+    c.tube_pending = false;
+    c.cost = tubeCost(ga, gb, sortedUnion(pts[ga], pts[gb]), c.junction_deg, c.shape);
   };
   for (;;) {
     const auto adj = adjacency();
     int best_a = -1, best_b = -1;
     double best_cost = INFINITY;
-    Surface best_s;
     std::optional<SurfaceShape> best_shape;
-    for (const auto& [key, len] : adj) {
-      (void)len;
-      const Candidate& c = evaluate(key.first, key.second);
-      if (c.cost >= 0 && c.cost < best_cost) {
-        best_cost = c.cost;
-        best_a = key.first;
-        best_b = key.second;
-        best_s = c.surface;
-        best_shape = c.shape;
+    // The cheapest decided union, in adjacency order; with the pending tests run first
+    // when no smooth union (cost <= 1) is among the decided ones.
+    auto pick = [&](bool run_pending) {
+      best_a = best_b = -1;
+      best_cost = INFINITY;
+      for (const auto& [key, len] : adj) {
+        (void)len;
+        Candidate& c = evaluate(key.first, key.second);
+        if (run_pending) runTubeTests(key.first, key.second, c);
+        if (!c.tube_pending && c.cost >= 0 && c.cost < best_cost) {
+          best_cost = c.cost;
+          best_a = key.first;
+          best_b = key.second;
+          best_shape = c.shape;
+        }
       }
-    }
+    };
+    pick(false);
+    if (!(best_cost <= 1)) pick(true);
     if (best_a < 0) break;
     // Merge b into a (a < b keeps the smallest region id as representative).
     for (int r : members[best_b]) group_of[r] = best_a;
@@ -388,9 +405,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     pts[best_a] = sortedUnion(pts[best_a], pts[best_b]);
     members[best_b].clear();
     pts[best_b].clear();
-    surf[best_a] = best_s;
     own_sq[best_a] += own_sq[best_b];
-    tube[best_a] = tube[best_a] || tube[best_b] || best_cost > 1;
     shape[best_a] = best_shape;  // measured on the same sorted points, or unknown
     axis[best_a].reset();
     for (auto it = cache.begin(); it != cache.end();) {
