@@ -11,23 +11,33 @@ namespace fclass {
 
 namespace detail {
 
-/// The damped Gauss–Newton iteration shared by both solvers below. `jacobian(x, r, J)`
-/// fills J (m × n) at x, whose residuals r are already known.
-template <class F, class G>
+/// The damped Gauss–Newton iteration shared by the solvers below. `jacobian(x, r, J)`
+/// fills J (m × n) at x, whose residuals r are already known. With kJoint,
+/// `residuals(x, r, J)` fills J along with r at every x it is given, and `jacobian` is
+/// not called: an accepted step's Jacobian is the one its trial computed.
+template <bool kJoint, class F, class G>
 Eigen::VectorXd levenbergMarquardtWith(F residuals, G jacobian, Eigen::VectorXd x, int m,
                                        int max_iterations, double* final_rms,
                                        double min_relative_gain) {
   const int n = static_cast<int>(x.size());
   Eigen::VectorXd r(m), r_try(m);
-  if (!residuals(x, r)) {
+  Eigen::MatrixXd J(m, n), J_try(kJoint ? m : 0, kJoint ? n : 0);
+  auto evaluate = [&](const Eigen::VectorXd& at, Eigen::VectorXd& r_at, Eigen::MatrixXd& J_at) {
+    if constexpr (kJoint) {
+      return residuals(at, r_at, J_at);
+    } else {
+      (void)J_at;
+      return residuals(at, r_at);
+    }
+  };
+  if (!evaluate(x, r, J)) {
     if (final_rms) *final_rms = INFINITY;
     return x;
   }
   double cost = r.squaredNorm();
   double lambda = 1e-3;
-  Eigen::MatrixXd J(m, n);
   for (int it = 0; it < max_iterations; ++it) {
-    jacobian(x, r, J);
+    if constexpr (!kJoint) jacobian(x, r, J);
     // Jᵀ J from column dot products (contiguous, vectorized): for n ≤ 10 columns much
     // cheaper than a general matrix product.
     Eigen::MatrixXd JtJ(n, n);
@@ -41,7 +51,7 @@ Eigen::VectorXd levenbergMarquardtWith(F residuals, G jacobian, Eigen::VectorXd 
       A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-12).matrix();
       const Eigen::VectorXd dx = A.ldlt().solve(-g);
       const Eigen::VectorXd x_try = x + dx;
-      if (!dx.allFinite() || !residuals(x_try, r_try)) {
+      if (!dx.allFinite() || !evaluate(x_try, r_try, J_try)) {
         lambda *= 4;
         continue;
       }
@@ -50,6 +60,7 @@ Eigen::VectorXd levenbergMarquardtWith(F residuals, G jacobian, Eigen::VectorXd 
         const double gain = cost - cost_try;
         x = x_try;
         r.swap(r_try);
+        if constexpr (kJoint) J.swap(J_try);
         cost = cost_try;
         lambda = std::max(lambda / 3, 1e-9);
         improved = true;
@@ -86,8 +97,8 @@ Eigen::VectorXd levenbergMarquardt(F residuals, Eigen::VectorXd x, int m, int ma
       J.col(j) = (r_h - r) / h;
     }
   };
-  return detail::levenbergMarquardtWith(residuals, forward_difference, std::move(x), m,
-                                        max_iterations, final_rms, 1e-6);
+  return detail::levenbergMarquardtWith<false>(residuals, forward_difference, std::move(x), m,
+                                               max_iterations, final_rms, 1e-6);
 }
 
 /// As levenbergMarquardt, with the Jacobian given: `jacobian(x, J)` fills J (m × n) at x
@@ -100,8 +111,22 @@ Eigen::VectorXd levenbergMarquardtAnalytic(F residuals, G jacobian, Eigen::Vecto
   auto given = [&](const Eigen::VectorXd& at, const Eigen::VectorXd&, Eigen::MatrixXd& J) {
     jacobian(at, J);
   };
-  return detail::levenbergMarquardtWith(residuals, given, std::move(x), m, max_iterations,
-                                        final_rms, min_relative_gain);
+  return detail::levenbergMarquardtWith<false>(residuals, given, std::move(x), m, max_iterations,
+                                               final_rms, min_relative_gain);
+}
+
+/// As levenbergMarquardtAnalytic, with the residuals and the Jacobian from one call:
+/// `evaluate(x, r, J)` fills r (size m) and J (m × n) at x, or returns false for an
+/// invalid x. Worth it when the Jacobian needs most of the residuals' work (the points'
+/// offsets from a fitted axis or centre): one pass over the points per step instead of
+/// two; only a rejected step's Jacobian is computed in vain.
+template <class E>
+Eigen::VectorXd levenbergMarquardtJoint(E evaluate, Eigen::VectorXd x, int m,
+                                        int max_iterations = 30, double* final_rms = nullptr,
+                                        double min_relative_gain = 1e-6) {
+  auto unused = [](const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::MatrixXd&) {};
+  return detail::levenbergMarquardtWith<true>(evaluate, unused, std::move(x), m, max_iterations,
+                                              final_rms, min_relative_gain);
 }
 
 }  // namespace fclass

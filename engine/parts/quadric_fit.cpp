@@ -162,40 +162,30 @@ QuadricFit cylinderFrom(const std::vector<Eigen::Vector3d>& pts, const Eigen::Ve
     py[i] = pts[i].y() - mean.y();
     pz[i] = pts[i].z() - mean.z();
   }
-  auto res = [&](const Eigen::VectorXd& xx, Eigen::VectorXd& r) {
-    if (!(xx[4] > 0)) return false;
-    const Eigen::Vector3d a = cp.axis(xx), c = cp.point(xx) - mean;
-    const double ax = a.x(), ay = a.y(), az = a.z(), cx = c.x(), cy = c.y(), cz = c.z();
-    const double radius = xx[4];
-    double* out = r.data();
-    for (int i = 0; i < m; ++i) {
-      const double dx = px[i] - cx, dy = py[i] - cy, dz = pz[i] - cz;
-      const double h = dx * ax + dy * ay + dz * az;
-      const double rx = dx - h * ax, ry = dy - h * ay, rz = dz - h * az;
-      out[i] = std::sqrt(rx * rx + ry * ry + rz * rz) - radius;
-    }
-    return true;
-  };
   // r_i = |d_i − (d_i·a)a| − R with d_i = p_i − c and a = w/|w|, w = a0 + x0·u0 + x1·v0:
   // ∂r/∂c = −e, ∂r/∂a = −(d·a)e with e the unit radial direction (e ⟂ a), ∂a/∂w = (I − aaᵀ)/|w|.
-  auto jac = [&](const Eigen::VectorXd& xx, Eigen::MatrixXd& J) {
+  auto evaluate = [&](const Eigen::VectorXd& xx, Eigen::VectorXd& r, Eigen::MatrixXd& J) {
+    if (!(xx[4] > 0)) return false;
     const Eigen::Vector3d w = cp.a0 + xx[0] * cp.u0 + xx[1] * cp.v0;
     const double w_norm = w.norm();
     const Eigen::Vector3d a = w / w_norm, c = cp.point(xx) - mean;
     const double ax = a.x(), ay = a.y(), az = a.z(), cx = c.x(), cy = c.y(), cz = c.z();
     const double ux = cp.u0.x(), uy = cp.u0.y(), uz = cp.u0.z();
     const double vx = cp.v0.x(), vy = cp.v0.y(), vz = cp.v0.z();
+    const double radius = xx[4];
+    double* out = r.data();
     double* j0 = J.col(0).data();
     double* j1 = J.col(1).data();
     double* j2 = J.col(2).data();
     double* j3 = J.col(3).data();
     const double *x_of = px.data(), *y_of = py.data(), *z_of = pz.data();
-#pragma GCC ivdep  // the columns of J and the coordinate arrays do not overlap
+#pragma GCC ivdep  // r, the columns of J and the coordinate arrays do not overlap
     for (int i = 0; i < m; ++i) {
       const double dx = x_of[i] - cx, dy = y_of[i] - cy, dz = z_of[i] - cz;
       const double h = dx * ax + dy * ay + dz * az;
       const double rx = dx - h * ax, ry = dy - h * ay, rz = dz - h * az;
       const double len = std::sqrt(rx * rx + ry * ry + rz * rz);
+      out[i] = len - radius;
       // 1 / len, or 0 on the axis; written without a branch so that the loop vectorizes.
       const double on_axis = len <= 1e-15 ? 1.0 : 0.0;
       const double inv = (1 - on_axis) / (len + on_axis);
@@ -207,9 +197,10 @@ QuadricFit cylinderFrom(const std::vector<Eigen::Vector3d>& pts, const Eigen::Ve
       j3[i] = -ev;
     }
     J.col(4).setConstant(-1);
+    return true;
   };
   double rms;
-  x = levenbergMarquardtAnalytic(res, jac, x, m, 40, &rms, kRefinementGain);
+  x = levenbergMarquardtJoint(evaluate, x, m, 40, &rms, kRefinementGain);
   q.type = QuadricType::kCylinder;
   q.axis = cp.axis(x);
   // Report the axis point at the points' mean height.
@@ -310,33 +301,27 @@ QuadricFit fitSphere(const std::vector<Eigen::Vector3d>& all, const QuadricFitOp
     qy[i] = pts[i].y() - mean.y();
     qz[i] = pts[i].z() - mean.z();
   }
-  auto res = [&](const Eigen::VectorXd& xx, Eigen::VectorXd& r) {
+  // r_i = |p_i − mean − c| − R: ∂r/∂c = −(unit direction from the centre), ∂r/∂R = −1.
+  auto evaluate = [&](const Eigen::VectorXd& xx, Eigen::VectorXd& r, Eigen::MatrixXd& J) {
     if (!(xx[3] > 0)) return false;
     const double cx = xx[0], cy = xx[1], cz = xx[2], radius = xx[3];
     double* out = r.data();
-    for (int i = 0; i < m; ++i) {
-      const double dx = qx[i] - cx, dy = qy[i] - cy, dz = qz[i] - cz;
-      out[i] = std::sqrt(dx * dx + dy * dy + dz * dz) - radius;
-    }
-    return true;
-  };
-  // r_i = |p_i − mean − c| − R: ∂r/∂c = −(unit direction from the centre), ∂r/∂R = −1.
-  auto jac = [&](const Eigen::VectorXd& xx, Eigen::MatrixXd& J) {
-    const double cx = xx[0], cy = xx[1], cz = xx[2];
     double* j0 = J.col(0).data();
     double* j1 = J.col(1).data();
     double* j2 = J.col(2).data();
     for (int i = 0; i < m; ++i) {
       const double dx = qx[i] - cx, dy = qy[i] - cy, dz = qz[i] - cz;
       const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+      out[i] = len - radius;
       const bool away = len > 1e-15;  // on the centre: no direction
       j0[i] = away ? -(dx / len) : -0.0;
       j1[i] = away ? -(dy / len) : -0.0;
       j2[i] = away ? -(dz / len) : -0.0;
     }
     J.col(3).setConstant(-1);
+    return true;
   };
-  x = levenbergMarquardtAnalytic(res, jac, x, m, 30, nullptr, kRefinementGain);
+  x = levenbergMarquardtJoint(evaluate, x, m, 30, nullptr, kRefinementGain);
   q.type = QuadricType::kSphere;
   q.center = mean + x.head<3>();
   q.radius = x[3];
