@@ -9,6 +9,7 @@
 #include "engine/scanner/mesh_loader.h"
 #include "engine/scanner/range_scanner.h"
 #include "tools/fclass/commands.h"
+#include "tools/fclass/scanner_commands.h"
 
 namespace fclass::cli {
 
@@ -85,8 +86,8 @@ void runScan(const ScanArgs& a) {
 
 void addScanCommand(CLI::App& app) {
   auto args = std::make_shared<ScanArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "scan", "Scan a mesh file standing on a floor with a virtual range sensor; write a PCD");
+  const ScannerCommand& command = scannerCommand("scan");
+  CLI::App* cmd = app.add_subcommand(command.name, command.description);
   cmd->add_option("MESH", args->mesh, "mesh file (OBJ, OFF, PLY, STL, glTF, AC3D, ...)")
       ->required();
   cmd->add_option("--out", args->out, "output PCD file (organized, binary_compressed)")->required();

@@ -13,6 +13,7 @@
 #include "engine/report/depth_image.h"
 #include "engine/synth/corpus.h"
 #include "tools/fclass/commands.h"
+#include "tools/fclass/scanner_commands.h"
 
 #ifndef FCLASS_RECIPES_DIR
 #define FCLASS_RECIPES_DIR "tools/recipes"
@@ -132,8 +133,8 @@ void runSynth(const SynthArgs& a) {
 
 void addSynthCommand(CLI::App& app) {
   auto args = std::make_shared<SynthArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "synth", "Generate scans of procedural objects from YAML recipes, with manifest.csv");
+  const ScannerCommand& command = scannerCommand("synth");
+  CLI::App* cmd = app.add_subcommand(command.name, command.description);
   cmd->add_option("RECIPE", args->recipes,
                   "recipe files or directories of them (default: the bundled tools/recipes)");
   cmd->add_option("--out", args->out, "output directory (created if missing)")->required();

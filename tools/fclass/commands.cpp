@@ -1,18 +1,17 @@
 #include "tools/fclass/commands.h"
 
+#include "tools/fclass/scanner_commands.h"
+
 namespace fclass::cli {
 
-const std::vector<AddCommand>& commandManifest() {
-  static const std::vector<AddCommand> manifest = {
-      addCheckCommand,
-      addScanCommand,
-      addSynthCommand,
-      addSegmentCommand,
-      addHypothesesCommand,
-      addClassifyCommand,
-      addBatchCommand,
+std::vector<AddCommand> commandManifest(char** argv) {
+  auto stub = [argv](const char* name) {
+    return [argv, name](CLI::App& app) { addScannerCommandStub(app, scannerCommand(name), argv); };
   };
-  return manifest;
+  return {
+      addCheckCommand,      stub("scan"),       stub("synth"),   addSegmentCommand,
+      addHypothesesCommand, addClassifyCommand, addBatchCommand,
+  };
 }
 
 }  // namespace fclass::cli

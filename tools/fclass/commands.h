@@ -3,21 +3,25 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <vector>
 
 namespace fclass::cli {
 
-using AddCommand = void (*)(CLI::App& app);
+using AddCommand = std::function<void(CLI::App& app)>;
 
-/// Every subcommand's registration function, in the order `fclass --help` shows them.
-const std::vector<AddCommand>& commandManifest();
+/// Every subcommand's registration, in the order `fclass --help` shows them. `scan` and
+/// `synth` are stubs that hand `argv` (main's, null-terminated) to the scanner helper.
+std::vector<AddCommand> commandManifest(char** argv);
 
 void addCheckCommand(CLI::App& app);
-void addScanCommand(CLI::App& app);
-void addSynthCommand(CLI::App& app);
 void addSegmentCommand(CLI::App& app);
 void addHypothesesCommand(CLI::App& app);
 void addClassifyCommand(CLI::App& app);
 void addBatchCommand(CLI::App& app);
+
+/// The scanner helper's commands (fclass-scanner, scanner_commands.h).
+void addScanCommand(CLI::App& app);
+void addSynthCommand(CLI::App& app);
 
 }  // namespace fclass::cli
