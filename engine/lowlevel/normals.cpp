@@ -15,6 +15,9 @@ namespace {
 constexpr int kMaxExplicitWindow = 6;
 
 /// The 10 moments of a point set: count, Σx, Σy, Σz, Σxx, Σxy, Σxz, Σyy, Σyz, Σzz.
+/// The same sums as Moments3 (engine/core/scatter.h) plus the count, laid out flat as one
+/// integral-image pixel of `integral_` holds them, so that a window's moments (four
+/// integral pixels combined channel by channel) and an explicit sum feed the same solve().
 struct Moments {
   double m[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
   void add(double x, double y, double z) {

@@ -4,6 +4,8 @@
 #include <climits>
 #include <cstdlib>
 
+#include "engine/core/monotone_chain.h"
+
 namespace fclass {
 
 std::vector<Pixel> pixelHull(int width, const std::vector<int>& idx) {
@@ -33,20 +35,7 @@ std::vector<Pixel> pixelHull(int width, const std::vector<int>& idx) {
     pts.push_back({u, low[c]});
     pts.push_back({u, high[c]});  // high ≥ low + 1
   }
-  // Andrew's monotone chain: lower hull left to right, upper hull back; collinear corners
-  // are dropped.
-  std::vector<Pixel> hull(2 * pts.size());
-  size_t k = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && turn(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && turn(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) --k;
-    hull[k++] = pts[i - 1];
-  }
-  hull.resize(k - 1);
-  return hull;
+  return monotoneChain(pts, turn, 0L);  // collinear corners dropped
 }
 
 double hullArea(const std::vector<Pixel>& hull) {

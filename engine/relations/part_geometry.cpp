@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/core/monotone_chain.h"
 #include "engine/core/scatter.h"
 
 namespace fclass {
@@ -64,20 +65,7 @@ std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p) {
                         return (a - b).norm() < 1e-12;
                       }),
           p.end());
-  if (p.size() < 3) return p;
-  std::vector<Eigen::Vector2d> h(2 * p.size());
-  size_t k = 0;
-  const double eps = 1e-14;
-  for (size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= eps) --k;
-    h[k++] = p[i];
-  }
-  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= eps) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
+  return monotoneChain(p, cross, 1e-14);
 }
 
 double polygonArea(const std::vector<Eigen::Vector2d>& poly) {
