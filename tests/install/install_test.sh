@@ -12,7 +12,7 @@ prefix="$tmp/prefix"
 
 cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" || { cat "$tmp/install.log"; exit 1; }
 for f in lib/cmake/fclass/fclassConfig.cmake lib/cmake/fclass/fclassTargets.cmake \
-         include/fclass/engine/model/model_library.h bin/fclass-check bin/fclass \
+         include/fclass/engine/model/model_library.h bin/fclass-check bin/fclass bin/fclass-scanner \
          share/fclass/classes.d/chair.yaml share/fclass/schemas/class.schema.json; do
   [ -e "$prefix/$f" ] || { echo "install_test: $f was not installed"; exit 1; }
 done
