@@ -25,6 +25,25 @@ std::vector<Eigen::Vector3d> subsampleLike(const std::vector<Eigen::Vector3d>& v
   return stridedSample(v, max_points);
 }
 
+/// Points relative to an origin, one array per coordinate (m): the refinements' loops run
+/// over plain arrays, which the compiler vectorizes, and write residuals and Jacobian
+/// columns directly.
+struct CoordinateArrays {
+  std::vector<double> x, y, z;
+};
+
+CoordinateArrays relativeTo(const std::vector<Eigen::Vector3d>& pts,
+                            const Eigen::Vector3d& origin) {
+  CoordinateArrays c;
+  c.x.resize(pts.size()), c.y.resize(pts.size()), c.z.resize(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) {
+    c.x[i] = pts[i].x() - origin.x();
+    c.y[i] = pts[i].y() - origin.y();
+    c.z[i] = pts[i].z() - origin.z();
+  }
+  return c;
+}
+
 struct Pca {
   Eigen::Vector3d mean;
   Eigen::Matrix3d axes;      // columns, largest variance first
@@ -154,14 +173,7 @@ QuadricFit cylinderFrom(const std::vector<Eigen::Vector3d>& pts, const Eigen::Ve
   Eigen::VectorXd x(5);
   x << 0, 0, c2.x(), c2.y(), r0;
   const int m = static_cast<int>(pts.size());
-  // The points relative to `mean`, one array per coordinate: the loops below run over
-  // plain arrays, which the compiler vectorizes.
-  std::vector<double> px(m), py(m), pz(m);
-  for (int i = 0; i < m; ++i) {
-    px[i] = pts[i].x() - mean.x();
-    py[i] = pts[i].y() - mean.y();
-    pz[i] = pts[i].z() - mean.z();
-  }
+  const CoordinateArrays rel = relativeTo(pts, mean);
   // r_i = |d_i − (d_i·a)a| − R with d_i = p_i − c and a = w/|w|, w = a0 + x0·u0 + x1·v0:
   // ∂r/∂c = −e, ∂r/∂a = −(d·a)e with e the unit radial direction (e ⟂ a), ∂a/∂w = (I − aaᵀ)/|w|.
   auto evaluate = [&](const Eigen::VectorXd& xx, Eigen::VectorXd& r, Eigen::MatrixXd& J) {
@@ -178,7 +190,7 @@ QuadricFit cylinderFrom(const std::vector<Eigen::Vector3d>& pts, const Eigen::Ve
     double* j1 = J.col(1).data();
     double* j2 = J.col(2).data();
     double* j3 = J.col(3).data();
-    const double *x_of = px.data(), *y_of = py.data(), *z_of = pz.data();
+    const double *x_of = rel.x.data(), *y_of = rel.y.data(), *z_of = rel.z.data();
 #pragma GCC ivdep  // r, the columns of J and the coordinate arrays do not overlap
     for (int i = 0; i < m; ++i) {
       const double dx = x_of[i] - cx, dy = y_of[i] - cy, dz = z_of[i] - cz;
@@ -293,14 +305,7 @@ QuadricFit fitSphere(const std::vector<Eigen::Vector3d>& all, const QuadricFitOp
   Eigen::VectorXd x(4);
   x << c.x(), c.y(), c.z(), std::sqrt(r2);
   const int m = static_cast<int>(pts.size());
-  // The points relative to `mean`, one array per coordinate (as in cylinderFrom): plain
-  // loops that write the residuals and Jacobian columns directly.
-  std::vector<double> qx(m), qy(m), qz(m);
-  for (int i = 0; i < m; ++i) {
-    qx[i] = pts[i].x() - mean.x();
-    qy[i] = pts[i].y() - mean.y();
-    qz[i] = pts[i].z() - mean.z();
-  }
+  const CoordinateArrays rel = relativeTo(pts, mean);
   // r_i = |p_i − mean − c| − R: ∂r/∂c = −(unit direction from the centre), ∂r/∂R = −1.
   auto evaluate = [&](const Eigen::VectorXd& xx, Eigen::VectorXd& r, Eigen::MatrixXd& J) {
     if (!(xx[3] > 0)) return false;
@@ -310,7 +315,7 @@ QuadricFit fitSphere(const std::vector<Eigen::Vector3d>& all, const QuadricFitOp
     double* j1 = J.col(1).data();
     double* j2 = J.col(2).data();
     for (int i = 0; i < m; ++i) {
-      const double dx = qx[i] - cx, dy = qy[i] - cy, dz = qz[i] - cz;
+      const double dx = rel.x[i] - cx, dy = rel.y[i] - cy, dz = rel.z[i] - cz;
       const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
       out[i] = len - radius;
       const bool away = len > 1e-15;  // on the centre: no direction
