@@ -13,7 +13,7 @@ fclass_add_test_suite(recognizers SOURCES recognizers/no_class_names.cpp recogni
 fclass_add_test_suite(relations SOURCES relations/part_geometry.cpp relations/stability.cpp relations/connected.cpp relations/perpendicular.cpp relations/supports_stably.cpp relations/room_for_sitter.cpp relations/all_connected_to.cpp relations/explains_object.cpp relations/free_space.cpp DEPS fclass::relations)
 fclass_add_test_suite(recognizers_real SOURCES recognizers/real_data.cpp DEPS fclass::recognizers fclass::parts)
 fclass_add_test_suite(report SOURCES report/image.cpp report/bitmap_font.cpp report/depth_image.cpp report/contact_sheet.cpp DEPS fclass::report PNG::PNG)
-fclass_add_test_suite(io SOURCES io/manifest_reader.cpp io/scan_reader.cpp io/pcd_reader.cpp io/lzf.cpp io/ply_reader.cpp io/xyz_reader.cpp DEPS fclass::io ${PCL_LIBRARIES})
+fclass_add_test_suite(io SOURCES io/manifest_reader.cpp io/scan_reader.cpp io/pcd_reader.cpp io/lzf.cpp io/ply_reader.cpp io/xyz_reader.cpp io/scan_stride.cpp DEPS fclass::io ${PCL_LIBRARIES})
 target_include_directories(test_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 fclass_add_test_suite(parts SOURCES parts/part_fitting.cpp parts/quadric_fit.cpp parts/space_oracle.cpp parts/region_merging.cpp parts/point_grid.cpp parts/trimmed_range.cpp parts/strided_sample.cpp parts/least_squares.cpp parts/part_relations.cpp parts/blobs.cpp parts/containers.cpp parts/segment_scan.cpp parts/segmentation_score.cpp parts/real_scans.cpp DEPS fclass::parts)
 fclass_add_test_suite(scanner SOURCES scanner/rng.cpp scanner/triangle_mesh.cpp scanner/mesh_check.cpp scanner/mesh_loader.cpp scanner/ray_caster.cpp scanner/sensor_model.cpp scanner/camera_pose.cpp scanner/range_scanner.cpp DEPS fclass::scanner)

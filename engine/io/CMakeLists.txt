@@ -1,6 +1,7 @@
 fclass_add_module(io
   SOURCES
     scan_reader.cpp
+    scan_stride.cpp
     manifest_reader.cpp
     pcd_reader.cpp
     ply_reader.cpp

@@ -5,37 +5,16 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <string>
 
 #include "engine/core/error.h"
 #include "engine/core/units.h"
 #include "engine/io/pcd_reader.h"
 #include "engine/io/ply_reader.h"
+#include "engine/io/scan_stride.h"
 #include "engine/io/xyz_reader.h"
 
 namespace fclass {
-
-bool ReadOptions::IsValid(std::string* why) const {
-  if (!lengthUnitScale(units)) {
-    if (why) *why = "units: '" + units + "' is not a length unit for scans (m, cm, mm)";
-    return false;
-  }
-  if (max_points == 0) {
-    if (why) *why = "max_points: 0 must be at least 1";
-    return false;
-  }
-  return true;
-}
-
-const Registry<ScanReaderFn>& scanReaders() {
-  static const Registry<ScanReaderFn> registry = [] {
-    Registry<ScanReaderFn> r;
-    r.add("pcd", &readPcd);
-    r.add("ply", &readPly);
-    r.add("xyz", &readXyz);
-    return r;
-  }();
-  return registry;
-}
 
 namespace {
 
@@ -52,6 +31,35 @@ std::string lowerExtension(const std::string& path) {
 }
 
 }  // namespace
+
+bool ReadOptions::IsValid(std::string* why) const {
+  if (!lengthUnitScale(units)) {
+    if (why) *why = "units: '" + units + "' is not a length unit for scans (m, cm, mm)";
+    return false;
+  }
+  if (max_points == 0) {
+    if (why) *why = "max_points: 0 must be at least 1";
+    return false;
+  }
+  if (stride < 1 || stride > kMaxStride) {
+    if (why)
+      *why = "stride: " + std::to_string(stride) + " must be in [1, " + std::to_string(kMaxStride) +
+             "]";
+    return false;
+  }
+  return true;
+}
+
+const Registry<ScanReaderFn>& scanReaders() {
+  static const Registry<ScanReaderFn> registry = [] {
+    Registry<ScanReaderFn> r;
+    r.add("pcd", &readPcd);
+    r.add("ply", &readPly);
+    r.add("xyz", &readXyz);
+    return r;
+  }();
+  return registry;
+}
 
 Scan readScan(const std::string& path, const ReadOptions& options) {
   std::string why;
@@ -121,7 +129,15 @@ Scan readScan(const std::string& path, const ReadOptions& options) {
     if (!scan.labels.empty()) scan.labels.resize(out);
     scan.width = static_cast<int>(out);
   }
-  return scan;
+  if (options.stride == 1) return scan;
+  Scan strided = strideScan(scan, options.stride);
+  if (strided.validCount() == 0) {
+    throw InputError(SourceLocation{path, 0, 0},
+                     "no valid point is left at stride " + std::to_string(options.stride) + " (" +
+                         std::to_string(valid) + " valid of " + std::to_string(scan.points.size()) +
+                         " before)");
+  }
+  return strided;
 }
 
 }  // namespace fclass

@@ -38,3 +38,40 @@ TEST_CASE("ReadOptions::IsValid names the field", "[io]") {
   CHECK_FALSE(opt.IsValid(&why));
   CHECK(why == "max_points: 0 must be at least 1");
 }
+
+TEST_CASE("readScan with a stride reads every stride-th row and column", "[io]") {
+  TempDir dir;
+  // A 4×2 organized grid whose valid points lie in columns 1 and 3 only.
+  const auto odd = dir.write("odd.pcd",
+                             "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                             "COUNT 1 1 1\nWIDTH 4\nHEIGHT 2\nPOINTS 8\nDATA ascii\n"
+                             "nan nan nan\n1 0 1\nnan nan nan\n3 0 1\n"
+                             "nan nan nan\n1 1 1\nnan nan nan\n3 1 2\n");
+  fclass::ReadOptions opt;
+  opt.stride = 1;
+  CHECK(readScan(odd, opt).validCount() == 4);
+  opt.stride = 2;  // columns 0 and 2: only holes
+  REQUIRE_THROWS_WITH(
+      readScan(odd, opt),
+      Contains("odd.pcd: no valid point is left at stride 2 (4 valid of 8 before)"));
+  // Unorganized: every fourth point at stride 2.
+  const auto line = dir.write("line.xyz", "0 0 1\n1 0 1\n2 0 1\n3 0 1\n4 0 1\n5 0 1\n");
+  const fclass::Scan s = readScan(line, opt);
+  REQUIRE(s.points.size() == 2);
+  CHECK(s.points[1].x() == 4);
+  CHECK(s.width == 2);
+  CHECK(s.height == 1);
+}
+
+TEST_CASE("ReadOptions::IsValid bounds the stride", "[io]") {
+  fclass::ReadOptions opt;
+  std::string why;
+  opt.stride = 0;
+  CHECK_FALSE(opt.IsValid(&why));
+  CHECK(why == "stride: 0 must be in [1, 16]");
+  opt.stride = 17;
+  CHECK_FALSE(opt.IsValid(&why));
+  CHECK(why == "stride: 17 must be in [1, 16]");
+  opt.stride = 16;
+  CHECK(opt.IsValid(&why));
+}
