@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -61,4 +62,25 @@ TEST_CASE("fclass batch: a missing manifest or column is exit 2, an unreadable s
   const auto j = nlohmann::json::parse(fclass::test::readFile((d / "r.jsonl").string()));
   CHECK(j["classification"] == "error");
   CHECK(j["error"].get<std::string>().find("missing.pcd") != std::string::npos);
+}
+
+TEST_CASE("fclass batch --stride reads every scan at that stride") {
+  // A Kinect frame of a mug (PCL's test data): a mug at stride 2, a glass at stride 3,
+  // where its handle is too thin to be found (as `fclass classify --stride` says).
+  const fs::path d =
+      fs::temp_directory_path() / ("fclass_test_cli_batch_stride_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const fs::path mug =
+      fs::weakly_canonical(fs::path(FCLASS_SOURCE_DIR) / "../shared/data/real/pcl/tsm_mug.pcd");
+  const std::string manifest = (d / "manifest.csv").string();
+  std::ofstream(manifest) << "file,expected\n" << fs::relative(mug, d).string() << ",mug\n";
+  const auto two = runFclass("batch " + manifest + " --stride 2");
+  const auto three = runFclass("batch " + manifest + " --stride 3");
+  REQUIRE(two.exit_code == 0);
+  REQUIRE(three.exit_code == 0);
+  CHECK(two.out.rfind("accuracy: 1 / 1 = 100.0%", 0) == 0);
+  CHECK(three.out.rfind("accuracy: 0 / 1 = 0.0%", 0) == 0);
+  CHECK(runFclass("batch " + manifest + " --stride 17").exit_code == 2);
+  fs::remove_all(d);
 }

@@ -60,3 +60,18 @@ TEST_CASE("fclass hypotheses: an unknown class or a missing scan exits 2 with on
   r = fclass::test::runFclass("hypotheses " + kMug);
   CHECK(r.exit_code == 2);
 }
+
+TEST_CASE("fclass hypotheses --stride: the handle of a Kinect mug at stride 2, none at 3") {
+  const std::string mug = std::string(FCLASS_SOURCE_DIR) + "/../shared/data/real/pcl/tsm_mug.pcd";
+  const auto two = fclass::test::runFclass("hypotheses " + mug + " --class mug --json --stride 2");
+  const auto three =
+      fclass::test::runFclass("hypotheses " + mug + " --class mug --json --stride 3");
+  REQUIRE(two.exit_code == 0);
+  REQUIRE(three.exit_code == 0);
+  const nlohmann::json j2 = nlohmann::json::parse(two.out), j3 = nlohmann::json::parse(three.out);
+  REQUIRE(j2["parts"]["handle"].size() == 1);
+  CHECK(j2["parts"]["handle"][0]["pattern"] == "two_sided");
+  CHECK(j2["parts"]["handle"][0]["grade"] == 0.942);
+  CHECK(j3["parts"]["handle"].empty());
+  CHECK(j3["parts"]["container"].size() == 1);
+}

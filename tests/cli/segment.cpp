@@ -106,3 +106,22 @@ TEST_CASE("fclass segment says when isolation parted or joined clusters (real Ki
   CHECK(alone.out.find("cluster(s), ") != std::string::npos);
   CHECK(alone.out.find("parted") == std::string::npos);
 }
+
+TEST_CASE("fclass segment and classify --stride process a coarser grid of a real frame") {
+  // A Kinect frame (PCL's test data): at stride 2 a quarter of the object's points remain
+  // and the handle is still its own part; at stride 3 the handle is lost.
+  const std::string mug = std::string(FCLASS_SOURCE_DIR) + "/../shared/data/real/pcl/tsm_mug.pcd";
+  const auto full = runFclass("segment " + mug + " --json");
+  const auto half = runFclass("segment " + mug + " --stride 2 --json");
+  REQUIRE(full.exit_code == 0);
+  REQUIRE(half.exit_code == 0);
+  CHECK(nlohmann::json::parse(full.out)["points"] == 15515);
+  CHECK(nlohmann::json::parse(half.out)["points"] == 3832);
+  const auto classify2 = runFclass("classify " + mug + " --stride 2 --no-timing");
+  CHECK(classify2.out.find("classification: mug (grade 0.92)") != std::string::npos);
+  const auto classify3 = runFclass("classify " + mug + " --stride 3 --no-timing");
+  CHECK(classify3.out.find("classification: glass") != std::string::npos);
+  const auto zero = runFclass("segment " + mug + " --stride 0");
+  CHECK(zero.exit_code == 2);
+  CHECK(zero.err == "fclass: --stride: Value 0 not in range 1 to 16\n");
+}

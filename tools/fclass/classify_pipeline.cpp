@@ -41,6 +41,7 @@ PipelineResult classifyFile(const std::string& path, const ModelLibrary& library
   const auto t0 = std::chrono::steady_clock::now();
   ReadOptions ro;
   ro.units = options.units;
+  ro.stride = options.stride;
   const Scan scan = readScan(path, ro);
   out.read_ms = msSince(t0);
 

@@ -14,6 +14,7 @@ namespace fclass::cli {
 struct PipelineOptions {
   std::string units = "m";    ///< length unit of the scan file
   std::string up = "ground";  ///< "ground" or X,Y,Z in the sensor frame
+  int stride = 1;             ///< ReadOptions::stride
   SearchOptions search;
   std::vector<std::string> only;  ///< classes to verify (empty: all)
   std::string trace;              ///< file for the verification trees (empty: none)

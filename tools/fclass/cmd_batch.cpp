@@ -1,4 +1,4 @@
-// `fclass batch MANIFEST.csv [--out RESULTS.jsonl] [--summary-json FILE] [--jobs N]
+// `fclass batch MANIFEST.csv [--out RESULTS.jsonl] [--summary-json FILE] [--jobs N] [--stride N]
 // [--classes DIR] [--patterns DIR] [--only C,…] [--order …] [--no-whole-object-test]`:
 // classifies every scan of a manifest (columns file, expected, units, up; `file`
 // relative to the manifest), shows progress on stderr, prints the accuracy and a
@@ -21,6 +21,7 @@
 #include "engine/io/manifest_reader.h"
 #include "tools/fclass/classify_pipeline.h"
 #include "tools/fclass/commands.h"
+#include "tools/fclass/stride_option.h"
 #include "tools/fclass/verification_args.h"
 
 namespace fclass::cli {
@@ -30,6 +31,7 @@ struct BatchArgs {
   std::string manifest;
   std::string out, summary_json;
   int jobs = 1;
+  int stride = 1;
   VerificationArgs verification;
 };
 
@@ -69,6 +71,7 @@ void runBatch(const BatchArgs& a) {
   const Manifest m = readManifest(a.manifest, {"file", "expected"});
   const ModelLibrary library = a.verification.loadLibrary();
   PipelineOptions base;
+  base.stride = a.stride;
   a.verification.applyTo(base);
 
   std::vector<RowResult> results(m.rows.size());
@@ -158,6 +161,7 @@ void addBatchCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "write one JSON line per scan");
   cmd->add_option("--summary-json", args->summary_json, "write accuracy and confusion as JSON");
   cmd->add_option("--jobs", args->jobs, "scans classified in parallel (default 1)");
+  addStrideOption(*cmd, args->stride);
   args->verification.addTo(*cmd);
   cmd->callback([args] { runBatch(*args); });
 }

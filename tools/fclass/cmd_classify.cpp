@@ -1,5 +1,5 @@
-// `fclass classify SCAN [--json] [--units m|cm|mm] [--up ground|X,Y,Z] [--classes DIR]
-// [--patterns DIR] [--only CLASS,…] [--order probabilistic|arbitrary]
+// `fclass classify SCAN [--json] [--units m|cm|mm] [--up ground|X,Y,Z] [--stride N]
+// [--classes DIR] [--patterns DIR] [--only CLASS,…] [--order probabilistic|arbitrary]
 // [--no-whole-object-test] [--trace FILE] [--max-expansions N] [--no-timing]`:
 // the main job (DESIGN.md, command line).
 #include <algorithm>
@@ -16,6 +16,7 @@
 #include "engine/search/classifier.h"
 #include "tools/fclass/classify_pipeline.h"
 #include "tools/fclass/commands.h"
+#include "tools/fclass/stride_option.h"
 #include "tools/fclass/verification_args.h"
 
 namespace fclass::cli {
@@ -26,6 +27,7 @@ struct ClassifyArgs {
   bool json = false;
   std::string units = "m";
   std::string up = "ground";
+  int stride = 1;
   VerificationArgs verification;
   std::string trace;
   std::size_t max_expansions = SearchOptions{}.max_expansions;
@@ -43,6 +45,7 @@ void runClassify(const ClassifyArgs& a) {
   PipelineOptions options;
   options.units = a.units;
   options.up = a.up;
+  options.stride = a.stride;
   a.verification.applyTo(options);
   options.search.max_expansions = a.max_expansions;
   options.trace = a.trace;
@@ -75,6 +78,7 @@ void addClassifyCommand(CLI::App& app) {
       ->check(CLI::IsMember({"m", "cm", "mm"}));
   cmd->add_option("--up", args->up,
                   "'ground' (find the support plane) or X,Y,Z in the sensor frame");
+  addStrideOption(*cmd, args->stride);
   args->verification.addTo(*cmd);
   cmd->add_option("--trace", args->trace,
                   "write the verification trees (JSON, or Graphviz DOT for *.dot)");

@@ -1,8 +1,8 @@
 // `fclass hypotheses SCAN --class NAME [--json] [--verbose] [--classes DIR]
-// [--patterns DIR] [--units m|cm|mm] [--up ground|X,Y,Z]`: for every functional part of
-// one class, the hypotheses its recognizer proposes on the scan, best first (no search,
-// no cues beyond the ground). For inspecting and tuning recognizers and class files
-// (DESIGN.md, command line). --verbose adds the rejected hypotheses with their reasons.
+// [--patterns DIR] [--units m|cm|mm] [--up ground|X,Y,Z] [--stride N]`: for every functional part
+// of one class, the hypotheses its recognizer proposes on the scan, best first (no search, no cues
+// beyond the ground). For inspecting and tuning recognizers and class files (DESIGN.md, command
+// line). --verbose adds the rejected hypotheses with their reasons.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -18,6 +18,7 @@
 #include "engine/recognizers/builtin_catalog.h"
 #include "engine/recognizers/recognizer.h"
 #include "tools/fclass/commands.h"
+#include "tools/fclass/stride_option.h"
 
 namespace fclass::cli {
 namespace {
@@ -30,6 +31,7 @@ struct HypothesesArgs {
   std::string classes_dir, patterns_dir;
   std::string units = "m";
   std::string up = "ground";
+  int stride = 1;
 };
 
 double round3(double v) { return std::round(v * 1000) / 1000; }
@@ -71,6 +73,7 @@ void runHypotheses(const HypothesesArgs& a) {
 
   ReadOptions ro;
   ro.units = a.units;
+  ro.stride = a.stride;
   const Scan scan = readScan(a.scan, ro);
   SegmentOptions so;
   so.lowlevel.up = parseUpVector(a.up);
@@ -136,6 +139,7 @@ void addHypothesesCommand(CLI::App& app) {
       ->check(CLI::IsMember({"m", "cm", "mm"}));
   cmd->add_option("--up", args->up,
                   "'ground' (find the support plane) or X,Y,Z in the sensor frame");
+  addStrideOption(*cmd, args->stride);
   cmd->callback([args] { runHypotheses(*args); });
 }
 

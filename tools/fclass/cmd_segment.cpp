@@ -1,5 +1,5 @@
 // `fclass segment SCAN [--json] [--ply OUT.ply] [--png OUT.png] [--units m|cm|mm]
-// [--up ground|X,Y,Z]`: primitive parts of one scan (DESIGN.md, command line).
+// [--up ground|X,Y,Z] [--stride N]`: primitive parts of one scan (DESIGN.md, command line).
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -13,6 +13,7 @@
 #include "engine/report/segmentation_png.h"
 #include "engine/report/segmentation_table.h"
 #include "tools/fclass/commands.h"
+#include "tools/fclass/stride_option.h"
 
 namespace fclass::cli {
 namespace {
@@ -23,11 +24,13 @@ struct SegmentArgs {
   std::string ply, png;
   std::string units = "m";
   std::string up = "ground";
+  int stride = 1;
 };
 
 void runSegment(const SegmentArgs& a) {
   ReadOptions ro;
   ro.units = a.units;
+  ro.stride = a.stride;
   SegmentOptions so;
   so.lowlevel.up = parseUpVector(a.up);
   const Scan scan = readScan(a.scan, ro);
@@ -58,6 +61,7 @@ void addSegmentCommand(CLI::App& app) {
       ->check(CLI::IsMember({"m", "cm", "mm"}));
   cmd->add_option("--up", args->up,
                   "'ground' (find the support plane) or X,Y,Z in the sensor frame");
+  addStrideOption(*cmd, args->stride);
   cmd->callback([args] { runSegment(*args); });
 }
 
