@@ -5,7 +5,9 @@
 // (engine/parts/segmentation_score.h) with totals over all labelled scans.
 //
 // Usage: fclass-segbench [SCAN ...] [--manifest MANIFEST.csv] [--png DIR] [--ply DIR]
-//                        [--tolerance T] [--json OUT.json]
+//                        [--tolerance T] [--json OUT.json] [--stride N]
+// --stride N segments every N-th row and column of each scan (`fclass segment --stride`),
+// scored against the labels of the pixels it keeps.
 // Manifest columns used: file (relative to the manifest), units, up (ground | X,Y,Z),
 // notes (labels named "floor" in `parts=` are no object part and are not scored).
 #include <chrono>
@@ -60,6 +62,7 @@ std::vector<Job> readManifest(const std::string& path) {
 int main(int argc, char** argv) {
   std::vector<Job> jobs;
   std::string png_dir, ply_dir, json_out;
+  int stride = 1;
   fclass::SegmentationScoreOptions score_opt;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -76,6 +79,8 @@ int main(int argc, char** argv) {
         ply_dir = next();
       } else if (a == "--json") {
         json_out = next();
+      } else if (a == "--stride") {
+        stride = std::stoi(next());
       } else if (a == "--tolerance") {
         score_opt.tolerance = std::stod(next());
       } else if (!a.empty() && a[0] == '-') {
@@ -86,6 +91,10 @@ int main(int argc, char** argv) {
     }
     if (jobs.empty())
       throw fclass::InputError("usage: fclass-segbench [SCAN ...] [--manifest CSV]");
+    fclass::ReadOptions check;
+    check.stride = stride;
+    std::string why;
+    if (!check.IsValid(&why)) throw fclass::InputError(why);
   } catch (const std::exception& e) {
     std::cerr << "fclass-segbench: " << e.what() << "\n";
     return 2;
@@ -101,6 +110,7 @@ int main(int argc, char** argv) {
     try {
       fclass::ReadOptions ro;
       ro.units = job.units;
+      ro.stride = stride;
       const fclass::Scan scan = fclass::readScan(job.path, ro);
       fclass::SegmentOptions so;
       so.lowlevel.up = fclass::parseUpVector(job.up);
