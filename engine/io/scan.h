@@ -23,6 +23,9 @@ struct Scan {
   /// the file has none, otherwise one entry per point, -1 for "no part" or holes.
   std::vector<std::int32_t> labels;
   std::string source;  ///< file the scan came from (for messages), may be empty
+  /// Sensor pixels per point along each grid axis: 1 for a scan as the sensor took it,
+  /// N for every N-th row and column of it (strideScan).
+  int stride = 1;
 
   bool organized() const {
     return height > 1 && static_cast<size_t>(width) * height == points.size();

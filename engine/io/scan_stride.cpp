@@ -11,6 +11,7 @@ Scan strideScan(const Scan& scan, int stride) {
   Scan out;
   out.sensor_origin = scan.sensor_origin;
   out.source = scan.source;
+  out.stride = scan.stride * stride;
   const bool labelled = !scan.labels.empty();
   auto keep = [&](std::size_t i) {
     out.points.push_back(scan.points[i]);

@@ -9,8 +9,8 @@ namespace fclass {
 /// (stride·v, stride·u) of `scan` (width and height ⌈W/stride⌉ × ⌈H/stride⌉), so the
 /// result is still a projective grid, of focal length f/stride. Unorganized: every
 /// stride²-th point from the first, the same reduction. Points (metres, sensor frame),
-/// holes, labels, sensor origin and source are kept as they are; stride 1 returns a copy.
-/// `stride` must be at least 1.
+/// holes, labels, sensor origin and source are kept as they are, and the result's
+/// `stride` is scan.stride · stride; stride 1 returns a copy. `stride` must be at least 1.
 Scan strideScan(const Scan& scan, int stride);
 
 }  // namespace fclass

@@ -91,9 +91,22 @@ bool SegmentOptions::IsValid(std::string* why) const {
   return true;
 }
 
-SegmentedScan segmentScan(const Scan& scan, const SegmentOptions& o) {
+SegmentOptions SegmentOptions::forStride(int stride) const {
+  if (stride <= 1) return *this;
+  auto scaled = [stride](int count) {
+    return std::max(1, static_cast<int>(std::lround(static_cast<double>(count) / stride)));
+  };
+  SegmentOptions out = *this;
+  out.lowlevel.min_cluster_points = scaled(lowlevel.min_cluster_points);
+  out.lowlevel.min_region_points = scaled(lowlevel.min_region_points);
+  out.merge.min_part_points = scaled(merge.min_part_points);
+  return out;
+}
+
+SegmentedScan segmentScan(const Scan& scan, const SegmentOptions& options) {
   std::string why;
-  if (!o.IsValid(&why)) throw InputError(why);
+  if (!options.IsValid(&why)) throw InputError(why);
+  const SegmentOptions o = options.forStride(scan.stride);
   const auto t_start = Clock::now();
   SegmentedScan s;
   s.source = scan.source;

@@ -32,9 +32,16 @@ struct SegmentOptions {
 
   /// False with a one-line reason naming the field, its value and the bound.
   bool IsValid(std::string* why) const;
+  /// These options for a scan read at `stride` (Scan::stride): the point-count
+  /// thresholds lowlevel.min_cluster_points, lowlevel.min_region_points and
+  /// merge.min_part_points, which are for the sensor's resolution, divided by the stride
+  /// (rounded, at least 1): a stick a few pixels wide keeps about 1/stride of its points,
+  /// a compact speck of noise 1/stride². Unchanged for stride ≤ 1.
+  SegmentOptions forStride(int stride) const;
 };
 
 /// Segments `scan` (sensor frame, metres) into primitive parts in the object frame.
+/// On a scan read at a stride (Scan::stride > 1) it uses options.forStride(scan.stride).
 /// Throws InputError for invalid options or a scan with no object. Deterministic: the
 /// same scan and options give the same result (timing aside).
 SegmentedScan segmentScan(const Scan& scan, const SegmentOptions& options = {});

@@ -108,15 +108,18 @@ TEST_CASE("fclass segment says when isolation parted or joined clusters (real Ki
 }
 
 TEST_CASE("fclass segment and classify --stride process a coarser grid of a real frame") {
-  // A Kinect frame (PCL's test data): at stride 2 a quarter of the object's points remain
-  // and the handle is still its own part; at stride 3 the handle is lost.
+  // A Kinect frame (PCL's test data): at stride 2 a quarter of the points remain and the
+  // handle is still its own part; at stride 3 the handle is lost.
   const std::string mug = std::string(FCLASS_SOURCE_DIR) + "/../shared/data/real/pcl/tsm_mug.pcd";
   const auto full = runFclass("segment " + mug + " --json");
   const auto half = runFclass("segment " + mug + " --stride 2 --json");
   REQUIRE(full.exit_code == 0);
   REQUIRE(half.exit_code == 0);
   CHECK(nlohmann::json::parse(full.out)["points"] == 15515);
-  CHECK(nlohmann::json::parse(half.out)["points"] == 3832);
+  CHECK(nlohmann::json::parse(half.out)["points"] == 3879);
+  // The same five parts (the thresholds in points are divided by the stride).
+  CHECK(nlohmann::json::parse(full.out)["primitives"].size() == 5);
+  CHECK(nlohmann::json::parse(half.out)["primitives"].size() == 5);
   const auto classify2 = runFclass("classify " + mug + " --stride 2 --no-timing");
   CHECK(classify2.out.find("classification: mug (grade 0.92)") != std::string::npos);
   const auto classify3 = runFclass("classify " + mug + " --stride 3 --no-timing");

@@ -38,11 +38,14 @@ TEST_CASE("strideScan keeps every stride-th row and column of a grid", "[io]") {
   CHECK(d.validCount() == 5);
   CHECK(d.sensor_origin == Eigen::Vector3f(0.5f, 0.25f, 0));
   CHECK(d.source == "grid");
+  CHECK(d.stride == 2);
+  CHECK(fclass::strideScan(d, 2).stride == 4);  // strides compose
   // Stride 3 on a 7×7 grid: rows and columns 0, 3, 6.
   const fclass::Scan e = fclass::strideScan(grid(7, 7), 3);
   CHECK(e.width == 3);
   CHECK(e.height == 3);
   CHECK(e.labels == std::vector<std::int32_t>{0, 3, 6, 30, 33, 36, 60, 63, 66});
+  CHECK(e.stride == 3);
 }
 
 TEST_CASE("strideScan keeps every stride²-th point of an unorganized scan", "[io]") {
@@ -65,5 +68,6 @@ TEST_CASE("strideScan at stride 1 is the scan itself and below 1 is refused", "[
   CHECK(d.labels == s.labels);
   CHECK(d.width == 4);
   CHECK(d.height == 3);
+  CHECK(d.stride == 1);
   REQUIRE_THROWS_AS(fclass::strideScan(s, 0), std::invalid_argument);
 }

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "engine/core/error.h"
+#include "engine/io/scan_stride.h"
 #include "tests/parts/mug_scene.h"
 
 using Catch::Detail::Approx;
@@ -81,6 +82,43 @@ TEST_CASE("a ray-cast mug: body one deformed plate in a container, handle its ow
     REQUIRE(r != nullptr);
     CHECK(r->min_distance < 0.03);
   }
+}
+
+TEST_CASE("options for a strided scan divide the point-count thresholds by the stride") {
+  const SegmentOptions o;
+  const SegmentOptions two = o.forStride(2), huge = o.forStride(1000);
+  CHECK(two.lowlevel.min_cluster_points == (o.lowlevel.min_cluster_points + 1) / 2);
+  CHECK(two.lowlevel.min_region_points == (o.lowlevel.min_region_points + 1) / 2);
+  CHECK(two.merge.min_part_points == (o.merge.min_part_points + 1) / 2);
+  CHECK(two.lowlevel.normal_min_window == o.lowlevel.normal_min_window);  // px stay px
+  CHECK(two.merge.max_fit_points == o.merge.max_fit_points);
+  CHECK(huge.lowlevel.min_cluster_points == 1);
+  CHECK(o.forStride(1).lowlevel.min_cluster_points == o.lowlevel.min_cluster_points);
+}
+
+TEST_CASE("a ray-cast mug read at stride 2: the handle is still its own part") {
+  std::vector<int> labels;
+  const Scan full = renderMug(kinectMug(), &labels);
+  Scan half = strideScan(full, 2);
+  REQUIRE(half.stride == 2);
+  std::vector<int> half_labels;
+  for (int v = 0; v < full.height; v += 2)
+    for (int u = 0; u < full.width; u += 2) half_labels.push_back(labels[v * full.width + u]);
+  const SegmentedScan s = segmentScan(half);
+  const int outer = partOfLabel(s, half_labels, kOuter);
+  const int handle = partOfLabel(s, half_labels, kHandle);
+  REQUIRE(outer >= 0);
+  REQUIRE(handle >= 0);
+  CHECK(handle != outer);
+  REQUIRE(s.containers.size() >= 1);
+  CHECK(s.containers[0].parts[0] == outer);
+  // The same grid taken for a sensor's own (stride 1) keeps the full-resolution
+  // thresholds, under which the handle is lost.
+  half.stride = 1;
+  const SegmentedScan as_sensor = segmentScan(half);
+  CHECK(s.parts.size() == 3);
+  CHECK(as_sensor.parts.size() == 2);
+  CHECK(partOfLabel(as_sensor, half_labels, kHandle) == -1);
 }
 
 TEST_CASE("segmentation is deterministic") {
