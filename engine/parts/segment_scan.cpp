@@ -112,6 +112,7 @@ SegmentedScan segmentScan(const Scan& scan, const SegmentOptions& options) {
   s.source = scan.source;
   s.grid_width = scan.width;
   s.grid_height = scan.height;
+  s.stride = scan.stride;
 
   const LowLevelResult ll = runLowLevel(scan, o.lowlevel);
   s.timing.ground = ll.timing.support_plane_ms;

@@ -56,6 +56,7 @@ struct SegmentedScan {
 
   int grid_width = 0;   ///< Scan::width (for pixel = scan_index % width)
   int grid_height = 0;  ///< Scan::height (1 if unorganized)
+  int stride = 1;       ///< Scan::stride: sensor pixels per grid step (strideScan)
 
   /// Rigid transform taking sensor-frame points (metres) to the object frame.
   Eigen::Isometry3d sensor_to_object = Eigen::Isometry3d::Identity();

@@ -101,6 +101,7 @@ nlohmann::json segmentationToJson(const SegmentedScan& s) {
   j["clusters"] = cluster_points;
   j["isolation"] = {{"parted_at_seams", s.clusters_parted},
                     {"joined_across_occluders", s.clusters_joined}};
+  j["grid"] = {{"width", s.grid_width}, {"height", s.grid_height}, {"stride", s.stride}};
   j["points"] = s.points.size();
   nlohmann::json prims = nlohmann::json::array();
   for (size_t i = 0; i < s.parts.size(); ++i)

@@ -23,9 +23,10 @@ std::string segmentationTable(const SegmentedScan& s) {
     refined += (refined.empty() ? "" : ", ") + std::to_string(s.clusters_joined) +
                " piece(s) cut off by an occluder joined";
   if (!refined.empty()) refined = " (" + refined + ")";
-  line("%s: ground %s, %d cluster(s)%s, %d object points, %zu parts\n",
+  const std::string at_stride = s.stride > 1 ? " at stride " + std::to_string(s.stride) : "";
+  line("%s: ground %s, %d cluster(s)%s, %d object points%s, %zu parts\n",
        s.source.empty() ? "scan" : s.source.c_str(), s.ground.found ? "found" : "NOT found",
-       s.cluster_count, refined.c_str(), obj, s.parts.size());
+       s.cluster_count, refined.c_str(), obj, at_stride.c_str(), s.parts.size());
   line("%4s %-5s %3s %6s %20s %8s %7s %5s %-9s %7s %13s\n", "id", "label", "cl", "points",
        "extents cm", "area cm2", "deform", "conv", "quadric", "r cm", "z cm");
   for (size_t i = 0; i < s.parts.size(); ++i) {

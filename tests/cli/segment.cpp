@@ -117,6 +117,13 @@ TEST_CASE("fclass segment and classify --stride process a coarser grid of a real
   REQUIRE(half.exit_code == 0);
   CHECK(nlohmann::json::parse(full.out)["points"] == 15515);
   CHECK(nlohmann::json::parse(half.out)["points"] == 3879);
+  CHECK(nlohmann::json::parse(full.out)["grid"] ==
+        nlohmann::json({{"width", 640}, {"height", 480}, {"stride", 1}}));
+  CHECK(nlohmann::json::parse(half.out)["grid"] ==
+        nlohmann::json({{"width", 320}, {"height", 240}, {"stride", 2}}));
+  CHECK(runFclass("segment " + mug + " --stride 2")
+            .out.find("tsm_mug.pcd: ground found, 2 cluster(s), 3832 object points at stride 2, 5 "
+                      "parts\n") != std::string::npos);
   // The same five parts (the thresholds in points are divided by the stride).
   CHECK(nlohmann::json::parse(full.out)["primitives"].size() == 5);
   CHECK(nlohmann::json::parse(half.out)["primitives"].size() == 5);
