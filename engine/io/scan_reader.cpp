@@ -16,22 +16,6 @@
 
 namespace fclass {
 
-namespace {
-
-/// Largest plausible coordinate magnitude after scaling to metres: anything beyond is
-/// a file whose field types or units are wrong.
-constexpr double kMaxCoordinate = 1e5;
-
-std::string lowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-}  // namespace
-
 bool ReadOptions::IsValid(std::string* why) const {
   if (!lengthUnitScale(units)) {
     if (why) *why = "units: '" + units + "' is not a length unit for scans (m, cm, mm)";
@@ -60,6 +44,22 @@ const Registry<ScanReaderFn>& scanReaders() {
   }();
   return registry;
 }
+
+namespace {
+
+/// Largest plausible coordinate magnitude after scaling to metres: anything beyond is
+/// a file whose field types or units are wrong.
+constexpr double kMaxCoordinate = 1e5;
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
 
 Scan readScan(const std::string& path, const ReadOptions& options) {
   std::string why;

@@ -62,7 +62,7 @@ std::vector<Job> readManifest(const std::string& path) {
 int main(int argc, char** argv) {
   std::vector<Job> jobs;
   std::string png_dir, ply_dir, json_out;
-  int stride = 1;
+  fclass::ReadOptions read_options;  // --stride; units come from each job
   fclass::SegmentationScoreOptions score_opt;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
       } else if (a == "--json") {
         json_out = next();
       } else if (a == "--stride") {
-        stride = std::stoi(next());
+        read_options.stride = std::stoi(next());
       } else if (a == "--tolerance") {
         score_opt.tolerance = std::stod(next());
       } else if (!a.empty() && a[0] == '-') {
@@ -91,10 +91,8 @@ int main(int argc, char** argv) {
     }
     if (jobs.empty())
       throw fclass::InputError("usage: fclass-segbench [SCAN ...] [--manifest CSV]");
-    fclass::ReadOptions check;
-    check.stride = stride;
     std::string why;
-    if (!check.IsValid(&why)) throw fclass::InputError(why);
+    if (!read_options.IsValid(&why)) throw fclass::InputError(why);
   } catch (const std::exception& e) {
     std::cerr << "fclass-segbench: " << e.what() << "\n";
     return 2;
@@ -108,9 +106,8 @@ int main(int argc, char** argv) {
   for (const Job& job : jobs) {
     const std::string name = std::filesystem::path(job.path).filename().string();
     try {
-      fclass::ReadOptions ro;
+      fclass::ReadOptions ro = read_options;
       ro.units = job.units;
-      ro.stride = stride;
       const fclass::Scan scan = fclass::readScan(job.path, ro);
       fclass::SegmentOptions so;
       so.lowlevel.up = fclass::parseUpVector(job.up);
