@@ -240,6 +240,15 @@ SupportPlane findSupportPlane(const Scan& scan, const std::vector<float>& ranges
       }
     }
     const double scale = static_cast<double>(n_valid) / static_cast<double>(m);
+    // A small object far away (a cup at 2.5 m: a few hundred of 300 000 pixels) can fall
+    // between the subsample's points: before calling the plane empty, count what lies
+    // above it over every valid point.
+    if (cand.above * scale < options.min_cluster_points) {
+      double above_all = 0;
+      for (int i : valid)
+        above_all += cand.plane.height(scan.points[i]) > planeBand(options, ranges[i]) ? 1 : 0;
+      cand.above = static_cast<int>(std::ceil(above_all / scale));
+    }
     const double angle = std::acos(std::clamp(cand.plane.n.dot(reference), -1.0, 1.0));
     const double off_plane = static_cast<double>(m - in_band);
     std::ostringstream why;
