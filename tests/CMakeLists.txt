@@ -16,6 +16,7 @@ fclass_add_test_suite(report SOURCES report/image.cpp report/bitmap_font.cpp rep
 fclass_add_test_suite(io SOURCES io/manifest_reader.cpp io/scan_reader.cpp io/pcd_reader.cpp io/lzf.cpp io/ply_reader.cpp io/xyz_reader.cpp io/scan_stride.cpp DEPS fclass::io ${PCL_LIBRARIES})
 target_include_directories(test_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 fclass_add_test_suite(parts SOURCES parts/part_fitting.cpp parts/quadric_fit.cpp parts/space_oracle.cpp parts/region_merging.cpp parts/point_grid.cpp parts/trimmed_range.cpp parts/strided_sample.cpp parts/least_squares.cpp parts/part_relations.cpp parts/blobs.cpp parts/containers.cpp parts/segment_scan.cpp parts/segmentation_score.cpp parts/real_scans.cpp DEPS fclass::parts)
+fclass_add_test_suite(parts_scanned SOURCES parts/scanned_containers.cpp DEPS fclass::parts fclass::scanner fclass::synth)
 fclass_add_test_suite(scanner SOURCES scanner/rng.cpp scanner/triangle_mesh.cpp scanner/mesh_check.cpp scanner/mesh_loader.cpp scanner/ray_caster.cpp scanner/sensor_model.cpp scanner/camera_pose.cpp scanner/range_scanner.cpp DEPS fclass::scanner)
 fclass_add_test_suite(io_writer SOURCES io/pcd_writer.cpp DEPS fclass::io ${PCL_LIBRARIES})
 target_include_directories(test_io_writer SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

@@ -82,6 +82,24 @@ std::vector<Eigen::Vector3d> gather(const std::vector<Eigen::Vector3d>& points,
   return out;
 }
 
+/// True when the concave `inner` surface (points) looks like the inside of an open
+/// container around `axis` through `origin` of the given `height`: a wall (its points
+/// crowd toward the largest radius) or a deep inside (it reaches far below the rim).
+bool seenThroughOpening(const std::vector<Eigen::Vector3d>& inner, const Eigen::Vector3d& origin,
+                        const Eigen::Vector3d& axis, double height, const ContainerOptions& o) {
+  std::vector<double> radii;
+  radii.reserve(inner.size());
+  for (const auto& p : inner) {
+    Eigen::Vector3d d = p - origin;
+    d -= d.dot(axis) * axis;
+    radii.push_back(d.norm());
+  }
+  const double r95 = percentile(radii, 0.95);
+  if (r95 > 0 && percentile(radii, 0.10) >= o.opening_min_wall_ratio * r95) return true;
+  const std::vector<double> h = heights(inner, origin, axis);
+  return percentile(h, 0.95) - percentile(h, 0.05) >= o.opening_min_depth_fraction * height;
+}
+
 }  // namespace
 
 std::vector<Container> findContainers(const std::vector<PrimitivePart>& parts,
@@ -143,6 +161,9 @@ std::vector<Container> findContainers(const std::vector<PrimitivePart>& parts,
         const double tol = std::max(
             o.rim_band_min, o.rim_top_tolerance * (std::max(top_outer, top_inner) - bottom));
         if (std::abs(top_outer - top_inner) > tol) continue;
+        if (!seenThroughOpening(gather(points, inner.point_indices), origin, axis,
+                                top_outer - bottom, o))
+          continue;
       }
       fitAperture(c, gather(points, idx), origin, axis, radius, o);
       c.outer_radius = radius > 0 ? radius : c.aperture_radius;

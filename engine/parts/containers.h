@@ -27,6 +27,14 @@ struct ContainerOptions {
   double rim_top_tolerance = 0.15;
   /// The inner surface's largest extent is at least this fraction of the outer's.
   double min_inner_extent_ratio = 0.3;
+  /// Evidence of an opening (the inner surface is seen *through* an aperture, not a closed
+  /// lid or an upturned base): either the inner surface is a wall, its points at least
+  /// this ratio of the 95th-percentile radius from the axis at their 10th percentile (a
+  /// uniformly seen disc gives sqrt(0.1/0.95) = 0.32; a wall seen through the rim ~0.7-1),
+  /// or it reaches down at least this fraction of the container's height (a base recessed
+  /// inside its foot ring or a domed lid stays within ~1 cm, a tenth of a cup's height).
+  double opening_min_wall_ratio = 0.6;
+  double opening_min_depth_fraction = 0.5;
   /// Single cylindrical parts are containers only when their axis is within this angle
   /// of the up direction (deg): an opening is looked for at the upper end.
   double single_max_tilt_deg = 35;

@@ -105,3 +105,29 @@ TEST_CASE("flat plates make no container") {
   a.point_indices = {0, 1, 2, 3};
   CHECK(findContainers({a}, {}, pts, nullptr).empty());
 }
+
+TEST_CASE("a shallow concave disc on top of a cylinder is a closed base, not an opening") {
+  // An upturned cup: its base, recessed 6 mm inside the foot ring, is what the sensor
+  // sees on top. The disc is concave and deformed like an inside, but it is neither a
+  // wall (its points fill the disc to the centre) nor deep (6 mm of a 10 cm height).
+  MugScene m;
+  m.handle = false;
+  Rendered r = render(m);
+  const PrimitivePart outer = part(r, kOuter, 0);
+  std::vector<int> disc;
+  for (double x = -0.035; x <= 0.035; x += 0.002)
+    for (double y = -0.035; y <= 0.035; y += 0.002) {
+      const double rho2 = (x * x + y * y) / (0.035 * 0.035);
+      if (rho2 > 1) continue;
+      disc.push_back(static_cast<int>(r.points.size()));
+      r.points.emplace_back(x, y, m.height - 0.006 * (1 - rho2));
+    }
+  PrimitivePart base = fitPart(r.points, disc, r.sensor);
+  base.id = 1;
+  REQUIRE(base.deformed);
+  REQUIRE(base.convexity == -1);
+  const std::vector<PartRelation> rel = {
+      relateParts(outer, base, r.points, Connection::kConnected, 40)};
+  for (const Container& c : findContainers({outer, base}, rel, r.points, nullptr))
+    CHECK(c.parts.size() == 1);
+}

@@ -101,8 +101,8 @@ MugResult runMug(const std::string& file, const std::map<std::string, std::strin
 /// widened for one miniature.
 const std::map<std::string, std::string> kOutsideMugDimensions = {
     {"cad/cup_coffee_saucer.pcd",
-     "a miniature cup: the container is 4.1 cm tall, below the mug class's height range "
-     "[5, 7, 15, 20] cm, and the handle's grasp length is 1.6 cm, below [2.5, 4, 12, 15] cm "
+     "a miniature cup, filled: the coffee surface 7 mm below its rim is a closed top to the "
+     "sensor, and the handle's grasp length is 1.6 cm, below [2.5, 4, 12, 15] cm "
      "(its loop leaves no room for a finger); the handle itself is one part"},
 };
 
@@ -120,9 +120,10 @@ TEST_CASE("real data: mugs with a visible handle have container and handle above
       if (kOutsideMugDimensions.count(key)) {
         INFO(kOutsideMugDimensions.at(key));
         CHECK_FALSE(ok);
-        // Rejected for its measured size, not for a segmentation failure.
-        REQUIRE_FALSE(r.containers.empty());
-        CHECK(r.containers[0].rejection.find("height = 0.041 m outside") != std::string::npos);
+        // Its model is filled: a flat coffee surface 7 mm below the rim, inside a 4.1 cm
+        // cup, is what the sensor sees on top, which is no evidence of an opening
+        // (engine/parts/containers.h), so there is no container hypothesis at all.
+        CHECK(r.containers.empty());
         bool short_handle = false;
         for (const Hypothesis& h : r.handles)
           short_handle = short_handle ||
