@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/core/depth_noise.h"
 #include "engine/parts/primitive_part.h"
 
 namespace fclass {
@@ -75,6 +76,8 @@ struct SegmentedScan {
   std::vector<Blob> blobs;
   std::vector<Container> containers;
   SegmentTiming timing;
+  /// The sensor's depth noise (SegmentOptions::depth_noise).
+  DepthNoise depth_noise;
 
   /// The relation of parts a and b (any order), nullptr when none was recorded.
   const PartRelation* relation(int a, int b) const {
@@ -88,6 +91,11 @@ struct SegmentedScan {
   double removedHeightAt(const Eigen::Vector3d& p) const {
     const double r2 = (p - sensor_origin).squaredNorm();
     return ground.removed_base + ground.removed_factor * r2;
+  }
+  /// m: the depth noise (one standard deviation along the ray) at the object-frame point
+  /// `p` (m), from its range to the sensor.
+  double noiseAt(const Eigen::Vector3d& p) const {
+    return depth_noise.sigma((p - sensor_origin).norm());
   }
   /// Object-frame points of one part.
   std::vector<Eigen::Vector3d> partPoints(int part) const {

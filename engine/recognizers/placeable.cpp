@@ -15,7 +15,8 @@
 // unseen samples lower the grade by at most half (free_space.h).
 // Cues read: attachment (the surface must be connected to those parts — gap ≤
 // max_attachment_gap or an occluded adjacency — and must not use them); support_top
-// (every contact point of the support must lie within max_attachment_gap of the surface).
+// (every contact point of the support must lie within max_attachment_gap of the surface,
+// plus twice the depth noise at the point's range).
 // Cues written: supported_surface (parts, centre, upward normal, value = centre height)
 // and attachment (parts).
 #include "engine/recognizers/placeable.h"
@@ -107,10 +108,15 @@ Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
   }
   if (const Cue* top = call.cues.find(cues::kSupportTop)) {
     for (const Eigen::Vector3d& q : top->points) {
+      // The contact point and the surface are both measured along rays: their distance
+      // carries the depth noise of two readings (sqrt(2) sigma); two sigma of range
+      // covers it (a chair's seat-to-leg joint read at 3.5 m is ~3 cm off at 1 sigma).
+      const double allowed = gap + 2 * scan.noiseAt(q);
       const double d = distanceToParts(scan, q, ids);
-      if (!b.require(d <= gap, "a contact point of the support is " +
-                                   formatSi(d, Dimension::kLength) + " from the surface (at most " +
-                                   formatSi(gap, Dimension::kLength) + ")"))
+      if (!b.require(d <= allowed, "a contact point of the support is " +
+                                       formatSi(d, Dimension::kLength) +
+                                       " from the surface (at most " +
+                                       formatSi(allowed, Dimension::kLength) + ")"))
         break;
     }
   }

@@ -210,3 +210,27 @@ TEST_CASE("placeable: the seat height range in the class file decides which seat
   CHECK(raised_why == "height_above_ground = 0.450 m outside trapezoid[0.7, 0.8, 1, 1.1] m");
   fs::remove_all(dir);
 }
+
+TEST_CASE("placeable: contact points of the support may lie off the surface by the depth noise") {
+  // A seat 0.45 m up and a support whose top was measured 5 cm below it (a leg-to-seat
+  // joint read by a Kinect at 3.5 m, where one sigma of depth is 1.8 cm).
+  Fixture f;
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -3.5, 0.45);
+  const int seat =
+      s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  CueSet cues;
+  Cue top;
+  top.id = cues::kSupportTop;
+  top.points = {Eigen::Vector3d(0.15, 0.15, 0.40)};
+  cues.add(top);
+  const std::vector<Hypothesis> kinect = f.run(s.scan, cues);
+  REQUIRE(find(kinect, {seat}) != nullptr);
+  CHECK(find(kinect, {seat})->accepted());
+  // A sensor without range-dependent noise: only max_attachment_gap (3 cm) is allowed.
+  s.scan.depth_noise.per_m2 = 0;
+  const std::vector<Hypothesis> laser = f.run(s.scan, cues);
+  REQUIRE(find(laser, {seat}) != nullptr);
+  CHECK(find(laser, {seat})->rejection ==
+        "a contact point of the support is 0.050 m from the surface (at most 0.030 m)");
+}
