@@ -7,3 +7,5 @@ target_sources(fclass_report PRIVATE part_colors.cpp segmentation_json.cpp segme
 target_link_libraries(fclass_report PUBLIC fclass::parts nlohmann_json::nlohmann_json)
 target_sources(fclass_report PRIVATE classification_json.cpp classification_table.cpp)
 target_link_libraries(fclass_report PUBLIC fclass::search)
+target_sources(fclass_report PRIVATE batch_summary.cpp run_comparison.cpp html_text.cpp
+  scan_page_names.cpp batch_report_html.cpp trace_tree_text.cpp)
