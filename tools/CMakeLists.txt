@@ -19,6 +19,8 @@ target_link_libraries(fclass PRIVATE fclass::core fclass::model fclass::relation
 target_sources(fclass PRIVATE fclass/cmd_segment.cpp)
 target_sources(fclass PRIVATE fclass/cmd_hypotheses.cpp)
 target_sources(fclass PRIVATE fclass/cmd_classify.cpp fclass/cmd_batch.cpp fclass/classify_pipeline.cpp fclass/verification_args.cpp)
+target_sources(fclass PRIVATE fclass/cmd_batch_merge.cpp fclass/batch_outputs.cpp fclass/batch_shard.cpp
+  fclass/batch_report_writer.cpp fclass/json_lines.cpp fclass/graphviz_svg.cpp)
 
 add_executable(fclass-scanner fclass/scanner_main.cpp fclass/cmd_scan.cpp fclass/cmd_synth.cpp)
 target_link_libraries(fclass-scanner PRIVATE fclass::scanner fclass::synth fclass::report

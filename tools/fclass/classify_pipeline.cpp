@@ -42,7 +42,8 @@ PipelineResult classifyFile(const std::string& path, const ModelLibrary& library
   ReadOptions ro;
   ro.units = options.units;
   ro.stride = options.stride;
-  const Scan scan = readScan(path, ro);
+  out.scan = readScan(path, ro);
+  const Scan& scan = out.scan;
   out.read_ms = msSince(t0);
 
   const auto t1 = std::chrono::steady_clock::now();

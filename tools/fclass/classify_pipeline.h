@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/scan.h"
 #include "engine/model/model_library.h"
 #include "engine/parts/segmented_scan.h"
 #include "engine/search/classifier.h"
@@ -21,6 +22,7 @@ struct PipelineOptions {
 };
 
 struct PipelineResult {
+  Scan scan;  ///< as read (for pictures of the segmentation)
   SegmentedScan segmented;
   Classification classification;
   double read_ms = 0, segment_ms = 0, classify_ms = 0;  ///< wall-clock, informational

@@ -1,4 +1,5 @@
-// `fclass batch MANIFEST.csv [--out RESULTS.jsonl] [--summary-json FILE] [--jobs N] [--stride N]
+// `fclass batch MANIFEST.csv [--out RESULTS.jsonl] [--summary-json FILE] [--report DIR]
+// [--compare OLD.jsonl] [--shard I/N] [--jobs N] [--no-timing] [--stride N]
 // [--classes DIR] [--patterns DIR] [--only C,…] [--order …] [--no-whole-object-test]`:
 // classifies every scan of a manifest (columns file, expected, units, up; `file`
 // relative to the manifest), shows progress on stderr, prints the accuracy and a
@@ -7,18 +8,20 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iostream>
-#include <map>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <set>
+#include <optional>
 #include <string>
 #include <thread>
 
 #include "engine/core/error.h"
 #include "engine/io/manifest_reader.h"
+#include "engine/report/classification_json.h"
+#include "engine/report/segmentation_png.h"
+#include "tools/fclass/batch_outputs.h"
+#include "tools/fclass/batch_shard.h"
 #include "tools/fclass/classify_pipeline.h"
 #include "tools/fclass/commands.h"
 #include "tools/fclass/stride_option.h"
@@ -29,125 +32,149 @@ namespace {
 
 struct BatchArgs {
   std::string manifest;
-  std::string out, summary_json;
+  BatchOutputArgs outputs;
+  std::string shard = "1/1";
   int jobs = 1;
   int stride = 1;
+  bool no_timing = false;
   VerificationArgs verification;
 };
 
-struct RowResult {
-  std::string file, expected, predicted, error;
-  nlohmann::json classes = nlohmann::json::array();
-};
-
+double round1(double v) { return std::round(v * 10) / 10; }
 double round6(double v) { return std::round(v * 1e6) / 1e6; }
 
-RowResult runRow(const ManifestRow& row, const Manifest& m, const ModelLibrary& library,
-                 const PipelineOptions& base) {
-  RowResult r;
-  r.file = row.get("file");
-  r.expected = row.get("expected", "none");
+/// The accepted mapping of `c`: {part: null | {"primitives", "labels" (as drawn in the
+/// segmentation picture), "pattern", "grade"}}.
+nlohmann::json acceptedParts(const ClassResult& c, const SegmentedScan& seg) {
+  nlohmann::json parts = nlohmann::json::object();
+  for (const PartAssignment& a : c.parts) {
+    if (!a.found) {
+      parts[a.part] = nullptr;
+      continue;
+    }
+    nlohmann::json labels = nlohmann::json::array();
+    for (int id : a.hypothesis.primitives)
+      labels.push_back(id >= 0 && id < static_cast<int>(seg.parts.size()) ? partLabel(seg.parts[id])
+                                                                          : std::to_string(id));
+    parts[a.part] = {{"primitives", a.hypothesis.primitives},
+                     {"labels", labels},
+                     {"pattern", a.hypothesis.pattern},
+                     {"grade", round6(a.hypothesis.grade)}};
+  }
+  return parts;
+}
+
+/// The JSON line of one classified scan (without "row", "file", "expected"…).
+void describeResult(const PipelineResult& p, bool timing, nlohmann::json& line) {
+  const Classification& c = p.classification;
+  line["classification"] = c.best.empty() ? "none" : c.best;
+  nlohmann::json classes = nlohmann::json::array();
+  for (const ClassResult& r : c.classes) {
+    nlohmann::json cj = {
+        {"class", r.class_name}, {"verdict", verdictName(r.verdict)}, {"grade", round6(r.grade)}};
+    if (r.verdict == Verdict::kAccepted) cj["parts"] = acceptedParts(r, p.segmented);
+    if (r.verdict != Verdict::kAccepted) cj["reason"] = r.reason;
+    classes.push_back(cj);
+  }
+  line["classes"] = classes;
+  line["search"] = {{"expansions", c.stats.expansions},
+                    {"recognizer_calls", c.stats.recognizer_calls},
+                    {"hypotheses", c.stats.hypotheses}};
+  if (timing)
+    line["timing_ms"] = {{"load", round1(p.read_ms)},
+                         {"segment", round1(p.segment_ms)},
+                         {"classify", round1(p.classify_ms)},
+                         {"total", round1(p.read_ms + p.segment_ms + p.classify_ms)}};
+}
+
+/// Classifies manifest row `index` and, with a report, writes its files.
+nlohmann::json runRow(size_t index, const Manifest& m, const ModelLibrary& library,
+                      const PipelineOptions& base, bool timing, const BatchReportWriter* report) {
+  const ManifestRow& row = m.rows[index];
+  nlohmann::json line = {{"row", index},
+                         {"file", row.get("file")},
+                         {"expected", row.get("expected", "none")},
+                         {"classes", nlohmann::json::array()}};
+  const std::string category = row.get("category");
+  if (!category.empty()) line["category"] = category;
   PipelineOptions o = base;
   o.units = row.get("units", "m");
   o.up = row.get("up", "ground");
+  std::optional<PipelineResult> p;
   try {
-    const PipelineResult p = classifyFile(m.folder + "/" + r.file, library, o);
-    r.predicted = p.classification.best.empty() ? "none" : p.classification.best;
-    for (const ClassResult& c : p.classification.classes) {
-      nlohmann::json cj = {
-          {"class", c.class_name}, {"verdict", verdictName(c.verdict)}, {"grade", round6(c.grade)}};
-      if (c.verdict != Verdict::kAccepted) cj["reason"] = c.reason;
-      r.classes.push_back(cj);
-    }
+    p = classifyFile(m.folder + "/" + row.get("file"), library, o);
+    describeResult(*p, timing, line);
   } catch (const InputError& e) {
-    r.predicted = "error";
-    r.error = e.diagnostics().empty() ? e.what() : e.diagnostics().front().str();
+    line["classification"] = "error";
+    line["error"] = e.diagnostics().empty() ? e.what() : e.diagnostics().front().str();
   }
-  return r;
+  line["correct"] = line["classification"] == line["expected"];
+  if (report) {
+    nlohmann::json full;
+    if (p) {
+      full = classificationToJson(p->classification, p->segmented);
+      if (timing) full["timing_ms"] = line["timing_ms"];
+    }
+    report->writeScan(line, p ? &*p : nullptr, full);
+  }
+  return line;
 }
 
 void runBatch(const BatchArgs& a) {
   if (a.jobs < 1) throw InputError("--jobs is " + std::to_string(a.jobs) + "; it must be >= 1");
+  const BatchShard shard = parseBatchShard(a.shard);
   const Manifest m = readManifest(a.manifest, {"file", "expected"});
+  const std::vector<nlohmann::json> compared_run = readComparedRun(a.outputs);
   const ModelLibrary library = a.verification.loadLibrary();
   PipelineOptions base;
   base.stride = a.stride;
   a.verification.applyTo(base);
 
-  std::vector<RowResult> results(m.rows.size());
+  std::unique_ptr<BatchReportWriter> report;
+  if (!a.outputs.report.empty()) {
+    std::vector<std::string> files;
+    for (const ManifestRow& row : m.rows) files.push_back(row.get("file"));
+    const std::string index = shard.whole() ? "index.html"
+                                            : "index-shard-" + std::to_string(shard.index) +
+                                                  "-of-" + std::to_string(shard.count) + ".html";
+    report = std::make_unique<BatchReportWriter>(a.outputs.report, files, index);
+  }
+
+  std::vector<size_t> rows;
+  for (size_t i = 0; i < m.rows.size(); ++i)
+    if (shard.contains(i)) rows.push_back(i);
+  std::vector<nlohmann::json> lines(rows.size());
   std::atomic<size_t> next{0}, done{0};
   std::mutex progress;
+  std::exception_ptr failure;
   auto worker = [&] {
-    for (size_t i = next++; i < m.rows.size(); i = next++) {
-      results[i] = runRow(m.rows[i], m, library, base);
-      const RowResult& r = results[i];
+    for (size_t k = next++; k < rows.size(); k = next++) {
+      try {
+        lines[k] = runRow(rows[k], m, library, base, !a.no_timing, report.get());
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(progress);
+        if (!failure) failure = std::current_exception();
+        next = rows.size();
+        return;
+      }
+      const nlohmann::json& l = lines[k];
+      const std::string got = l["classification"], expected = l["expected"];
       std::lock_guard<std::mutex> lock(progress);
-      std::fprintf(stderr, "[%zu/%zu] %s: %s (expected %s)%s\n", ++done, m.rows.size(),
-                   r.file.c_str(), r.predicted.c_str(), r.expected.c_str(),
-                   r.predicted == r.expected ? "" : "  <- wrong");
+      std::fprintf(stderr, "[%zu/%zu] %s: %s (expected %s)%s\n", ++done, rows.size(),
+                   l["file"].get<std::string>().c_str(), got.c_str(), expected.c_str(),
+                   got == expected ? "" : "  <- wrong");
     }
   };
   std::vector<std::thread> pool;
-  for (int k = 1; k < std::min<int>(a.jobs, static_cast<int>(m.rows.size())); ++k)
+  for (int k = 1; k < std::min<int>(a.jobs, static_cast<int>(rows.size())); ++k)
     pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
 
   // Results in manifest order, whatever the number of jobs.
-  std::set<std::string> labels;
-  std::map<std::pair<std::string, std::string>, int> confusion;
-  int correct = 0, errors = 0;
-  std::ofstream jsonl;
-  if (!a.out.empty()) {
-    jsonl.open(a.out, std::ios::binary);
-    if (!jsonl) throw InputError(SourceLocation{a.out, 0, 0}, "cannot write");
-  }
-  for (const RowResult& r : results) {
-    labels.insert(r.expected);
-    labels.insert(r.predicted);
-    ++confusion[{r.expected, r.predicted}];
-    correct += r.predicted == r.expected ? 1 : 0;
-    errors += r.predicted == "error" ? 1 : 0;
-    if (jsonl.is_open()) {
-      nlohmann::json j = {{"file", r.file},
-                          {"expected", r.expected},
-                          {"classification", r.predicted},
-                          {"correct", r.predicted == r.expected},
-                          {"classes", r.classes}};
-      if (!r.error.empty()) j["error"] = r.error;
-      jsonl << j.dump() << "\n";
-    }
-  }
-  const size_t n = results.size();
-  std::printf("accuracy: %d / %zu = %.1f%%  (%d unreadable)\n", correct, n,
-              n ? 100.0 * correct / n : 0.0, errors);
-  std::printf("\nconfusion (rows: expected, columns: classification)\n%-12s", "");
-  for (const std::string& l : labels) std::printf(" %8.8s", l.c_str());
-  std::printf("\n");
-  for (const std::string& e : labels) {
-    bool any = false;
-    for (const std::string& p : labels) any = any || confusion.count({e, p});
-    if (!any) continue;
-    std::printf("%-12.12s", e.c_str());
-    for (const std::string& p : labels) {
-      auto it = confusion.find({e, p});
-      std::printf(" %8d", it == confusion.end() ? 0 : it->second);
-    }
-    std::printf("\n");
-  }
-  if (!a.summary_json.empty()) {
-    nlohmann::json s = {{"manifest", a.manifest},
-                        {"scans", n},
-                        {"correct", correct},
-                        {"unreadable", errors},
-                        {"accuracy", n ? round6(double(correct) / n) : 0.0}};
-    nlohmann::json cm = nlohmann::json::object();
-    for (const auto& [key, count] : confusion) cm[key.first][key.second] = count;
-    s["confusion"] = cm;
-    std::ofstream f(a.summary_json, std::ios::binary);
-    f << s.dump(2) << "\n";
-    if (!f) throw InputError(SourceLocation{a.summary_json, 0, 0}, "cannot write");
-  }
+  writeBatchOutputs(lines, a.outputs, compared_run, a.manifest, shard.whole() ? "" : shard.str(),
+                    report.get());
 }
 
 }  // namespace
@@ -158,9 +185,13 @@ void addBatchCommand(CLI::App& app) {
       app.add_subcommand("batch", "classify every scan of a manifest.csv; accuracy and confusion");
   cmd->add_option("MANIFEST", args->manifest, "manifest.csv (columns file, expected, units, up)")
       ->required();
-  cmd->add_option("--out", args->out, "write one JSON line per scan");
-  cmd->add_option("--summary-json", args->summary_json, "write accuracy and confusion as JSON");
+  args->outputs.addTo(*cmd);
+  cmd->add_option("--shard", args->shard,
+                  "run only every N-th row starting at row I (I/N, 1-based; join the shards "
+                  "with fclass batch-merge)");
   cmd->add_option("--jobs", args->jobs, "scans classified in parallel (default 1)");
+  cmd->add_flag("--no-timing", args->no_timing,
+                "leave out timings, so that the outputs are byte-for-byte reproducible");
   addStrideOption(*cmd, args->stride);
   args->verification.addTo(*cmd);
   cmd->callback([args] { runBatch(*args); });

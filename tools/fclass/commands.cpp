@@ -10,7 +10,7 @@ std::vector<AddCommand> commandManifest(char** argv) {
   };
   return {
       addCheckCommand,      stub("scan"),       stub("synth"),   addSegmentCommand,
-      addHypothesesCommand, addClassifyCommand, addBatchCommand,
+      addHypothesesCommand, addClassifyCommand, addBatchCommand, addBatchMergeCommand,
   };
 }
 

@@ -19,6 +19,7 @@ void addSegmentCommand(CLI::App& app);
 void addHypothesesCommand(CLI::App& app);
 void addClassifyCommand(CLI::App& app);
 void addBatchCommand(CLI::App& app);
+void addBatchMergeCommand(CLI::App& app);
 
 /// The scanner helper's commands (fclass-scanner, scanner_commands.h).
 void addScanCommand(CLI::App& app);
