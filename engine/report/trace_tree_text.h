@@ -9,7 +9,8 @@
 namespace fclass {
 
 /// For each class "CLASS: VERDICT (grade G)", then one line per search step, indented
-/// two spaces per depth below it: "part: pattern [primitive ids] grade G  P+ P  outcome".
+/// two spaces per depth below it: "part: pattern [primitive ids] grade G  P+ P  outcome", or "part:
+/// outcome" for a step without a hypothesis.
 std::string traceToTree(const Classification& c);
 
 }  // namespace fclass
