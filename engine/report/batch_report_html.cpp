@@ -11,14 +11,24 @@ namespace fclass {
 namespace {
 
 const char* kStyle = R"(body{font-family:sans-serif;margin:1.5em;color:#222}
-table{border-collapse:collapse;margin:0.5em 0 1.5em 0}
-td,th{border:1px solid #ccc;padding:3px 6px;vertical-align:top;font-size:13px}
-th{background:#eee}
-td.num{text-align:right}
-tr.wrong td.got{color:#b00020;font-weight:bold}
-tr.right td.got{color:#1b5e20}
-td.zero{color:#bbb}
-td.diagonal{background:#e8f5e9}
+.grid{display:inline-block;margin:0.5em 0 1.5em 0;border-top:1px solid #ccc;border-left:1px solid #ccc}
+.row{display:flex}
+.cell{flex:0 0 auto;width:84px;box-sizing:border-box;padding:3px 6px;font-size:13px;
+border-right:1px solid #ccc;border-bottom:1px solid #ccc;overflow-wrap:anywhere}
+.head{background:#eee;font-weight:bold}
+.num{text-align:right}
+#per-class .cell:first-child,#per-category .cell:first-child,#work .cell:first-child{width:150px}
+#scans .cell{width:84px}
+#scans .cell:nth-child(1){width:144px}
+#scans .cell:nth-child(2){width:230px}
+#scans .cell:nth-child(6){width:230px}
+#scans .cell:nth-child(7){width:380px}
+.facts .cell:first-child{width:150px}
+.facts .cell:nth-child(2){width:560px}
+.row.wrong .got{color:#b00020;font-weight:bold}
+.row.right .got{color:#1b5e20}
+.zero{color:#bbb}
+.diagonal{background:#e8f5e9}
 .broken{color:#b00020;font-weight:bold}
 .fixed{color:#1b5e20;font-weight:bold}
 img.thumb{width:128px;border:1px solid #ddd}
@@ -32,7 +42,7 @@ const char* kFilterScript = R"(function applyFilters(){
 var wrongOnly=document.getElementById('wrong-only').checked;
 var cls=document.getElementById('class-filter').value;
 var cell=location.hash.indexOf('#cell-')===0?location.hash.substring(1):'';
-var shown=0;var rows=document.querySelectorAll('tr.scan');
+var shown=0;var rows=document.querySelectorAll('div.scan');
 for(var i=0;i!==rows.length;i++){var r=rows[i];
 var show=!(wrongOnly&&r.getAttribute('data-correct')==='true');
 if(cls&&r.getAttribute('data-expected')!==cls&&r.getAttribute('data-got')!==cls)show=false;
@@ -104,17 +114,19 @@ std::string partsHtml(const nlohmann::json& line) {
 }
 
 std::string countsTable(const char* id, const char* what, const nlohmann::json& groups) {
-  std::string out = std::string("<table id=\"") + id + "\">\n<tr><th>" + what +
-                    "</th><th>correct</th><th>scans</th><th>accuracy</th></tr>\n";
+  std::string out = std::string("<div class=\"grid\" id=\"") + id +
+                    "\">\n<div class=\"row\"><div class=\"cell head\">" + what +
+                    "</div><div class=\"cell head\">correct</div><div class=\"cell "
+                    "head\">scans</div><div class=\"cell head\">accuracy</div></div>\n";
   for (const auto& [name, g] : groups.items()) {
     const int correct = g.value("correct", 0), scans = g.value("scans", 0);
     const std::string cell = std::string(id) + "-" + htmlIdSafe(name);
-    out += "<tr><td>" + htmlEscape(name) + "</td><td class=\"num\" id=\"" + cell + "-correct\">" +
-           std::to_string(correct) + "</td><td class=\"num\" id=\"" + cell + "-scans\">" +
-           std::to_string(scans) + "</td><td class=\"num\">" + percent(correct, scans) +
-           "</td></tr>\n";
+    out += "<div class=\"row\"><div class=\"cell\">" + htmlEscape(name) +
+           "</div><div class=\"cell num\" id=\"" + cell + "-correct\">" + std::to_string(correct) +
+           "</div><div class=\"cell num\" id=\"" + cell + "-scans\">" + std::to_string(scans) +
+           "</div><div class=\"cell num\">" + percent(correct, scans) + "</div></div>\n";
   }
-  return out + "</table>\n";
+  return out + "</div>\n";
 }
 
 std::string confusionHtml(const nlohmann::json& confusion,
@@ -126,24 +138,24 @@ std::string confusionHtml(const nlohmann::json& confusion,
   }
   std::string out =
       "<p>Rows: expected, columns: classification. A cell links to its scans.</p>\n"
-      "<table id=\"confusion\">\n<tr><th></th>";
-  for (const std::string& l : labels) out += "<th>" + htmlEscape(l) + "</th>";
-  out += "</tr>\n";
+      "<div class=\"grid\" id=\"confusion\">\n<div class=\"row\"><div class=\"cell head\"></div>";
+  for (const std::string& l : labels) out += "<div class=\"cell head\">" + htmlEscape(l) + "</div>";
+  out += "</div>\n";
   for (const auto& [expected, row] : confusion.items()) {
-    out += "<tr><th>" + htmlEscape(expected) + "</th>";
+    out += "<div class=\"row\"><div class=\"cell head\">" + htmlEscape(expected) + "</div>";
     for (const std::string& got : labels) {
       const int n = row.value(got, 0);
       const std::string diagonal = got == expected ? " diagonal" : "";
       if (n == 0) {
-        out += "<td class=\"num zero" + diagonal + "\">0</td>";
+        out += "<div class=\"cell num zero" + diagonal + "\">0</div>";
       } else {
-        out += "<td class=\"num" + diagonal + "\"><a href=\"#" + cellId(expected, got) + "\">" +
-               std::to_string(n) + "</a></td>";
+        out += "<div class=\"cell num" + diagonal + "\"><a href=\"#" + cellId(expected, got) +
+               "\">" + std::to_string(n) + "</a></div>";
       }
     }
-    out += "</tr>\n";
+    out += "</div>\n";
   }
-  out += "</table>\n<details><summary>scans by confusion cell</summary>\n";
+  out += "</div>\n<details><summary>scans by confusion cell</summary>\n";
   for (const auto& [id, members] : cells) {
     const nlohmann::json& first = *members.front()->line;
     out += "<div id=\"" + id + "\"><h3>expected " + htmlEscape(first.value("expected", "")) +
@@ -160,16 +172,19 @@ std::string confusionHtml(const nlohmann::json& confusion,
 
 std::string statisticsHtml(const nlohmann::json& summary) {
   std::string out =
-      "<table id=\"work\">\n<tr><th>per scan</th><th>median</th><th>maximum</th></tr>\n";
+      "<div class=\"grid\" id=\"work\">\n<div class=\"row\"><div class=\"cell head\">per "
+      "scan</div><div class=\"cell head\">median</div><div class=\"cell "
+      "head\">maximum</div></div>\n";
   auto rows = [&out](const nlohmann::json& stats, const std::string& unit) {
     for (const auto& [name, s] : stats.items())
-      out += "<tr><td>" + htmlEscape(name + unit) + "</td><td class=\"num\">" +
-             number(s.value("median", 0.0), "%g") + "</td><td class=\"num\">" +
-             number(s.value("max", 0.0), "%g") + "</td></tr>\n";
+      out += "<div class=\"row\"><div class=\"cell\">" + htmlEscape(name + unit) +
+             "</div><div class=\"cell num\">" + number(s.value("median", 0.0), "%g") +
+             "</div><div class=\"cell num\">" + number(s.value("max", 0.0), "%g") +
+             "</div></div>\n";
   };
   rows(summary.value("search", nlohmann::json::object()), "");
   rows(summary.value("timing_ms", nlohmann::json::object()), " (ms)");
-  return out + "</table>\n";
+  return out + "</div>\n";
 }
 
 std::string comparisonHtml(const std::vector<BatchReportRow>& rows,
@@ -209,31 +224,33 @@ std::string scanRowHtml(const BatchReportRow& r, const BatchReportComparison& co
   const std::string expected = l.value("expected", ""), got = l.value("classification", "");
   const bool correct = l.value("correct", false);
   const std::string row = std::to_string(l.value("row", 0));
-  std::string out = "<tr class=\"scan " + std::string(correct ? "right" : "wrong") +
+  std::string out = "<div class=\"row scan " + std::string(correct ? "right" : "wrong") +
                     "\" id=\"scan-" + row + "\" data-expected=\"" + htmlEscape(expected) +
                     "\" data-got=\"" + htmlEscape(got) + "\" data-correct=\"" +
                     (correct ? "true" : "false") + "\" data-cell=\"" + cellId(expected, got) +
                     "\">";
-  out += "<td>";
+  out += "<div class=\"cell\">";
   if (!r.thumbnail.empty()) {
     const std::string img = "<img class=\"thumb\" src=\"" + htmlEscape(r.thumbnail) + "\" alt=\"" +
                             htmlEscape(l.value("file", "")) + "\"/>";
     out += r.page.empty() ? img : "<a href=\"" + htmlEscape(r.page) + "\">" + img + "</a>";
   }
-  out += "</td><td>";
+  out += "</div><div class=\"cell\">";
   const std::string file = htmlEscape(l.value("file", ""));
   out += r.page.empty() ? file : "<a href=\"" + htmlEscape(r.page) + "\">" + file + "</a>";
-  out += "<br/><small>" + htmlEscape(l.value("category", "")) + "</small></td>";
-  out += "<td>" + htmlEscape(expected) + "</td><td class=\"got\">" + htmlEscape(got) + "</td>";
-  out += "<td class=\"num\">" + gradeOfClassification(l) + "</td>";
-  out += "<td>" + partsHtml(l) + "</td><td>" + htmlEscape(missReason(l)) + "</td>";
+  out += "<br/><small>" + htmlEscape(l.value("category", "")) + "</small></div>";
+  out += "<div class=\"cell\">" + htmlEscape(expected) + "</div><div class=\"cell got\">" +
+         htmlEscape(got) + "</div>";
+  out += "<div class=\"cell num\">" + gradeOfClassification(l) + "</div>";
+  out += "<div class=\"cell\">" + partsHtml(l) + "</div><div class=\"cell\">" +
+         htmlEscape(missReason(l)) + "</div>";
   if (compared.comparison) {
     const auto it = compared.comparison->by_file.find(l.value("file", ""));
     const std::string change =
         it == compared.comparison->by_file.end() ? "" : runChangeName(it->second);
-    out += "<td class=\"" + change + "\">" + change + "</td>";
+    out += "<div class=\"cell " + change + "\">" + change + "</div>";
   }
-  return out + "</tr>\n";
+  return out + "</div>\n";
 }
 
 }  // namespace
@@ -291,15 +308,18 @@ std::string batchIndexHtml(const std::vector<BatchReportRow>& rows, const nlohma
   out += "</select> &#160; <span id=\"shown\">" + std::to_string(rows.size()) +
          "</span> shown <a id=\"cell-filter\" href=\"#scans\"></a></div>\n";
   out +=
-      "<table id=\"scans\">\n<tr><th>segmentation</th><th>scan</th><th>expected</th>"
-      "<th>got</th><th>grade</th><th>functional parts: primitive parts</th>"
-      "<th>why the expected class was missed</th>";
-  if (compared.comparison) out += "<th>change</th>";
-  out += "</tr>\n";
+      "<div class=\"grid\" id=\"scans\">\n<div class=\"row\"><div class=\"cell "
+      "head\">segmentation</div><div class=\"cell head\">scan</div><div class=\"cell "
+      "head\">expected</div>"
+      "<div class=\"cell head\">got</div><div class=\"cell head\">grade</div><div class=\"cell "
+      "head\">functional parts: primitive parts</div>"
+      "<div class=\"cell head\">why the expected class was missed</div>";
+  if (compared.comparison) out += "<div class=\"cell head\">change</div>";
+  out += "</div>\n";
   for (int rank = 0; rank < 3; ++rank)
     for (const BatchReportRow& r : rows)
       if (changeRank(r, compared) == rank) out += scanRowHtml(r, compared);
-  out += "</table>\n<script>\n" + std::string(kFilterScript) + "</script>\n</body>\n</html>\n";
+  out += "</div>\n<script>\n" + std::string(kFilterScript) + "</script>\n</body>\n</html>\n";
   return out;
 }
 
@@ -308,13 +328,20 @@ std::string scanPageHtml(const ScanPageContent& content) {
   const std::string file = l.value("file", "");
   std::string out = pageStart(file);
   out += "<p><a href=\"" + htmlEscape(content.index) + "\">all scans</a></p>\n";
-  out += "<h1>" + htmlEscape(file) + "</h1>\n<table>\n<tr><th>expected</th><td>" +
-         htmlEscape(l.value("expected", "")) + "</td></tr>\n<tr><th>got</th><td>" +
+  out += "<h1>" + htmlEscape(file) +
+         "</h1>\n<div class=\"grid facts\">\n<div class=\"row\"><div class=\"cell "
+         "head\">expected</div><div class=\"cell\">" +
+         htmlEscape(l.value("expected", "")) +
+         "</div></div>\n<div class=\"row\"><div class=\"cell head\">got</div><div class=\"cell\">" +
          htmlEscape(l.value("classification", "")) + " " + gradeOfClassification(l) +
-         "</td></tr>\n<tr><th>functional parts</th><td>" + partsHtml(l) + "</td></tr>\n";
+         "</div></div>\n<div class=\"row\"><div class=\"cell head\">functional parts</div><div "
+         "class=\"cell\">" +
+         partsHtml(l) + "</div></div>\n";
   const std::string why = missReason(l);
-  if (!why.empty()) out += "<tr><th>why</th><td>" + htmlEscape(why) + "</td></tr>\n";
-  out += "</table>\n";
+  if (!why.empty())
+    out += "<div class=\"row\"><div class=\"cell head\">why</div><div class=\"cell\">" +
+           htmlEscape(why) + "</div></div>\n";
+  out += "</div>\n";
   if (!content.picture.empty())
     out += "<h2>Segmentation</h2>\n<img src=\"" + htmlEscape(content.picture) +
            "\" alt=\"segmentation of " + htmlEscape(file) + "\"/>\n";
