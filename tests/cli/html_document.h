@@ -81,8 +81,10 @@ inline HtmlDocument parseHtml(const std::string& s) {
       i = end + 3;
       continue;
     }
-    if (s.compare(i, 2, "<!") == 0) {
-      i = s.find('>', i) + 1;
+    if (s.compare(i, 2, "<!") == 0) {  // <!DOCTYPE html>
+      const size_t end = s.find('>', i);
+      if (end == std::string::npos) fail("unterminated <!");
+      i = end == std::string::npos ? s.size() : end + 1;
       continue;
     }
     const size_t tag_start = i, end = s.find('>', i);
