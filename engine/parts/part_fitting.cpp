@@ -35,6 +35,24 @@ Frame principalFrame(const std::vector<Eigen::Vector3d>& pts) {
   return f;
 }
 
+/// `f` with the sensor's depth noise taken out of its covariance: the noise moves each
+/// point along its ray (unit `ray`, the mean direction from the sensor) by `sigma` (m, one
+/// standard deviation), which adds sigma² · ray rayᵀ. The remaining variances (clamped at
+/// zero) are those of the surface itself, so a strip a few centimetres wide read with
+/// centimetres of noise (a leg's face at 3.5 m) shows its true aspect again.
+Frame denoisedFrame(const Frame& f, const Eigen::Vector3d& ray, double sigma) {
+  Eigen::Matrix3d c = f.axes * f.variance.asDiagonal() * f.axes.transpose();
+  c -= sigma * sigma * ray * ray.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c);
+  Frame g;
+  g.mean = f.mean;
+  for (int i = 0; i < 3; ++i) {
+    g.axes.col(i) = es.eigenvectors().col(2 - i);
+    g.variance[i] = std::max(0.0, es.eigenvalues()[2 - i]);
+  }
+  return g;
+}
+
 /// Each voxel's occupied 26-neighbours (ascending voxel index), in one flat array.
 class VoxelNeighbours {
  public:
@@ -342,6 +360,27 @@ PrimitivePart fitPart(const std::vector<Eigen::Vector3d>& points, const std::vec
   const double L = std::max(geo.length, 1e-9);
   part.elongation = std::max(e0 / e1, part.area > 0 ? L * L / part.area : e0 / e1);
   part.kind = part.elongation >= o.stick_elongation ? PartKind::kStick : PartKind::kPlate;
+  if (part.kind == PartKind::kPlate && o.depth_noise.sigma(1) > 0) {
+    // A plate only because the depth noise widened it: net of the noise (denoisedFrame)
+    // its aspect is a stick's. It becomes a stick in the denoised frame, its width and
+    // thickness those of a uniform strip of the remaining variance (sqrt(12 var)).
+    const Eigen::Vector3d ray = f.mean - sensor_origin;
+    const Frame g = denoisedFrame(f, ray.normalized(), o.depth_noise.sigma(ray.norm()));
+    const double aspect = std::sqrt(g.variance[0] / std::max(g.variance[1], 1e-18));
+    if (aspect >= o.stick_elongation) {
+      axes = g.axes;
+      for (int k = 0; k < 3; ++k) {
+        std::vector<double> proj;
+        proj.reserve(pts.size());
+        for (const auto& p : pts) proj.push_back((p - f.mean).dot(axes.col(k)));
+        std::tie(lo[k], hi[k]) = trimmedRange(proj, o.trim_fraction);
+        part.extents[k] = hi[k] - lo[k];
+        if (k > 0) part.extents[k] = std::min(part.extents[k], std::sqrt(12 * g.variance[k]));
+      }
+      part.elongation = aspect;
+      part.kind = PartKind::kStick;
+    }
+  }
 
   // Normals for the quadric fit: given ones, or the voxel estimates.
   std::vector<Eigen::Vector3d> fit_normals;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "engine/core/depth_noise.h"
 #include "engine/parts/primitive_part.h"
 #include "engine/parts/quadric_fit.h"
 
@@ -30,6 +31,9 @@ struct PartFitOptions {
   double voxel_spacing_factor = 2.5;
   double max_voxels_per_length = 120;
   QuadricFitOptions quadric;
+  /// The sensor's depth noise: a part that is a plate only by the width the noise adds
+  /// is a stick (fitPart). Zero for exact points.
+  DepthNoise depth_noise;
 };
 
 /// Size and elongation of a surface patch, as fitPart measures them: voxel-estimated

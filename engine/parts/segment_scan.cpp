@@ -65,7 +65,7 @@ std::optional<Eigen::Vector3d> parseUpVector(const std::string& text) {
 bool SegmentOptions::IsValid(std::string* why) const {
   if (!lowlevel.IsValid(why)) return false;
   if (!merge.IsValid(why)) return false;
-  if (!depth_noise.IsValid(why)) return false;
+  if (!fit.depth_noise.IsValid(why)) return false;
   auto fail = [&](const std::string& m) {
     if (why) *why = m;
     return false;
@@ -123,7 +123,7 @@ SegmentedScan segmentScan(const Scan& scan, const SegmentOptions& options) {
   const Eigen::Isometry3d T = ll.frame.sensor_to_object;
   s.sensor_to_object = T;
   s.sensor_origin = T * scan.sensor_origin.cast<double>();
-  s.depth_noise = o.depth_noise;
+  s.depth_noise = o.fit.depth_noise;
   s.ground.found = ll.ground.found;
   s.ground.normal_sensor = ll.ground.normal;
   s.ground.offset_sensor = ll.ground.offset;

@@ -7,7 +7,6 @@
 #include <optional>
 #include <string>
 
-#include "engine/core/depth_noise.h"
 #include "engine/io/scan.h"
 #include "engine/lowlevel/low_level_options.h"
 #include "engine/parts/blobs.h"
@@ -28,9 +27,6 @@ struct SegmentOptions {
   BlobOptions blobs;
   ContainerOptions containers;
   SpaceOracleOptions oracle;
-  /// The sensor's depth noise, kept with the result (SegmentedScan::noiseAt) for the
-  /// recognizers' tolerances.
-  DepthNoise depth_noise;
   /// Parts are fitted for clutter clusters too (their `part_cluster` is > 0).
   bool clutter_parts = true;
 

@@ -76,7 +76,8 @@ struct SegmentedScan {
   std::vector<Blob> blobs;
   std::vector<Container> containers;
   SegmentTiming timing;
-  /// The sensor's depth noise (SegmentOptions::depth_noise).
+  /// The sensor's depth noise (SegmentOptions::fit.depth_noise), for the recognizers'
+  /// tolerances.
   DepthNoise depth_noise;
 
   /// The relation of parts a and b (any order), nullptr when none was recorded.

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "tests/parts/synthetic_shapes.h"
 
@@ -131,4 +132,33 @@ TEST_CASE("measureShape gives the area and geodesic length that fitPart measures
     if (part.kind == PartKind::kStick && part.deformed) CHECK(shape.length == part.length);
     CHECK(shape.elongation == part.elongation);
   }
+}
+
+TEST_CASE("a strip widened by depth noise along the rays is still a stick, as wide as the strip") {
+  // A leg's face below a low seat, 24 cm tall and 4 cm wide, seen from 3.5 m: a Kinect's
+  // depth noise there (1.5e-3 r^2 = 1.8 cm) spreads its points along the rays, across
+  // the face at 45°, to about 11 cm: by its spread the face is a 24 x 11 cm plate.
+  const Eigen::Vector3d sensor(0, -3.5, 0.2);
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<int> idx;
+  const Eigen::Vector3d across = Eigen::Vector3d(1, 1, 0).normalized();
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::Vector3d p(0, 0, 0.24 * unit(gen));
+    const Eigen::Vector3d on = p + (unit(gen) - 0.5) * 0.04 * across;
+    // Box-Muller: one standard normal deviate.
+    const double n = std::sqrt(-2 * std::log(1 - unit(gen))) * std::cos(2 * M_PI * unit(gen));
+    idx.push_back(static_cast<int>(pts.size()));
+    pts.push_back(on + 0.018 * n * (on - sensor).normalized());
+  }
+  const PrimitivePart kinect = fitPart(pts, idx, sensor);
+  CHECK(kinect.kind == PartKind::kStick);
+  CHECK(kinect.extents[0] == Approx(0.24).margin(0.01));
+  CHECK(kinect.extents[1] == Approx(0.04).margin(0.01));
+  CHECK(std::abs(kinect.direction.z()) > 0.99);
+  PartFitOptions exact;
+  exact.depth_noise.per_m2 = 0;
+  const PrimitivePart unexplained = fitPart(pts, idx, sensor, exact);
+  CHECK(unexplained.kind == PartKind::kPlate);
 }
