@@ -9,7 +9,8 @@
 // Measured and graded: area (summed), length and width (the sides of the surface's
 // rectangle: a plate's extents 0 and 1, a group's principal extents), height_above_ground
 // (centre z), tilt (angle between the surface normal and up), and, when clearance_above
-// > 0, the free space above the surface: the box over 80% of its rectangle from
+// > 0, the free space above the surface: the box over 80% of its rectangle (less two sigma
+// of depth noise at each side) from
 // max(1 cm, 3 × roughness) above it up to clearance_above; scan points blocking more
 // than max_occupied_fraction of its columns (of the surface) reject the hypothesis,
 // unseen samples lower the grade by at most half (free_space.h).
@@ -135,7 +136,13 @@ Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
     double roughness = 0;
     for (int id : ids) roughness = std::max(roughness, scan.parts[id].roughness);
     const double margin = std::min(std::max(0.01, 3 * roughness), clearance / 2);
-    const Box box = boxAboveSurface(s, clearance, margin, 0.8);
+    Box box = boxAboveSurface(s, clearance, margin, 0.8);
+    // An upright part standing at the surface's edge (a back, a wall) is read up to two
+    // sigma of depth noise inside the rectangle: keep the box that far in from each side
+    // (never below half its size).
+    const double inset = 2 * scan.noiseAt(s.centroid);
+    for (int k = 0; k < 2; ++k)
+      box.extents[k] = std::max(box.extents[k] - 2 * inset, 0.5 * box.extents[k]);
     const VolumeCensus c = censusBox(scan, call.space, box, std::max(0.005, clearance / 12));
     b.record("clearance_blocked_fraction", c.blockedFraction());
     b.record("clearance_unknown_fraction", c.unknownFraction());

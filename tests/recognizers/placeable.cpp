@@ -234,3 +234,28 @@ TEST_CASE("placeable: contact points of the support may lie off the surface by t
   CHECK(find(laser, {seat})->rejection ==
         "a contact point of the support is 0.050 m from the surface (at most 0.030 m)");
 }
+
+TEST_CASE(
+    "placeable: a back at the seat's edge, read into it by the depth noise, leaves it clear") {
+  // A 40 x 40 cm seat seen from 3.5 m, its back read 6 cm inside the seat's rear edge:
+  // 2 cm into the clearance box over 80 % of the seat, less than two sigma of a Kinect's
+  // depth noise there (3.9 cm).
+  Fixture f;
+  test::setNumber(f.params, "clearance_above", 0.25);
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -3.5, 0.8);
+  const int seat =
+      s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  s.plate({0, 0.14, 0.7}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.45);
+  const std::vector<Hypothesis> with_noise = f.run(s.scan);
+  const Hypothesis* kinect = find(with_noise, {seat});
+  REQUIRE(kinect != nullptr);
+  CHECK(kinect->accepted());
+  CHECK(kinect->measurements.at("clearance_blocked_fraction") == 0.0);
+  // Read by a sensor without range-dependent noise, the back stands on the seat.
+  s.scan.depth_noise.per_m2 = 0;
+  const std::vector<Hypothesis> without_noise = f.run(s.scan);
+  const Hypothesis* exact = find(without_noise, {seat});
+  REQUIRE(exact != nullptr);
+  CHECK(exact->rejection.rfind("covered: scan points block 16 of 256 columns (6.2%)", 0) == 0);
+}
