@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/recognizer_common.h"
@@ -82,6 +83,92 @@ std::optional<LegShape> legShape(const PrimitivePart& p) {
 
 namespace {
 
+/// Connected groups of 2D points on a grid of `cell` (m): points in the same or
+/// 8-neighbouring occupied cells are together. Groups in order of their first point.
+std::vector<std::vector<int>> groupsOnGrid(const std::vector<Eigen::Vector2d>& xy, double cell) {
+  std::map<std::pair<long, long>, int> cell_of;  // cell -> union-find node
+  std::vector<int> parent, node_of(xy.size());
+  const auto key = [&](const Eigen::Vector2d& p) {
+    return std::make_pair(static_cast<long>(std::floor(p.x() / cell)),
+                          static_cast<long>(std::floor(p.y() / cell)));
+  };
+  for (size_t i = 0; i < xy.size(); ++i) {
+    auto [it, fresh] = cell_of.try_emplace(key(xy[i]), static_cast<int>(parent.size()));
+    if (fresh) parent.push_back(it->second);
+    node_of[i] = it->second;
+  }
+  std::function<int(int)> root = [&](int a) {
+    return parent[a] == a ? a : parent[a] = root(parent[a]);
+  };
+  for (const auto& [k, n] : cell_of)
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy) {
+        const auto it = cell_of.find({k.first + dx, k.second + dy});
+        if (it != cell_of.end()) parent[root(it->second)] = root(n);
+      }
+  std::map<int, int> group_of_root;
+  std::vector<std::vector<int>> groups;
+  for (size_t i = 0; i < xy.size(); ++i) {
+    auto [it, fresh] = group_of_root.try_emplace(root(node_of[i]), static_cast<int>(groups.size()));
+    if (fresh) groups.emplace_back();
+    groups[it->second].push_back(static_cast<int>(i));
+  }
+  return groups;
+}
+
+}  // namespace
+
+std::vector<LegShape> legShapes(const SegmentedScan& scan, const PrimitivePart& p) {
+  std::vector<LegShape> out;
+  const double span = p.max_z - p.min_z;
+  // Feet are apart by a seat's width; a foot's points spread by its width and by the
+  // depth noise across the ray (two sigma each way): they are grouped on a grid that fine.
+  const double cell = std::max(0.03, 2 * scan.noiseAt(p.centroid));
+  // A leg rises at least three grid cells (more than its foot's blur).
+  if (p.kind == PartKind::kStick && p.deformed && span >= 3 * cell) {
+    std::vector<Eigen::Vector2d> low;
+    std::vector<double> low_z;
+    for (int i : p.point_indices)
+      if (scan.points[i].z() <= p.min_z + 0.5 * span) {
+        low.push_back(scan.points[i].head<2>());
+        low_z.push_back(scan.points[i].z());
+      }
+    const std::vector<std::vector<int>> feet = groupsOnGrid(low, cell);
+    for (const std::vector<int>& foot : feet) {
+      if (foot.size() < std::max<size_t>(5, low.size() / 20)) continue;  // a speck, not a foot
+      Eigen::Vector2d c = Eigen::Vector2d::Zero();
+      double bottom = INFINITY, radius = 0, spread = 0;
+      for (int k : foot) c += low[k], bottom = std::min(bottom, low_z[k]);
+      c /= static_cast<double>(foot.size());
+      for (int k : foot) {
+        radius = std::max(radius, (low[k] - c).norm());
+        spread += (low[k] - c).squaredNorm();
+      }
+      double top = bottom;
+      for (int i : p.point_indices)
+        if ((scan.points[i].head<2>() - c).norm() <= radius + cell)
+          top = std::max(top, scan.points[i].z());
+      if (top - bottom < 0.5 * span) continue;  // a stub, not a leg up to the rail
+      LegShape l;
+      l.part = p.id;
+      l.bottom = Eigen::Vector3d(c.x(), c.y(), bottom);
+      l.top = Eigen::Vector3d(c.x(), c.y(), top);
+      l.length = top - bottom;
+      // The foot's width: twice the rms distance of its points from their centre (the
+      // whole part's area / length would count the rail too).
+      l.thickness = 2 * std::sqrt(spread / static_cast<double>(foot.size()));
+      l.tilt = 0;
+      out.push_back(l);
+    }
+  }
+  if (!out.empty()) return out;
+  out.clear();
+  if (std::optional<LegShape> l = legShape(p)) out.push_back(*l);
+  return out;
+}
+
+namespace {
+
 /// Grades one chain of legs (bottom first).
 Hypothesis gradeLeg(const RecognizerCall& call, const std::vector<LegShape>& chain,
                     const DesignPattern& pat, int rank, double prior) {
@@ -117,7 +204,7 @@ Hypothesis gradeLeg(const RecognizerCall& call, const std::vector<LegShape>& cha
 std::vector<Hypothesis> proposeLeg(const RecognizerCall& call) {
   std::vector<LegShape> legs;
   for (const PrimitivePart& p : call.scan.parts)
-    if (std::optional<LegShape> l = legShape(p)) legs.push_back(*l);
+    for (const LegShape& l : legShapes(call.scan, p)) legs.push_back(l);
   std::vector<Hypothesis> out;
   forPatterns(call, "single_stick", [&](const DesignPattern& pat, int rank, double prior) {
     for (const LegShape& l : legs) out.push_back(gradeLeg(call, {l}, pat, rank, prior));

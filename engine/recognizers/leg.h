@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <vector>
 
 #include "engine/model/component_spec.h"
 #include "engine/recognizers/recognizer.h"
@@ -28,5 +29,12 @@ struct LegShape {
 
 /// The leg shape of `p`, or nullopt when it is neither a stick nor a cylindrical plate.
 std::optional<LegShape> legShape(const PrimitivePart& p);
+
+/// The legs part `p` of `scan` holds. A bent stick whose lower half stands on feet
+/// (legs joined by a rail or apron into one part, as segmentation at range or a sled
+/// frame gives: a U holds two legs, an L one) holds one leg per foot, each from the
+/// foot's lowest point straight up to the highest point of the part above it, as thick
+/// as the foot; every other part, legShape(p).
+std::vector<LegShape> legShapes(const SegmentedScan& scan, const PrimitivePart& p);
 
 }  // namespace fclass

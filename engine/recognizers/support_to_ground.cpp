@@ -134,14 +134,13 @@ struct Candidate {
 std::vector<LegShape> legCandidates(const RecognizerCall& call, bool need_ground) {
   const ParamSet& P = call.params;
   std::vector<LegShape> out;
-  for (const PrimitivePart& p : call.scan.parts) {
-    std::optional<LegShape> l = legShape(p);
-    if (!l) continue;
-    if (need_ground && l->bottom.z() > groundGapAt(call, l->bottom)) continue;
-    if (l->tilt > P.number("max_leg_tilt")) continue;
-    if (P.distribution("leg_thickness").grade(l->thickness) < kMinPropertyGrade) continue;
-    out.push_back(*l);
-  }
+  for (const PrimitivePart& p : call.scan.parts)
+    for (const LegShape& l : legShapes(call.scan, p)) {
+      if (need_ground && l.bottom.z() > groundGapAt(call, l.bottom)) continue;
+      if (l.tilt > P.number("max_leg_tilt")) continue;
+      if (P.distribution("leg_thickness").grade(l.thickness) < kMinPropertyGrade) continue;
+      out.push_back(l);
+    }
   return out;
 }
 
@@ -263,8 +262,9 @@ Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
                      int rank, double prior) {
   const ParamSet& P = call.params;
   const int count = int(pat.params.number("count"));
-  std::vector<int> ids;
-  for (const LegShape& l : chosen) ids.push_back(l.part);
+  std::vector<int> ids;  // one part may hold several legs (legShapes)
+  for (const LegShape& l : chosen)
+    if (!contains(ids, l.part)) ids.push_back(l.part);
   HypothesisBuilder b(ids, pat, rank, prior);
   b.record("supported_part", s.parts.front());
   b.record("hidden_legs", hidden);

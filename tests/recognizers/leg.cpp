@@ -1,6 +1,7 @@
 // leg: single sticks reaching the ground, joined sticks, and the supported-surface cue.
 #include "engine/recognizers/leg.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "engine/recognizers/cue_ids.h"
@@ -76,4 +77,36 @@ TEST_CASE("leg: ground_gap counts from the band removed with the support plane")
   REQUIRE(hs.size() == 1);
   CHECK(hs[0].accepted());
   CHECK(hs[0].primitives == std::vector<int>{leg});
+}
+
+TEST_CASE("leg: a bent stick of two legs and a rail holds two legs, an L of leg and rail one") {
+  SceneBuilder s;
+  // Two legs 45 cm tall, 40 cm apart, joined at the top by a rail: one U-shaped part.
+  const int u = s.polyline({{0, 0, 0}, {0, 0, 0.45}, {0.4, 0, 0.45}, {0.4, 0, 0}}, 0.03);
+  const std::vector<LegShape> two = legShapes(s.scan, s.scan.parts[u]);
+  REQUIRE(two.size() == 2);
+  std::vector<double> xs = {two[0].bottom.x(), two[1].bottom.x()};
+  std::sort(xs.begin(), xs.end());
+  CHECK(xs[0] == Approx(0).margin(0.01));
+  CHECK(xs[1] == Approx(0.4).margin(0.01));
+  for (const LegShape& l : two) {
+    CHECK(l.part == u);
+    CHECK(l.bottom.z() == Approx(0).margin(0.02));
+    CHECK(l.top.z() == Approx(0.45).margin(0.02));
+    CHECK(l.top.head<2>() == l.bottom.head<2>());
+    CHECK(l.thickness == Approx(0.03).margin(0.015));
+  }
+  // A leg and the rail it carries: the leg is the vertical run, not the chord to the
+  // rail's far end.
+  const int ell = s.polyline({{1, 0, 0}, {1, 0, 0.45}, {1.4, 0, 0.45}}, 0.03);
+  const std::vector<LegShape> one = legShapes(s.scan, s.scan.parts[ell]);
+  REQUIRE(one.size() == 1);
+  CHECK(one[0].bottom.x() == Approx(1).margin(0.01));
+  CHECK(one[0].top.x() == Approx(1).margin(0.01));
+  CHECK(one[0].length == Approx(0.45).margin(0.02));
+  // A straight stick is its own leg.
+  const int rod = s.stick({2, 0, 0}, {2, 0, 0.45}, 0.03);
+  const std::vector<LegShape> straight = legShapes(s.scan, s.scan.parts[rod]);
+  REQUIRE(straight.size() == 1);
+  CHECK(straight[0].length == Approx(s.scan.parts[rod].length));
 }
