@@ -9,7 +9,8 @@
 // within max_top_gap of the surface — or, when the leg and the surface are in an occluded adjacency
 // (the leg passes behind the surface, paper 4.1), whose axis extended up to the surface's underside
 // meets it within max_top_gap of its ground projection (the extended top is then the leg's
-// connection point).
+// connection point; the gap up to it must not have been seen free, unless it is within two
+// sigma of depth noise, which the sensor does not resolve).
 //
 // Realizations:
 //  - legs (count N): every N-subset of the surface's candidate legs (at most
@@ -169,8 +170,11 @@ std::vector<Candidate> legsReaching(const RecognizerCall& call, const Surface& s
     LegShape extended = l;
     extended.top = l.top + axis * ((surface.shape.min_z - l.top.z()) / axis.z());
     if (!insideConvex(under, extended.top.head<2>(), max_gap)) continue;
+    const double gap = (extended.top - l.top).norm();
+    // A gap shorter than two sigma of depth noise at its range is not resolved by the
+    // sensor: what it shows there is no evidence that the leg stops short.
+    if (!occluded && gap <= 2 * call.scan.noiseAt(l.top)) occluded = true;
     if (!occluded && call.space) {
-      const double gap = (extended.top - l.top).norm();
       const double width = std::max(0.02, l.thickness);
       Eigen::Matrix3d axes;
       axes.col(2) = axis.normalized();

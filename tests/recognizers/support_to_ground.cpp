@@ -356,3 +356,33 @@ TEST_CASE("support_to_ground: legs ending under the seat go on up to it where it
   const SpaceOracle through(open.scan, open.sensor_to_object);
   CHECK(run(&through).empty());
 }
+
+TEST_CASE(
+    "support_to_ground: a gap under the seat within two sigma of depth noise is no evidence") {
+  // Legs whose seen tops end 3 cm under the seat, beyond max_top_gap (set to 2 cm), and
+  // a scan that sees through the gap. From 3.5 m a Kinect's two sigma is 3.7 cm: the
+  // gap is not resolved and the legs go on up to the seat. Without range noise the gap
+  // is seen free and nothing holds the seat.
+  Fixture f;
+  test::setNumber(f.params, "max_top_gap", 0.02);
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -3.5, 0.3);
+  const int seat = seatPlate(s);
+  std::vector<int> legs;
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) legs.push_back(s.stick({x, y, 0}, {x, y, 0.42}, 0.03));
+  const CueSet cues = surfaceCue(seat, 0.45);
+  const OracleScene open(3.5);
+  const SpaceOracle through(open.scan, open.sensor_to_object);
+  auto run = [&] {
+    RecognizerCall call{s.scan, f.params, f.patterns, cues, &through};
+    return supportToGroundImpl().propose(call);
+  };
+  const std::vector<Hypothesis> kinect = run();
+  REQUIRE(!kinect.empty());
+  CHECK(kinect.front().accepted());
+  CHECK(kinect.front().pattern == "four_legs");
+  CHECK(kinect.front().primitives == legs);
+  s.scan.depth_noise.per_m2 = 0;
+  CHECK(run().empty());
+}
