@@ -111,7 +111,7 @@ Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
     for (const Eigen::Vector3d& q : top->points) {
       // The contact point and the surface are both measured along rays: their distance
       // carries the depth noise of two readings (sqrt(2) sigma); two sigma of range
-      // covers it (a chair's seat-to-leg joint read at 3.5 m is ~3 cm off at 1 sigma).
+      // covers it (a seat-to-leg joint read at 3.5 m is ~3 cm off at 1 sigma).
       const double allowed = gap + 2 * scan.noiseAt(q);
       const double d = distanceToParts(scan, q, ids);
       if (!b.require(d <= allowed, "a contact point of the support is " +
