@@ -20,13 +20,11 @@ struct Frame {
   Eigen::Vector3d variance = Eigen::Vector3d::Zero();
 };
 
-Frame principalFrame(const std::vector<Eigen::Vector3d>& pts) {
+/// The frame at `mean` whose axes are the eigenvectors of the covariance `c`, by
+/// descending variance (negative eigenvalues clamped to zero).
+Frame frameOfCovariance(const Eigen::Vector3d& mean, const Eigen::Matrix3d& c) {
   Frame f;
-  for (const auto& p : pts) f.mean += p;
-  f.mean /= static_cast<double>(std::max<size_t>(1, pts.size()));
-  Scatter3 scatter;
-  for (const auto& p : pts) scatter.add(p - f.mean);
-  const Eigen::Matrix3d c = scatter.matrix() / static_cast<double>(std::max<size_t>(1, pts.size()));
+  f.mean = mean;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c);
   for (int i = 0; i < 3; ++i) {
     f.axes.col(i) = es.eigenvectors().col(2 - i);
@@ -35,22 +33,42 @@ Frame principalFrame(const std::vector<Eigen::Vector3d>& pts) {
   return f;
 }
 
+Frame principalFrame(const std::vector<Eigen::Vector3d>& pts) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : pts) mean += p;
+  mean /= static_cast<double>(std::max<size_t>(1, pts.size()));
+  Scatter3 scatter;
+  for (const auto& p : pts) scatter.add(p - mean);
+  return frameOfCovariance(mean,
+                           scatter.matrix() / static_cast<double>(std::max<size_t>(1, pts.size())));
+}
+
+/// Trimmed ranges (trimmedRange, `trim` of the points at each end) of `pts` along each
+/// column of `axes`, measured from `origin` (m).
+struct AxisRanges {
+  Eigen::Vector3d lo, hi;
+};
+AxisRanges trimmedRanges(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& origin,
+                         const Eigen::Matrix3d& axes, double trim) {
+  AxisRanges r;
+  std::vector<double> proj;
+  proj.reserve(pts.size());
+  for (int k = 0; k < 3; ++k) {
+    proj.clear();
+    for (const auto& p : pts) proj.push_back((p - origin).dot(axes.col(k)));
+    std::tie(r.lo[k], r.hi[k]) = trimmedRange(proj, trim);
+  }
+  return r;
+}
+
 /// `f` with the sensor's depth noise taken out of its covariance: the noise moves each
 /// point along its ray (unit `ray`, the mean direction from the sensor) by `sigma` (m, one
 /// standard deviation), which adds sigma² · ray rayᵀ. The remaining variances (clamped at
 /// zero) are those of the surface itself, so a strip a few centimetres wide read with
 /// centimetres of noise (a leg's face at 3.5 m) shows its true aspect again.
 Frame denoisedFrame(const Frame& f, const Eigen::Vector3d& ray, double sigma) {
-  Eigen::Matrix3d c = f.axes * f.variance.asDiagonal() * f.axes.transpose();
-  c -= sigma * sigma * ray * ray.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c);
-  Frame g;
-  g.mean = f.mean;
-  for (int i = 0; i < 3; ++i) {
-    g.axes.col(i) = es.eigenvectors().col(2 - i);
-    g.variance[i] = std::max(0.0, es.eigenvalues()[2 - i]);
-  }
-  return g;
+  const Eigen::Matrix3d c = f.axes * f.variance.asDiagonal() * f.axes.transpose();
+  return frameOfCovariance(f.mean, c - sigma * sigma * ray * ray.transpose());
 }
 
 /// Each voxel's occupied 26-neighbours (ascending voxel index), in one flat array.
@@ -303,13 +321,8 @@ SurfaceShape measureShape(const std::vector<Eigen::Vector3d>& points,
   for (int i : indices) pts.push_back(points[i]);
   if (pts.size() < 3) return sh;
   const Frame f = principalFrame(pts);
-  Eigen::Vector3d ext;
-  for (int k = 0; k < 3; ++k) {
-    std::vector<double> proj;
-    for (const auto& p : pts) proj.push_back((p - f.mean).dot(f.axes.col(k)));
-    auto [lo, hi] = trimmedRange(proj, o.trim_fraction);
-    ext[k] = hi - lo;
-  }
+  const AxisRanges range = trimmedRanges(pts, f.mean, f.axes, o.trim_fraction);
+  const Eigen::Vector3d ext = range.hi - range.lo;
   const double e0 = std::max(ext[0], 1e-9), e1 = std::max(ext[1], 1e-9);
   const Measures m = measure(pts, e0, e1, sensor_origin, o, {}, MeasureNeeds::kAreaAndLength);
   sh.area = m.area;
@@ -334,14 +347,10 @@ PrimitivePart fitPart(const std::vector<Eigen::Vector3d>& points, const std::vec
   const Frame f = principalFrame(pts);
   part.centroid = f.mean;
   Eigen::Matrix3d axes = f.axes;
-  Eigen::Vector3d lo, hi;
-  for (int k = 0; k < 3; ++k) {
-    std::vector<double> proj;
-    proj.reserve(pts.size());
-    for (const auto& p : pts) proj.push_back((p - f.mean).dot(axes.col(k)));
-    std::tie(lo[k], hi[k]) = trimmedRange(proj, o.trim_fraction);
+  {
+    const AxisRanges range = trimmedRanges(pts, f.mean, axes, o.trim_fraction);
+    part.extents = range.hi - range.lo;
   }
-  part.extents = hi - lo;
   {
     std::vector<double> z;
     z.reserve(pts.size());
@@ -360,23 +369,20 @@ PrimitivePart fitPart(const std::vector<Eigen::Vector3d>& points, const std::vec
   const double L = std::max(geo.length, 1e-9);
   part.elongation = std::max(e0 / e1, part.area > 0 ? L * L / part.area : e0 / e1);
   part.kind = part.elongation >= o.stick_elongation ? PartKind::kStick : PartKind::kPlate;
-  if (part.kind == PartKind::kPlate && o.depth_noise.sigma(1) > 0) {
+  const Eigen::Vector3d ray = f.mean - sensor_origin;
+  const double sigma = o.depth_noise.sigma(ray.norm());
+  if (part.kind == PartKind::kPlate && sigma > 0) {
     // A plate only because the depth noise widened it: net of the noise (denoisedFrame)
     // its aspect is a stick's. It becomes a stick in the denoised frame, its width and
     // thickness those of a uniform strip of the remaining variance (sqrt(12 var)).
-    const Eigen::Vector3d ray = f.mean - sensor_origin;
-    const Frame g = denoisedFrame(f, ray.normalized(), o.depth_noise.sigma(ray.norm()));
+    const Frame g = denoisedFrame(f, ray.normalized(), sigma);
     const double aspect = std::sqrt(g.variance[0] / std::max(g.variance[1], 1e-18));
     if (aspect >= o.stick_elongation) {
       axes = g.axes;
-      for (int k = 0; k < 3; ++k) {
-        std::vector<double> proj;
-        proj.reserve(pts.size());
-        for (const auto& p : pts) proj.push_back((p - f.mean).dot(axes.col(k)));
-        std::tie(lo[k], hi[k]) = trimmedRange(proj, o.trim_fraction);
-        part.extents[k] = hi[k] - lo[k];
-        if (k > 0) part.extents[k] = std::min(part.extents[k], std::sqrt(12 * g.variance[k]));
-      }
+      const AxisRanges range = trimmedRanges(pts, f.mean, axes, o.trim_fraction);
+      part.extents = range.hi - range.lo;
+      for (int k = 1; k < 3; ++k)
+        part.extents[k] = std::min(part.extents[k], std::sqrt(12 * g.variance[k]));
       part.elongation = aspect;
       part.kind = PartKind::kStick;
     }
@@ -459,14 +465,9 @@ PrimitivePart fitPart(const std::vector<Eigen::Vector3d>& points, const std::vec
   part.axes = axes;
   // Box centre in the (re-oriented) frame: recompute the trimmed ranges' midpoints.
   {
+    const AxisRanges range = trimmedRanges(pts, f.mean, axes, o.trim_fraction);
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) {
-      std::vector<double> proj;
-      proj.reserve(pts.size());
-      for (const auto& p : pts) proj.push_back((p - f.mean).dot(axes.col(k)));
-      auto [a, b] = trimmedRange(proj, o.trim_fraction);
-      c += (a + b) / 2 * axes.col(k);
-    }
+    for (int k = 0; k < 3; ++k) c += (range.lo[k] + range.hi[k]) / 2 * axes.col(k);
     part.box_center = f.mean + c;
   }
 
