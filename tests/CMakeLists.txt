@@ -5,7 +5,7 @@ add_library(fclass_catch_main STATIC catch_main.cpp)
 target_link_libraries(fclass_catch_main PUBLIC Catch2::Catch2)
 
 # One suite per engine module, mirroring engine/ (tests/<module>/<file>.cpp).
-fclass_add_test_suite(core SOURCES core/error.cpp core/registry.cpp core/units.cpp core/heap_setup.cpp core/scatter.cpp core/monotone_chain.cpp DEPS fclass::core)
+fclass_add_test_suite(core SOURCES core/error.cpp core/registry.cpp core/units.cpp core/heap_setup.cpp core/scatter.cpp core/monotone_chain.cpp core/disjoint_sets.cpp DEPS fclass::core)
 fclass_add_test_suite(model
   SOURCES model/distribution.cpp model/model_library.cpp model/schema_generator.cpp model/broken_corpus.cpp
   DEPS fclass::model fclass::recognizers)

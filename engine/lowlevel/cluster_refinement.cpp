@@ -9,6 +9,7 @@
 #include <numeric>
 #include <utility>
 
+#include "engine/core/disjoint_sets.h"
 #include "engine/lowlevel/jump_edges.h"
 #include "engine/lowlevel/pixel_hull.h"
 #include "engine/lowlevel/point_spread.h"
@@ -22,12 +23,6 @@ constexpr double kPi = 3.14159265358979323846;
 struct PairBoundary {
   int links = 0;  ///< depth-continuous 4-neighbour links between them
 };
-
-/// Union-find over cluster ids.
-int root(std::vector<int>& parent, int c) {
-  while (parent[c] != c) c = parent[c] = parent[parent[c]];
-  return c;
-}
 
 /// Depth-continuous 4-neighbour links between different regions of the same cluster.
 std::map<std::pair<int, int>, PairBoundary> regionBoundaries(const Scan& scan,
@@ -365,20 +360,19 @@ int bridgeOccluders(const Scan& scan, const std::vector<float>& ranges,
   for (int v = 0; v < h; ++v) walk(v * w, w, 1);
   for (int u = 0; u < w; ++u) walk(u, h, w);
 
-  std::vector<int> parent(res->clusters.size());
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets sets(res->clusters.size());
   int joined = 0;
   for (const auto& [pair, n] : lines) {
     if (n < options.bridge_min_lines) continue;
-    const int a = root(parent, pair.first), b = root(parent, pair.second);
+    const int a = sets.find(pair.first), b = sets.find(pair.second);
     if (a == b) continue;
-    parent[std::max(a, b)] = std::min(a, b);
+    sets.unite(std::max(a, b), std::min(a, b));  // the smaller id stays the root
     ++joined;
   }
   if (joined == 0) return 0;
   for (int& c : res->cluster_of)
-    if (c >= 0) c = root(parent, c);
-  for (Region& r : res->regions) r.cluster = root(parent, r.cluster);
+    if (c >= 0) c = sets.find(c);
+  for (Region& r : res->regions) r.cluster = sets.find(r.cluster);
   return joined;
 }
 

@@ -17,6 +17,7 @@
 #include <functional>
 #include <map>
 
+#include "engine/core/disjoint_sets.h"
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/recognizer_common.h"
 #include "engine/relations/part_geometry.h"
@@ -86,30 +87,28 @@ namespace {
 /// Connected groups of 2D points on a grid of `cell` (m): points in the same or
 /// 8-neighbouring occupied cells are together. Groups in order of their first point.
 std::vector<std::vector<int>> groupsOnGrid(const std::vector<Eigen::Vector2d>& xy, double cell) {
-  std::map<std::pair<long, long>, int> cell_of;  // cell -> union-find node
-  std::vector<int> parent, node_of(xy.size());
+  std::map<std::pair<long, long>, int> cell_of;  // cell -> its set
+  std::vector<int> set_of(xy.size());
   const auto key = [&](const Eigen::Vector2d& p) {
     return std::make_pair(static_cast<long>(std::floor(p.x() / cell)),
                           static_cast<long>(std::floor(p.y() / cell)));
   };
   for (size_t i = 0; i < xy.size(); ++i) {
-    auto [it, fresh] = cell_of.try_emplace(key(xy[i]), static_cast<int>(parent.size()));
-    if (fresh) parent.push_back(it->second);
-    node_of[i] = it->second;
+    const int next = static_cast<int>(cell_of.size());
+    set_of[i] = cell_of.try_emplace(key(xy[i]), next).first->second;
   }
-  std::function<int(int)> root = [&](int a) {
-    return parent[a] == a ? a : parent[a] = root(parent[a]);
-  };
+  DisjointSets sets(cell_of.size());
   for (const auto& [k, n] : cell_of)
     for (long dx = -1; dx <= 1; ++dx)
       for (long dy = -1; dy <= 1; ++dy) {
         const auto it = cell_of.find({k.first + dx, k.second + dy});
-        if (it != cell_of.end()) parent[root(it->second)] = root(n);
+        if (it != cell_of.end()) sets.unite(it->second, n);
       }
   std::map<int, int> group_of_root;
   std::vector<std::vector<int>> groups;
   for (size_t i = 0; i < xy.size(); ++i) {
-    auto [it, fresh] = group_of_root.try_emplace(root(node_of[i]), static_cast<int>(groups.size()));
+    const int next = static_cast<int>(groups.size());
+    const auto [it, fresh] = group_of_root.try_emplace(sets.find(set_of[i]), next);
     if (fresh) groups.emplace_back();
     groups[it->second].push_back(static_cast<int>(i));
   }
@@ -162,7 +161,6 @@ std::vector<LegShape> legShapes(const SegmentedScan& scan, const PrimitivePart& 
     }
   }
   if (!out.empty()) return out;
-  out.clear();
   if (std::optional<LegShape> l = legShape(p)) out.push_back(*l);
   return out;
 }

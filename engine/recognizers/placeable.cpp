@@ -25,8 +25,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 
+#include "engine/core/disjoint_sets.h"
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/recognizer_common.h"
 #include "engine/relations/connected.h"
@@ -198,13 +198,7 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
     std::vector<int> cand;
     for (const PrimitivePart& p : scan.parts)
       if (isMember(p, members) && p.deformation <= max_def) cand.push_back(p.id);
-    // union-find over neighbouring parallel members
-    std::vector<int> root(scan.parts.size());
-    std::iota(root.begin(), root.end(), 0);
-    auto find = [&](int x) {
-      while (root[x] != x) x = root[x] = root[root[x]];
-      return x;
-    };
+    DisjointSets sets(scan.parts.size());  // neighbouring parallel members
     for (size_t i = 0; i < cand.size(); ++i)
       for (size_t j = i + 1; j < cand.size(); ++j) {
         const PrimitivePart& a = scan.parts[cand[i]];
@@ -215,10 +209,10 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
             std::abs((c.centroid - a.centroid).dot(a.direction)) > max_step)
           continue;
         if (partGap(scan, a.id, c.id) > max_gap) continue;
-        root[find(a.id)] = find(c.id);
+        sets.unite(a.id, c.id);
       }
     std::map<int, std::vector<int>> groups;
-    for (int id : cand) groups[find(id)].push_back(id);
+    for (int id : cand) groups[sets.find(id)].push_back(id);
     for (auto& [r, g] : groups) {
       if (int(g.size()) < min_members) continue;
       out.push_back(gradeSurface(call, g, pat, rank, prior));
