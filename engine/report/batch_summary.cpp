@@ -1,20 +1,22 @@
 #include "engine/report/batch_summary.h"
 
+#include "engine/report/classification_json.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
 
+#include "engine/report/classification_json.h"
+
 namespace fclass {
 
 namespace {
 
-double round6(double v) { return std::round(v * 1e6) / 1e6; }
-
 /// `v` rounded to 1e-6, as an integer when it is one (counters stay counts).
 nlohmann::json number(double v) {
-  const double r = round6(v);
+  const double r = roundForJson(v);
   if (r == std::floor(r) && std::fabs(r) < 1e15) return static_cast<long long>(r);
   return r;
 }
@@ -44,7 +46,7 @@ void count(nlohmann::json& group, bool correct) {
   if (group.is_null()) group = {{"scans", 0}, {"correct", 0}};
   group["scans"] = group["scans"].get<int>() + 1;
   group["correct"] = group["correct"].get<int>() + (correct ? 1 : 0);
-  group["accuracy"] = round6(group["correct"].get<double>() / group["scans"].get<double>());
+  group["accuracy"] = roundForJson(group["correct"].get<double>() / group["scans"].get<double>());
 }
 
 }  // namespace
@@ -69,7 +71,7 @@ nlohmann::json summarizeBatch(const std::vector<nlohmann::json>& lines) {
   nlohmann::json s = {{"scans", n},
                       {"correct", correct},
                       {"unreadable", unreadable},
-                      {"accuracy", n ? round6(double(correct) / n) : 0.0},
+                      {"accuracy", n ? roundForJson(double(correct) / n) : 0.0},
                       {"confusion", confusion},
                       {"per_class", per_class},
                       {"per_category", per_category},

@@ -4,12 +4,11 @@
 #include <cstdio>
 
 #include "engine/report/segmentation_json.h"
+#include "engine/report/segmentation_png.h"
 
 namespace fclass {
 
 namespace {
-
-double round6(double v) { return std::round(v * 1e6) / 1e6; }
 
 nlohmann::json statsToJson(const SearchStats& s) {
   return {{"expansions", s.expansions},
@@ -22,12 +21,9 @@ nlohmann::json statsToJson(const SearchStats& s) {
 
 }  // namespace
 
-nlohmann::json classResultToJson(const ClassResult& r) {
-  nlohmann::json j = {{"class", r.class_name},
-                      {"verdict", verdictName(r.verdict)},
-                      {"grade", round6(r.grade)},
-                      {"posterior", round6(r.posterior)},
-                      {"threshold", round6(r.threshold)}};
+double roundForJson(double v) { return std::round(v * 1e6) / 1e6; }
+
+nlohmann::json assignedPartsToJson(const ClassResult& r, const SegmentedScan* labels_from) {
   nlohmann::json parts = nlohmann::json::object();
   for (const PartAssignment& a : r.parts) {
     if (!a.found) {
@@ -36,9 +32,25 @@ nlohmann::json classResultToJson(const ClassResult& r) {
     }
     parts[a.part] = {{"primitives", a.hypothesis.primitives},
                      {"pattern", a.hypothesis.pattern},
-                     {"grade", round6(a.hypothesis.grade)}};
+                     {"grade", roundForJson(a.hypothesis.grade)}};
+    if (!labels_from) continue;
+    nlohmann::json labels = nlohmann::json::array();
+    for (int id : a.hypothesis.primitives)
+      labels.push_back(id >= 0 && id < static_cast<int>(labels_from->parts.size())
+                           ? partLabel(labels_from->parts[id])
+                           : std::to_string(id));
+    parts[a.part]["labels"] = labels;
   }
-  j["parts"] = parts;
+  return parts;
+}
+
+nlohmann::json classResultToJson(const ClassResult& r) {
+  nlohmann::json j = {{"class", r.class_name},
+                      {"verdict", verdictName(r.verdict)},
+                      {"grade", roundForJson(r.grade)},
+                      {"posterior", roundForJson(r.posterior)},
+                      {"threshold", roundForJson(r.threshold)}};
+  j["parts"] = assignedPartsToJson(r);
   j["explored_order"] = r.explored_order;
   if (r.verdict != Verdict::kAccepted) j["reason"] = r.reason;
   j["search"] = statsToJson(r.stats);
@@ -55,7 +67,7 @@ nlohmann::json classificationToJson(const Classification& c, const SegmentedScan
     if (r.class_name == c.best) grade = r.grade;
     classes.push_back(classResultToJson(r));
   }
-  j["grade"] = round6(grade);
+  j["grade"] = roundForJson(grade);
   j["classes"] = classes;
   nlohmann::json primitives = nlohmann::json::array();
   for (const PrimitivePart& p : seg.parts)
@@ -75,9 +87,9 @@ nlohmann::json traceToJson(const Classification& c) {
                        {"part", s.part},
                        {"pattern", s.pattern},
                        {"primitives", s.primitives},
-                       {"grade", round6(s.hypothesis_grade)},
-                       {"posterior", round6(s.posterior)},
-                       {"utility", round6(s.utility)},
+                       {"grade", roundForJson(s.hypothesis_grade)},
+                       {"posterior", roundForJson(s.posterior)},
+                       {"utility", roundForJson(s.utility)},
                        {"outcome", s.outcome}});
     j[r.class_name] = {
         {"verdict", verdictName(r.verdict)}, {"steps", steps}, {"truncated", r.trace_truncated}};

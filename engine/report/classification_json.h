@@ -9,6 +9,16 @@
 
 namespace fclass {
 
+/// `v` rounded to 1e-6: how every JSON output of fclass writes grades and ratios, so that
+/// the same run gives the same bytes.
+double roundForJson(double v);
+
+/// A class's functional parts: {name: {"primitives", "pattern", "grade"} | null for an
+/// optional part left out}; with `labels_from`, each found part also has "labels", its
+/// primitives' labels as the segmentation picture of that scan draws them.
+nlohmann::json assignedPartsToJson(const ClassResult& r,
+                                   const SegmentedScan* labels_from = nullptr);
+
 /// One class's result: {"class", "verdict", "grade", "posterior", "threshold",
 /// "parts": {name: {"primitives", "pattern", "grade"} | null for an optional part left
 /// out}, "explored_order", "reason" (when not accepted), "search": {counts}}.

@@ -19,7 +19,6 @@
 #include "engine/core/error.h"
 #include "engine/io/manifest_reader.h"
 #include "engine/report/classification_json.h"
-#include "engine/report/segmentation_png.h"
 #include "tools/fclass/batch_outputs.h"
 #include "tools/fclass/batch_shard.h"
 #include "tools/fclass/classify_pipeline.h"
@@ -41,28 +40,6 @@ struct BatchArgs {
 };
 
 double round1(double v) { return std::round(v * 10) / 10; }
-double round6(double v) { return std::round(v * 1e6) / 1e6; }
-
-/// The accepted mapping of `c`: {part: null | {"primitives", "labels" (as drawn in the
-/// segmentation picture), "pattern", "grade"}}.
-nlohmann::json acceptedParts(const ClassResult& c, const SegmentedScan& seg) {
-  nlohmann::json parts = nlohmann::json::object();
-  for (const PartAssignment& a : c.parts) {
-    if (!a.found) {
-      parts[a.part] = nullptr;
-      continue;
-    }
-    nlohmann::json labels = nlohmann::json::array();
-    for (int id : a.hypothesis.primitives)
-      labels.push_back(id >= 0 && id < static_cast<int>(seg.parts.size()) ? partLabel(seg.parts[id])
-                                                                          : std::to_string(id));
-    parts[a.part] = {{"primitives", a.hypothesis.primitives},
-                     {"labels", labels},
-                     {"pattern", a.hypothesis.pattern},
-                     {"grade", round6(a.hypothesis.grade)}};
-  }
-  return parts;
-}
 
 /// The JSON line of one classified scan (without "row", "file", "expected"…).
 void describeResult(const PipelineResult& p, bool timing, nlohmann::json& line) {
@@ -70,9 +47,10 @@ void describeResult(const PipelineResult& p, bool timing, nlohmann::json& line) 
   line["classification"] = c.best.empty() ? "none" : c.best;
   nlohmann::json classes = nlohmann::json::array();
   for (const ClassResult& r : c.classes) {
-    nlohmann::json cj = {
-        {"class", r.class_name}, {"verdict", verdictName(r.verdict)}, {"grade", round6(r.grade)}};
-    if (r.verdict == Verdict::kAccepted) cj["parts"] = acceptedParts(r, p.segmented);
+    nlohmann::json cj = {{"class", r.class_name},
+                         {"verdict", verdictName(r.verdict)},
+                         {"grade", roundForJson(r.grade)}};
+    if (r.verdict == Verdict::kAccepted) cj["parts"] = assignedPartsToJson(r, &p.segmented);
     if (r.verdict != Verdict::kAccepted) cj["reason"] = r.reason;
     classes.push_back(cj);
   }
