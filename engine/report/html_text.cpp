@@ -28,13 +28,14 @@ std::string htmlEscape(const std::string& text) {
   return out;
 }
 
-std::string htmlIdSafe(const std::string& text) {
+std::string keepingSafeChars(const std::string& text, const std::string& also_kept) {
   std::string out = text;
-  for (char& c : out) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    if (!std::isalnum(u) && c != '_' && c != '-') c = '_';
-  }
+  for (char& c : out)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && also_kept.find(c) == std::string::npos)
+      c = '_';
   return out;
 }
+
+std::string htmlIdSafe(const std::string& text) { return keepingSafeChars(text, "_-"); }
 
 }  // namespace fclass

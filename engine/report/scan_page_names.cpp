@@ -1,7 +1,8 @@
 #include "engine/report/scan_page_names.h"
 
-#include <cctype>
 #include <set>
+
+#include "engine/report/html_text.h"
 
 namespace fclass {
 
@@ -22,11 +23,7 @@ std::string withoutLeadingDotComponents(std::string path) {
 }
 
 std::string fileNameSafe(const std::string& path) {
-  std::string out = withoutLeadingDotComponents(path);
-  for (char& c : out) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    if (!std::isalnum(u) && c != '.' && c != '_' && c != '-') c = '_';
-  }
+  const std::string out = keepingSafeChars(withoutLeadingDotComponents(path), "._-");
   return out.empty() ? "scan" : out;
 }
 
