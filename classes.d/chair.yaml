@@ -50,6 +50,5 @@ relations:
 cues:
   - {from: seat, give: supported_surface, to: [support_to_ground]}
   - {from: seat, give: attachment, to: [back_support]}
-  - {from: support_to_ground, give: support_top, to: [seat]}
 whole_object_tests:
   - {test: room_for_sitter, parts: [seat, back_support, support_to_ground]}

@@ -31,4 +31,3 @@ relations:
   - {relation: supports_stably, parts: [support_to_ground, top], p_given_class: 0.95, p_given_not_class: 0.3}
 cues:
   - {from: top, give: supported_surface, to: [support_to_ground]}
-  - {from: support_to_ground, give: support_top, to: [top]}

@@ -38,3 +38,5 @@ fclass_add_test_suite(cli_hypotheses SOURCES cli/hypotheses.cpp DEPS fclass::cor
 add_dependencies(test_cli_hypotheses fclass)
 fclass_add_test_suite(cli_batch SOURCES cli/batch.cpp DEPS fclass::core nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_batch fclass)
+fclass_add_test_suite(cli_search_order SOURCES cli/search_order.cpp DEPS fclass::core nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_search_order fclass)

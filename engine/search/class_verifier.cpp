@@ -103,12 +103,21 @@ class Verifier {
     return selectPatterns(*set, part.design_patterns);
   }
 
-  /// Algorithm 2, line 1–3 for the part choice: the unexplored part of highest utility.
+  /// True when every part feeding `part` along a generating cue route is explored:
+  /// only then are its hypotheses proposed under the cues they always get.
+  bool isReady(size_t part) const {
+    for (size_t g : repository_.generatingGivers(part))
+      if (!explored_[g]) return false;
+    return true;
+  }
+
+  /// Algorithm 2, line 1–3 for the part choice: the ready unexplored part of highest
+  /// utility (arbitrary ordering: the first ready one in class-file order).
   size_t choosePart(double p_plus, double* utility_out) {
     size_t best = model_.parts.size();
     double best_u = -1;
     for (size_t i = 0; i < model_.parts.size(); ++i) {
-      if (explored_[i]) continue;
+      if (explored_[i] || !isReady(i)) continue;
       if (options_.ordering == PartOrdering::kArbitrary) {
         *utility_out = 0;
         return i;
@@ -131,8 +140,11 @@ class Verifier {
     return best;
   }
 
-  const std::vector<Hypothesis>& hypothesesOf(size_t part) {
-    const std::string key = repository_.cueKey(part, assigned_);
+  /// The recognizer's hypotheses for `part` under the cues of the mapping so far along
+  /// `routes`, memoized by those cues.
+  const std::vector<Hypothesis>& hypothesesOf(size_t part,
+                                              CueRoutes routes = CueRoutes::kGenerating) {
+    const std::string key = repository_.cueKey(part, assigned_, routes);
     if (const std::vector<Hypothesis>* known = repository_.recall(part, key)) {
       ++result_.stats.memo_hits;
       return *known;
@@ -141,7 +153,7 @@ class Verifier {
     const RecognizerImpl* impl = recognizerImpls().find(p.recognizer);
     std::vector<Hypothesis> hyps;
     if (impl) {
-      const CueSet cues = repository_.cuesFor(part, assigned_);
+      const CueSet cues = repository_.cuesFor(part, assigned_, routes);
       const std::vector<const DesignPattern*> patterns = patternsOf(p);
       RecognizerCall call{scan_, p.params, patterns, cues, space_};
       hyps = impl->propose(call);
@@ -149,6 +161,50 @@ class Verifier {
       result_.stats.hypotheses += hyps.size();
     }
     return repository_.remember(part, key, std::move(hyps));
+  }
+
+  /// The highest P+ a mapping extending `l` could reach once every unexplored part and
+  /// every relation not yet completed is realized at its best: a grade of 1 against the
+  /// part's p_given_not_class, a relation's p_given_class against its p_given_not_class
+  /// (factors below 1 are skipped: an optional part may be left out). Pruning on this
+  /// bound, not on the partial P+, keeps exactly the complete mappings whose P+ reaches
+  /// SearchOptions::min_posterior, in whatever order the parts are explored.
+  double optimisticPosterior(const Likelihoods& l) const {
+    Likelihoods best = l;
+    for (size_t i = 0; i < model_.parts.size(); ++i)
+      if (!explored_[i]) best = best.with(1.0, std::min(1.0, model_.parts[i].p_given_not_class));
+    for (size_t r = 0; r < relation_parts_.size(); ++r) {
+      bool complete = true;
+      for (size_t i : relation_parts_[r]) complete = complete && explored_[i];
+      const RelationModel& rel = model_.relations[r];
+      if (!complete && rel.p_given_class > rel.p_given_not_class)
+        best = best.with(rel.p_given_class, rel.p_given_not_class);
+    }
+    return posterior(best, model_.prior);
+  }
+
+  /// The hypotheses of the complete mapping, each re-proposed under every cue of the
+  /// mapping when a checking route reaches its part (knowledge_repository.h). False
+  /// with a failure recorded when one of them is no longer accepted.
+  bool checkCompleteMapping(int depth, std::vector<const Hypothesis*>* checked) {
+    *checked = assigned_;
+    for (size_t i = 0; i < assigned_.size(); ++i) {
+      const Hypothesis* h = assigned_[i];
+      if (!h || !repository_.isChecked(i)) continue;
+      if (repository_.cueKey(i, assigned_, CueRoutes::kAll) == repository_.cueKey(i, assigned_))
+        continue;
+      const Hypothesis* again = nullptr;
+      for (const Hypothesis& k : hypothesesOf(i, CueRoutes::kAll))
+        if (k.pattern == h->pattern && k.primitives == h->primitives) again = &k;
+      if (!again || !again->accepted()) {
+        fail(depth + 1, model_.parts[i].name +
+                            " does not hold with the cues of the whole mapping: " +
+                            (again ? again->rejection : std::string("no such hypothesis")));
+        return false;
+      }
+      (*checked)[i] = again;
+    }
+    return true;
   }
 
   RelationResult evaluateRelation(size_t r) {
@@ -191,15 +247,16 @@ class Verifier {
     return false;
   }
 
-  /// The leaf grade, or 0 with a failure recorded.
-  double leaf(const std::vector<double>& relation_grades, int depth) {
+  /// The leaf grade of the mapping `mapped`, or 0 with a failure recorded.
+  double leaf(const std::vector<const Hypothesis*>& mapped,
+              const std::vector<double>& relation_grades, int depth) {
     double log_sum = 0;
     int n = 0;
     auto add = [&](double g) {
       log_sum += std::log(std::max(g, 1e-12));
       ++n;
     };
-    for (const Hypothesis* h : assigned_)
+    for (const Hypothesis* h : mapped)
       if (h) add(h->grade);
     for (double g : relation_grades) add(g);
     if (options_.whole_object_tests) {
@@ -209,10 +266,10 @@ class Verifier {
         for (const std::string& name : t.parts) {
           const size_t idx = partIndex(name);
           bound.insert(idx);
-          call.roles.push_back(assigned_[idx] ? assigned_[idx]->primitives : std::vector<int>{});
+          call.roles.push_back(mapped[idx] ? mapped[idx]->primitives : std::vector<int>{});
         }
-        for (size_t i = 0; i < assigned_.size(); ++i)
-          if (assigned_[i] && !bound.count(i)) call.others.push_back(assigned_[i]->primitives);
+        for (size_t i = 0; i < mapped.size(); ++i)
+          if (mapped[i] && !bound.count(i)) call.others.push_back(mapped[i]->primitives);
         ++result_.stats.whole_object_tests;
         const RelationImpl* impl = wholeObjectTestImpls().find(t.test);
         const RelationResult r =
@@ -235,7 +292,9 @@ class Verifier {
     }
     const double p_plus = posterior(l, model_.prior);
     if (std::all_of(explored_.begin(), explored_.end(), [](bool e) { return e; })) {
-      const double g = leaf(relation_grades, depth);
+      std::vector<const Hypothesis*> mapped;
+      const double g =
+          checkCompleteMapping(depth, &mapped) ? leaf(mapped, relation_grades, depth) : 0.0;
       if (g > 0 && g <= model_.threshold)
         fail(depth + 1, "best mapping grades " + fmt3(g) + ", not above the threshold " +
                             fmt3(model_.threshold));
@@ -247,7 +306,7 @@ class Verifier {
           PartAssignment a;
           a.part = model_.parts[i].name;
           a.found = assigned_[i] != nullptr;
-          if (a.found) a.hypothesis = *assigned_[i];
+          if (a.found) a.hypothesis = *mapped[i];
           result_.parts.push_back(std::move(a));
         }
         result_.explored_order = path_;
@@ -294,9 +353,10 @@ class Verifier {
       assigned_[part] = nullptr;
       if (!ok) continue;
       c.posterior = posterior(c.likelihoods, model_.prior);
-      if (c.posterior < options_.min_posterior) {
+      const double reachable = optimisticPosterior(c.likelihoods);
+      if (reachable < options_.min_posterior) {
         if (first_drop.empty())
-          first_drop = "P+ " + fmt3(c.posterior) + " below " + fmt3(options_.min_posterior);
+          first_drop = "P+ " + fmt3(c.posterior) + " cannot reach " + fmt3(options_.min_posterior);
         continue;
       }
       candidates.push_back(std::move(c));

@@ -14,24 +14,32 @@ namespace fclass {
 /// Searches for a mapping of primitive parts to the functional parts of `model`.
 ///
 /// At each node of the verification tree, Algorithm 2 estimates for every unexplored
-/// part its number of realizations n_h (a recognizer's linear pass, refined by the
-/// cues it would see) and its work W_r, and orders the parts by utility
+/// part that is ready (its generating cue givers explored, knowledge_repository.h) its
+/// number of realizations n_h (a recognizer's linear pass, refined by the cues it would
+/// see) and its work W_r, and orders the parts by utility
 /// U = 1 / ((1 − P+/2)·W_r·n_h). The best part's hypotheses (memoized in the knowledge
 /// repository by the cues they used) are each combined with the mapping so far:
 /// eq. 4–5 multiply L± by the hypothesis's P(V_h|R+) = its grade and P(V_h|R−) = the
 /// part's p_given_not_class, and by (p_given_class, p_given_not_class) of every
 /// relation the hypothesis completes. A hypothesis is dropped when it reuses a
-/// primitive part already mapped, when a completed relation does not hold, or when its
-/// P+ (eq. 3) falls below SearchOptions::min_posterior; the rest are explored in
-/// decreasing P+, and an optional part may also be left out (tried last). Only the
-/// best part is expanded at a node: every complete mapping must realize it, so trying
-/// another part first could only reach the same leaves again.
+/// primitive part already mapped, when a completed relation does not hold, or when no
+/// completion could lift its P+ (eq. 3) to SearchOptions::min_posterior; the rest are
+/// explored in decreasing P+, and an optional part may also be left out (tried last).
+/// Only the best part is expanded at a node: every complete mapping must realize it, so
+/// trying another part first could only reach the same leaves again.
 ///
-/// A leaf (every part explored) is graded by the geometric mean of its hypotheses'
-/// grades and its relations' grades, then the whole-object tests run (each must hold;
-/// its grade joins the mean). The search stops at the first leaf whose grade exceeds
-/// the class's threshold (accepted). Past SearchOptions::max_expansions nodes it stops
-/// with `undecided`.
+/// The verdict does not depend on the ordering: a part's hypotheses are always proposed
+/// under the same cues, every test of a mapping (disjoint parts, relations, the P+
+/// bound, the checking cues, the whole-object tests) depends on the mapping and not on
+/// the path to it, so both orderings explore the same set of complete mappings and
+/// differ only in how soon they reach an accepted one.
+///
+/// A leaf (every part explored) first re-checks the hypotheses that checking cue routes
+/// reach, then is graded by the geometric mean of its hypotheses' grades and its
+/// relations' grades, then the whole-object tests run (each must hold; its grade joins
+/// the mean). The search stops at the first leaf whose grade exceeds the class's
+/// threshold (accepted). Past SearchOptions::max_expansions nodes it stops with
+/// `undecided`.
 ClassResult verifyClass(const ClassModel& model, const ModelLibrary& library,
                         const Catalog& catalog, const SegmentedScan& scan, const SpaceOracle* space,
                         const SearchOptions& options);

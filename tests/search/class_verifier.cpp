@@ -1,6 +1,7 @@
 #include "engine/search/class_verifier.h"
 
 #include <catch2/catch.hpp>
+#include <random>
 
 #include "engine/model/bundled_paths.h"
 #include "engine/recognizers/builtin_catalog.h"
@@ -127,4 +128,85 @@ TEST_CASE("a chair scene is no mug: no container") {
   CHECK(r.verdict == fclass::Verdict::kRejected);
   INFO(r.reason);
   CHECK(r.reason.rfind("container: no hypothesis", 0) == 0);
+}
+
+namespace {
+
+/// A random furniture-like part set: a top at 0.3–0.9 m of random size and tilt (one
+/// plate, or two boards side by side), sometimes a board 4 cm under it and a shelf
+/// lower down, up to four sticks standing near its corners (most reaching it),
+/// sometimes a plate standing on its rear edge, up to five small plates (the fragments
+/// a real scan breaks into) and up to three loose sticks; the top's adjacencies to the
+/// sticks are connected or occluded at random.
+fclass::test::SceneBuilder randomPartSet(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  fclass::test::SceneBuilder b;
+  const double h = 0.3 + 0.6 * u(rng), sx = 0.3 + 0.9 * u(rng), sy = 0.3 + 0.6 * u(rng);
+  const double tilt = (u(rng) - 0.5) * 0.3;
+  const Vector3d across(0, std::cos(tilt), std::sin(tilt));
+  if (u(rng) < 0.3)  // a board 4 cm under the top (a drawer, an apron), listed before it
+    b.plate({0, 0, h - 0.04}, Vector3d::UnitX(), 0.6 * sx, Vector3d::UnitY(), 0.6 * sy);
+  int top = -1;
+  if (u(rng) < 0.4) {  // a top of two boards side by side, 1 cm apart
+    top = b.plate({0, -0.25 * sy - 0.005, h}, Vector3d::UnitX(), sx, across, 0.5 * sy - 0.01);
+    const int other =
+        b.plate({0, 0.25 * sy + 0.005, h}, Vector3d::UnitX(), sx, across, 0.5 * sy - 0.01);
+    b.relate(top, other, Connection::kConnected, 0.01);
+  } else {
+    top = b.plate({0, 0, h}, Vector3d::UnitX(), sx, across, sy);
+  }
+  if (u(rng) < 0.3)  // a shelf between the legs
+    b.plate({0, 0, 0.3 * h}, Vector3d::UnitX(), 0.8 * sx, Vector3d::UnitY(), 0.8 * sy);
+  const int legs = u(rng) < 0.6 ? 4 : int(u(rng) * 4);
+  for (int l = 0; l < legs; ++l) {
+    const double x = (l % 2 ? 0.45 : -0.45) * sx * (0.8 + 0.3 * u(rng));
+    const double y = (l / 2 ? 0.45 : -0.45) * sy * (0.8 + 0.3 * u(rng));
+    const double len = h - 0.01 - 0.15 * h * u(rng) * u(rng);
+    const int leg = b.stick({x, y, 0.02 * u(rng)}, {x, y, len}, 0.02 + 0.03 * u(rng));
+    if (u(rng) < 0.8)
+      b.relate(top, leg, u(rng) < 0.5 ? Connection::kConnected : Connection::kOccluded);
+  }
+  if (u(rng) < 0.5) {
+    const double bh = 0.2 + 0.4 * u(rng);
+    const int back =
+        b.plate({0, 0.5 * sy, h + 0.5 * bh}, Vector3d::UnitX(), sx * 0.9, Vector3d::UnitZ(), bh);
+    b.relate(top, back, Connection::kConnected);
+  }
+  const int fragments = int(u(rng) * 6);  // small plates: what a real scan breaks into
+  for (int k = 0; k < fragments; ++k)
+    b.plate({u(rng) - 0.5, u(rng) - 0.5, 0.05 + 0.8 * u(rng)}, Vector3d::UnitX(),
+            0.08 + 0.1 * u(rng), u(rng) < 0.5 ? Vector3d::UnitY() : Vector3d::UnitZ(),
+            0.06 + 0.1 * u(rng));
+  const int loose = int(u(rng) * 4);
+  for (int k = 0; k < loose; ++k) {
+    const Vector3d a(u(rng) - 0.5, u(rng) - 0.5, 0.01 + 0.5 * u(rng));
+    b.stick(a, a + Vector3d(0.3 * u(rng), 0.3 * u(rng), 0.4 * u(rng)), 0.01 + 0.02 * u(rng));
+  }
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("on random part sets both orderings give every class the same verdict") {
+  std::mt19937 rng(20261222);
+  fclass::SearchOptions probabilistic, arbitrary;
+  arbitrary.ordering = fclass::PartOrdering::kArbitrary;
+  int accepted = 0, compared = 0;
+  for (int scene = 0; scene < 150; ++scene) {
+    auto b = randomPartSet(rng);
+    for (const fclass::ClassModel& model : bundledLibrary().classes) {
+      const fclass::ClassResult p = verify(model.name, b.scan, probabilistic);
+      const fclass::ClassResult a = verify(model.name, b.scan, arbitrary);
+      if (p.verdict == fclass::Verdict::kUndecided || a.verdict == fclass::Verdict::kUndecided)
+        continue;
+      INFO("scene " << scene << ", class " << model.name << ": " << p.reason << " / " << a.reason);
+      CHECK(p.verdict == a.verdict);
+      ++compared;
+      accepted += p.verdict == fclass::Verdict::kAccepted ? 1 : 0;
+    }
+  }
+  // The sets are varied enough to exercise both outcomes.
+  CHECK(compared >= 1500);
+  CHECK(accepted >= 20);
+  CHECK(accepted <= compared - 1000);
 }
