@@ -54,6 +54,13 @@ bool MergeOptions::IsValid(std::string* why) const {
                 " must be in (0, 90)");
   if (min_part_points < 1)
     return fail("merge.min_part_points = " + std::to_string(min_part_points) + " must be >= 1");
+  if (!(level_angle_deg > 0 && level_angle_deg < 90))
+    return fail("merge.level_angle_deg = " + std::to_string(level_angle_deg) +
+                " must be in (0, 90)");
+  if (!(level_fraction > 0 && level_fraction <= 1))
+    return fail("merge.level_fraction = " + std::to_string(level_fraction) + " must be in (0, 1]");
+  if (!(hanging_drop > 0))
+    return fail("merge.hanging_drop = " + std::to_string(hanging_drop) + " must be > 0 m");
   return true;
 }
 
@@ -351,9 +358,31 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     std::optional<SurfaceShape> shape;
   };
   std::map<std::pair<int, int>, Candidate> cache;
+  // Per group: the median height of its level points when it is a level face, else NaN.
+  const double cos_level = std::cos(o.level_angle_deg * M_PI / 180);
+  auto levelHeight = [&](int g) -> double {
+    std::vector<double> z;
+    int with_normal = 0;
+    for (int i : pts[g]) {
+      if (normals.empty() || !std::isfinite(normals[i].z())) continue;
+      ++with_normal;
+      if (normals[i].z() >= cos_level) z.push_back(points[i].z());
+    }
+    if (with_normal == 0 || z.size() < o.level_fraction * with_normal) return NAN;
+    std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+    return z[z.size() / 2];
+  };
+  auto hangsBelow = [&](int hanging, int face) {
+    const double h = levelHeight(face);
+    if (!std::isfinite(h)) return false;
+    double lowest = INFINITY;
+    for (int i : pts[hanging]) lowest = std::min(lowest, points[i].z());
+    return lowest < h - o.hanging_drop;
+  };
   auto evaluate = [&](int ga, int gb) -> Candidate& {
     auto it = cache.find({ga, gb});
     if (it != cache.end()) return it->second;
+    if (hangsBelow(ga, gb) || hangsBelow(gb, ga)) return cache[{ga, gb}] = Candidate{};
     const std::vector<int> u = sortedUnion(pts[ga], pts[gb]);
     const Surface s = fitSurface(points, normals, u, o);
     Candidate c;

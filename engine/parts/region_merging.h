@@ -9,7 +9,7 @@
 // stick: elongated, of the thickness of both pieces, which meet at a shallow angle (a
 // handle that region growing cut at its crease-like rim) or two faces of one stick side
 // by side (a square-section leg seen across its edge). Occluded and disconnected
-// edges are never merged across.
+// edges are never merged across, nor a level face and what hangs below it.
 #pragma once
 
 #include <Eigen/Core>
@@ -78,6 +78,17 @@ struct MergeOptions {
   /// flush with a seat's rim strip, or two legs whose faces are coplanar within the
   /// noise, are two parts.
   double stick_corner_deg = 40;
+  /// A level face never merges with a group hanging below it (a seat moulded into its
+  /// legs, a top rounding into its apron, a cushion into a sofa's front): a group is
+  /// level when at least `level_fraction` of its normals lie within `level_angle_deg`
+  /// of +z (a seat's or top's tilt tolerance, 12 deg, plus normal noise), and the other
+  /// hangs when its lowest point lies `hanging_drop` (m) below the level group's median
+  /// height (more than a board's thickness and rounded edge, 2-5 cm; less than the
+  /// legs of a low table, 25 cm). What rises above a face (a back, a vessel's wall)
+  /// is not affected.
+  double level_angle_deg = 20;
+  double level_fraction = 0.6;
+  double hanging_drop = 0.1;
 
   bool IsValid(std::string* why) const;
 };

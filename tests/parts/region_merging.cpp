@@ -217,6 +217,10 @@ TEST_CASE("merge options outside their ranges are named") {
   o.cylinder_starts = 5;
   CHECK_FALSE(o.IsValid(&why));
   CHECK(why == "merge.cylinder_starts = 5 must be in [1, 4]");
+  o = MergeOptions{};
+  o.hanging_drop = 0;
+  CHECK_FALSE(o.IsValid(&why));
+  CHECK(why == "merge.hanging_drop = 0.000000 must be > 0 m");
   CHECK(MergeOptions{}.IsValid(&why));
 }
 
@@ -237,4 +241,43 @@ TEST_CASE("two flat bars in an L, flush in one plane, stay two parts") {
   MergeOptions o;
   o.tube_elongation = 100;
   CHECK(mergeRegions(s.points, s.normals, s.regions, links, o).size() == 1);
+}
+
+namespace {
+
+/// Two regions on one cylinder of radius 0.3 m about the y axis at height `axis_z`:
+/// the level cap within 20 deg of its top or bottom, and the arc from there on to 90
+/// deg, 0.4 m long along y. `below`: the cap is the top (normals outward, the arc bends
+/// down, as a moulded seat into its legs); else the cap is the bottom seen from inside
+/// (normals inward, the arc rises, as a vessel's bottom into its wall).
+Scene capAndArc(bool below, double axis_z) {
+  Scene s;
+  const double r = 0.3, cap = 20 * M_PI / 180;
+  for (int part = 0; part < 2; ++part) {
+    std::vector<Eigen::Vector3d> p, q;
+    const double a0 = part == 0 ? -cap : cap, a1 = part == 0 ? cap : M_PI / 2;
+    for (double a = a0; a <= a1 + 1e-9; a += 0.005 / r)
+      for (double y = 0; y <= 0.4 + 1e-9; y += 0.005) {
+        const Eigen::Vector3d radial(std::sin(a), 0, below ? std::cos(a) : -std::cos(a));
+        p.push_back(Eigen::Vector3d(0, y, axis_z) + r * radial);
+        q.push_back(below ? radial : Eigen::Vector3d(-radial));
+      }
+    s.add(p, q);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a level face and what bends down from it stay two parts, what rises above merges") {
+  const std::vector<RegionLink> links = {{0, 1, Connection::kConnected, 80, -1}};
+  // A seat rounding into a leg 0.3 m down: one cylinder, but two parts.
+  const Scene seat = capAndArc(true, 0.15);
+  CHECK(mergeRegions(seat.points, seat.normals, seat.regions, links).size() == 2);
+  MergeOptions no_rule;
+  no_rule.hanging_drop = 10;  // nothing hangs 10 m: the cylinder alone would join them
+  CHECK(mergeRegions(seat.points, seat.normals, seat.regions, links, no_rule).size() == 1);
+  // A vessel's bottom and its wall rising 0.3 m: one part.
+  const Scene vessel = capAndArc(false, 0.3);
+  CHECK(mergeRegions(vessel.points, vessel.normals, vessel.regions, links).size() == 1);
 }
