@@ -20,7 +20,7 @@ fclass_add_test_suite(parts_scanned SOURCES parts/scanned_containers.cpp DEPS fc
 fclass_add_test_suite(scanner SOURCES scanner/rng.cpp scanner/triangle_mesh.cpp scanner/mesh_check.cpp scanner/mesh_loader.cpp scanner/ray_caster.cpp scanner/sensor_model.cpp scanner/camera_pose.cpp scanner/range_scanner.cpp DEPS fclass::scanner)
 fclass_add_test_suite(io_writer SOURCES io/pcd_writer.cpp DEPS fclass::io ${PCL_LIBRARIES})
 target_include_directories(test_io_writer SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-fclass_add_test_suite(lowlevel SOURCES lowlevel/support_plane.cpp lowlevel/object_isolation.cpp lowlevel/object_frame.cpp lowlevel/normals.cpp lowlevel/region_growing.cpp lowlevel/stick_splitting.cpp lowlevel/region_graph.cpp lowlevel/cluster_refinement.cpp lowlevel/point_spread.cpp lowlevel/pixel_hull.cpp lowlevel/low_level.cpp DEPS fclass::lowlevel fclass::io)
+fclass_add_test_suite(lowlevel SOURCES lowlevel/support_plane.cpp lowlevel/object_isolation.cpp lowlevel/object_frame.cpp lowlevel/normals.cpp lowlevel/region_growing.cpp lowlevel/stick_splitting.cpp lowlevel/level_face_splitting.cpp lowlevel/region_graph.cpp lowlevel/cluster_refinement.cpp lowlevel/point_spread.cpp lowlevel/pixel_hull.cpp lowlevel/low_level.cpp DEPS fclass::lowlevel fclass::io)
 fclass_add_test_suite(synth SOURCES synth/distribution.cpp synth/primitives.cpp synth/generator.cpp synth/recipe.cpp synth/clutter.cpp synth/manifest.cpp synth/corpus.cpp DEPS fclass::synth ${PCL_LIBRARIES})
 target_include_directories(test_synth SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 fclass_add_test_suite(cli_scan SOURCES cli/scan.cpp cli/synth.cpp cli/scanner_helper.cpp DEPS fclass::core)

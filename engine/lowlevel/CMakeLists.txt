@@ -12,6 +12,7 @@ fclass_add_module(lowlevel
     crease_edges.cpp
     region_growing.cpp
     stick_splitting.cpp
+    level_face_splitting.cpp
     point_spread.cpp
     pixel_hull.cpp
     region_graph.cpp

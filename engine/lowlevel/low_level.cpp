@@ -108,8 +108,9 @@ LowLevelResult runLowLevel(const Scan& scan, const LowLevelOptions& options) {
   markCreaseEdges(field.curvature, mask, options, &res.edge_flags);
   res.timing.edges_ms = msSince(&t);
 
+  const Eigen::Vector3f up = res.up.cast<float>();
   res.regions = growRegions(scan, ranges, field, res.edge_flags, res.cluster_of, neighbours,
-                            options, &res.region_of);
+                            options, res.ground.found ? &up : nullptr, &res.region_of);
   res.timing.regions_ms = msSince(&t);
 
   res.graph = buildRegionGraph(scan, ranges, res.region_of, neighbours, options);

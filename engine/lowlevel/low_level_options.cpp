@@ -115,6 +115,13 @@ bool LowLevelOptions::IsValid(std::string* why) const {
                stick_split_fraction, "must be in (0, 1]", why) &&
          check(stick_split_angle_deg > 0 && stick_split_angle_deg < 90, "stick_split_angle_deg",
                stick_split_angle_deg, "must be in (0, 90)", why) &&
+         check(level_face_angle_deg > 0 && level_face_angle_deg < 90, "level_face_angle_deg",
+               level_face_angle_deg, "must be in (0, 90)", why) &&
+         check(level_face_min_band > 0, "level_face_min_band", level_face_min_band, "must be > 0 m",
+               why) &&
+         check(level_face_min_drop > 0, "level_face_min_drop", level_face_min_drop, "must be > 0 m",
+               why) &&
+         level_face_noise.IsValid(why) &&
          check(graph_window >= 1 && graph_window <= 10, "graph_window", graph_window,
                "must be in [1, 10] px", why) &&
          check(min_boundary_links >= 1, "min_boundary_links", min_boundary_links, "must be >= 1",

@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 
+#include "engine/core/depth_noise.h"
+
 namespace fclass {
 
 struct LowLevelOptions {
@@ -108,6 +110,16 @@ struct LowLevelOptions {
   double stick_linearity = 5;
   double stick_split_fraction = 0.7;
   double stick_split_angle_deg = 30;
+  /// Level-face splitting (level_face_splitting.h). A seat or top is level within its
+  /// tilt tolerance (up to 12 deg) plus the normals' noise: 20 deg. Its points lie in a
+  /// height band of half-width max(level_face_min_band, 2 sigma of level_face_noise);
+  /// 1.5 cm is a cushion's or a board's unevenness at close range. A support hangs at
+  /// least level_face_min_drop below it: 10 cm is more than a board's thickness and
+  /// rounded edge (2-5 cm), less than the shortest legs of a low table (25 cm).
+  double level_face_angle_deg = 20;
+  double level_face_min_band = 0.015;
+  double level_face_min_drop = 0.1;
+  DepthNoise level_face_noise;
 
   // --- Region graph -----------------------------------------------------------------
   int graph_window = 2;                 ///< px, links across up to this many pixels (and holes)

@@ -6,6 +6,7 @@
 
 #include "engine/core/scatter.h"
 #include "engine/lowlevel/jump_edges.h"
+#include "engine/lowlevel/level_face_splitting.h"
 #include "engine/lowlevel/stick_splitting.h"
 
 namespace fclass {
@@ -18,7 +19,8 @@ constexpr double kPi = 3.14159265358979323846;
 std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& ranges,
                                 const NormalField& field, const std::vector<std::uint8_t>& flags,
                                 const std::vector<int>& cluster_of, const Neighbourhood& neighbours,
-                                const LowLevelOptions& options, std::vector<int>* region_of_out) {
+                                const LowLevelOptions& options, const Eigen::Vector3f* up,
+                                std::vector<int>* region_of_out) {
   const int n = static_cast<int>(scan.points.size());
   std::vector<int>& label = *region_of_out;
   label.assign(n, -1);
@@ -107,6 +109,8 @@ std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& rang
 
   // 5. Regions made of sticks meeting at an angle are cut into the sticks.
   splitStickRegions(scan, field, neighbours, options, &label);
+  // 6. A level face is cut from what hangs below it.
+  if (up) splitLevelFaces(scan, ranges, field, neighbours, options, *up, &label);
   int max_label = -1;
   for (int l : label) max_label = std::max(max_label, l);
   sizes.assign(static_cast<std::size_t>(max_label + 1), 0);

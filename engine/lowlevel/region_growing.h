@@ -34,12 +34,16 @@ namespace fclass {
 ///    neighbours by an unbounded dilation, the rest stay -1.
 /// 5. Regions made of straight sticks meeting at an angle are cut into the sticks
 ///    (splitStickRegions, stick_splitting.h).
+/// 6. With `up` (the support plane's normal, sensor frame; nullptr when no plane was
+///    found), a level face is cut from the pieces of its region hanging below it
+///    (splitLevelFaces, level_face_splitting.h).
 ///
 /// Regions are ordered by cluster, then by first point index; their statistics
 /// (centroid, mean normal, curvature, range, edge counts) are filled in.
 std::vector<Region> growRegions(const Scan& scan, const std::vector<float>& ranges,
                                 const NormalField& field, const std::vector<std::uint8_t>& flags,
                                 const std::vector<int>& cluster_of, const Neighbourhood& neighbours,
-                                const LowLevelOptions& options, std::vector<int>* region_of);
+                                const LowLevelOptions& options, const Eigen::Vector3f* up,
+                                std::vector<int>* region_of);
 
 }  // namespace fclass

@@ -3,10 +3,10 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "engine/core/scatter.h"
 #include "engine/lowlevel/point_spread.h"
+#include "engine/lowlevel/region_members.h"
 
 namespace fclass {
 
@@ -51,20 +51,15 @@ void splitStickRegions(const Scan& scan, const NormalField& field, const Neighbo
   std::vector<int>& label = *label_io;
   const int n = static_cast<int>(label.size());
   const int width = scan.width;
-  std::map<int, std::vector<int>> members;
-  int next_id = 0;
-  for (int i = 0; i < n; ++i)
-    if (label[i] >= 0) {
-      members[label[i]].push_back(i);
-      next_id = std::max(next_id, label[i] + 1);
-    }
+  RegionMembers regions = regionMembers(label);
+  int next_id = regions.next_id;
   const double cos_split = std::cos(options.stick_split_angle_deg * kPi / 180);
   const int max_window = 3 * options.normal_max_window;
   // Frame-sized scratch, allocated when the first region needs it and reset per region.
   std::vector<Eigen::Vector3f> direction;
   std::vector<char> linear;
   std::vector<int> component, assigned;
-  for (const auto& [id, pts] : members) {
+  for (const auto& [id, pts] : regions.points) {
     if (static_cast<int>(pts.size()) < 2 * options.min_region_points) continue;
     // A region that fills its principal rectangle is one plate or one straight stick.
     if (rectangleFill(scan, pts) > kMaxFillToSplit) continue;
