@@ -117,6 +117,34 @@ std::vector<std::vector<int>> groupsOnGrid(const std::vector<Eigen::Vector2d>& x
 
 }  // namespace
 
+namespace {
+
+/// The median, over slices `slice` (m) long along a straight stick's axis, of its width
+/// across (axes.col(1)): a leg flaring into the seat at its top, or a foot's blur, widens
+/// a few slices and the overall width (extents(1)) with them, not the median. Infinity
+/// when fewer than three slices hold five points.
+double medianSliceWidth(const SegmentedScan& scan, const PrimitivePart& p, double slice) {
+  std::map<long, std::pair<double, double>> across;  // slice -> (min, max)
+  std::map<long, int> count;
+  const Eigen::Vector3d along = p.axes.col(0), side = p.axes.col(1);
+  for (int i : p.point_indices) {
+    const Eigen::Vector3d d = scan.points[i] - p.centroid;
+    const long k = static_cast<long>(std::floor(d.dot(along) / slice));
+    const double w = d.dot(side);
+    auto [it, fresh] = across.try_emplace(k, w, w);
+    if (!fresh) it->second = {std::min(it->second.first, w), std::max(it->second.second, w)};
+    ++count[k];
+  }
+  std::vector<double> widths;
+  for (const auto& [k, range] : across)
+    if (count[k] >= 5) widths.push_back(range.second - range.first);
+  if (widths.size() < 3) return INFINITY;
+  std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+  return widths[widths.size() / 2];
+}
+
+}  // namespace
+
 std::vector<LegShape> legShapes(const SegmentedScan& scan, const PrimitivePart& p) {
   std::vector<LegShape> out;
   const double span = p.max_z - p.min_z;
@@ -161,7 +189,11 @@ std::vector<LegShape> legShapes(const SegmentedScan& scan, const PrimitivePart& 
     }
   }
   if (!out.empty()) return out;
-  if (std::optional<LegShape> l = legShape(p)) out.push_back(*l);
+  if (std::optional<LegShape> l = legShape(p)) {
+    if (p.kind == PartKind::kStick && !p.deformed)
+      l->thickness = std::min(l->thickness, medianSliceWidth(scan, p, cell));
+    out.push_back(*l);
+  }
   return out;
 }
 

@@ -34,7 +34,9 @@ std::optional<LegShape> legShape(const PrimitivePart& p);
 /// (legs joined by a rail or apron into one part, as segmentation at range or a sled
 /// frame gives: a U holds two legs, an L one) holds one leg per foot, each from the
 /// foot's lowest point straight up to the highest point of the part above it, as thick
-/// as the foot; every other part, legShape(p).
+/// as the foot; every other part, legShape(p), a straight stick at most as thick as
+/// the median width of its slices (a leg flaring into the seat above it is as thick as
+/// its shaft).
 std::vector<LegShape> legShapes(const SegmentedScan& scan, const PrimitivePart& p);
 
 }  // namespace fclass

@@ -110,3 +110,21 @@ TEST_CASE("leg: a bent stick of two legs and a rail holds two legs, an L of leg 
   REQUIRE(straight.size() == 1);
   CHECK(straight[0].length == Approx(s.scan.parts[rod].length));
 }
+
+TEST_CASE("leg: a straight leg flaring into the seat above it is as thick as its shaft") {
+  fclass::test::SceneBuilder b;
+  const int id = b.stick({0, 0, 0}, {0, 0, 0.4}, 0.03);
+  // the flare: 3 cm of the leg's top widening to 12 cm where it meets the seat
+  fclass::PrimitivePart& leg = b.part(id);
+  for (double z = 0.37; z <= 0.4; z += 0.005)
+    for (double x = -0.06; x <= 0.06; x += 0.005) {
+      leg.point_indices.push_back(int(b.scan.points.size()));
+      b.scan.points.push_back({x, 0, z});
+      b.scan.point_part.push_back(id);
+    }
+  leg.thickness = 0.12;  // the overall width across, as the part's extents give it
+  const std::vector<fclass::LegShape> legs = fclass::legShapes(b.scan, b.part(id));
+  REQUIRE(legs.size() == 1);
+  CHECK(legs[0].thickness == Approx(0.03).margin(0.004));
+  CHECK(legs[0].length == Approx(0.4).margin(0.01));
+}
