@@ -11,6 +11,9 @@ inline constexpr const char* kSupportedSurface = "supported_surface";
 inline constexpr const char* kAttachment = "attachment";
 /// Where a support-to-ground ends at the top: its contact points and height.
 inline constexpr const char* kSupportTop = "support_top";
+/// Where a support-to-ground stands on the ground beyond its seen parts (an unseen
+/// base): footprint points (object frame, m).
+inline constexpr const char* kSupportFootprint = "support_footprint";
 /// The common normal of a pair of wings (for stabilizers perpendicular to it).
 inline constexpr const char* kWingNormal = "wing_normal";
 

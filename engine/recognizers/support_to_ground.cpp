@@ -24,7 +24,11 @@
 //    hidden leg multiplies in hidden_leg_grade.
 //  - leg_with_base: one candidate leg (its lower end may be higher than ground_gap when a
 //    base carries it) plus the base: every other part lying below 30% of the surface's
-//    height, reaching the ground and within max_top_gap of the leg's lower end.
+//    height, reaching the ground and within max_top_gap of the leg's lower end. With no
+//    base seen, the leg's lower end within ground_gap (the band removed with the plane
+//    included) and that band at least min_hidden_base_height high, the base is unseen,
+//    not absent: a disc of hidden_base_radius around the leg's foot, and the grade
+//    multiplies in hidden_base_grade.
 //  - blob: a mid-level blob reaching the ground whose top comes within max_top_gap of the
 //    surface (or that contains it; then its other parts are the support).
 // Stability (stability.h) is a hard test for every realization: the connection points
@@ -33,8 +37,8 @@
 // min_footprint_fraction) of the surface's ground projection must lie inside the
 // support's footprint. Graded: height (of the surface centre, or the highest leg top
 // without a surface) and leg_thickness (the worst leg).
-// Cue read: supported_surface. Cue written: support_top (the legs, their top points,
-// value = mean top height).
+// Cue read: supported_surface. Cues written: support_top (the legs, their top points,
+// value = mean top height) and, for an unseen base, support_footprint (its disc).
 #include "engine/recognizers/support_to_ground.h"
 
 #include <algorithm>
@@ -95,7 +99,18 @@ ComponentSpec supportToGroundSpec() {
       {"leg_with_base",
        "one central leg standing on a base (a star of sticks or a plate)",
        {ParamSpec::quantity("max_centre_offset", Dimension::kLength, 0.05,
-                            "largest horizontal distance of the leg from the supported centre")}},
+                            "largest horizontal distance of the leg from the supported centre"),
+        ParamSpec::quantity("hidden_base_radius", Dimension::kLength, 0.25,
+                            "radius of the base assumed when none is seen and the leg ends in "
+                            "the band removed with the support plane (a base that low is "
+                            "removed with the floor); a swivel seat's star base is 0.6-0.7 m "
+                            "across, a pedestal's foot 0.4-0.6 m: the smaller"),
+        ParamSpec::quantity("min_hidden_base_height", Dimension::kLength, 0.01,
+                            "a base is assumed unseen only where the band removed with the "
+                            "support plane is at least this high: the thinnest bases (a steel "
+                            "plate foot) are 1 cm; where less was removed it would be seen"),
+        ParamSpec::number("hidden_base_grade", 0.5, 0.0, 1.0,
+                          "grade factor for a base not seen (unseen evidence weighs half)")}},
       {"blob",
        "a blob of plates under the supported part (a couch, a pedestal)",
        {ParamSpec::number("min_footprint_fraction", 0.5, 0.0, 1.0,
@@ -103,7 +118,7 @@ ComponentSpec supportToGroundSpec() {
                           "by the blob's footprint")}},
   };
   s.cues_read = {cues::kSupportedSurface};
-  s.cues_written = {cues::kSupportTop};
+  s.cues_written = {cues::kSupportTop, cues::kSupportFootprint};
   s.implemented = true;
   return s;
 }
@@ -159,7 +174,7 @@ std::vector<Candidate> legsReaching(const RecognizerCall& call, const Surface& s
       continue;
     }
     // An occluded adjacency is the hypothesis that the leg goes on, unseen behind the
-    // surface, up to it: the leg is extended along its axis to the surface's underside.
+    // surface, up to it: the leg is extended along its axis to the surface.
     // So is a gap the sensor did not see through (the space oracle finds at most
     // kMaxSeenFreeGap of it free): the leg's top vanished behind the surface's front.
     bool occluded = false;
@@ -167,8 +182,18 @@ std::vector<Candidate> legsReaching(const RecognizerCall& call, const Surface& s
       occluded |= partConnection(call.scan, l.part, s) == Connection::kOccluded;
     const Eigen::Vector3d axis = l.top - l.bottom;
     if (axis.z() <= 1e-6 || l.top.z() > surface.shape.min_z) continue;
+    // Up to the seen surface's plane above the leg (never below its lowest point): the
+    // board's underside, where the leg meets it, is hidden by the board itself, so the
+    // contact the relations measure against the seen points lies on the surface.
+    const Eigen::Vector3d& n = surface.shape.normal;
+    double target_z = surface.shape.min_z;
+    if (n.z() > 0.5)
+      target_z = std::max(
+          target_z,
+          surface.shape.centroid.z() -
+              (n.head<2>().dot(l.top.head<2>() - surface.shape.centroid.head<2>())) / n.z());
     LegShape extended = l;
-    extended.top = l.top + axis * ((surface.shape.min_z - l.top.z()) / axis.z());
+    extended.top = l.top + axis * ((target_z - l.top.z()) / axis.z());
     if (!insideConvex(under, extended.top.head<2>(), max_gap)) continue;
     const double gap = (extended.top - l.top).norm();
     // A gap shorter than two sigma of depth noise at its range is not resolved by the
@@ -414,6 +439,23 @@ void proposeLegWithBase(const RecognizerCall& call, const std::vector<Surface>& 
           g.connections = {c.leg.top.head<2>()};
           g.tops = {c.leg.top};
           g.footprint.push_back(c.leg.bottom.head<2>());
+          if (base.empty() && call.scan.removedHeightAt(c.leg.bottom) >=
+                                  pat.params.number("min_hidden_base_height")) {
+            // The leg ends in the band removed with the floor: a base that low was removed
+            // with it, unseen rather than absent. Its footprint is the pattern's disc.
+            const double r = pat.params.number("hidden_base_radius");
+            for (int k = 0; k < 12; ++k)
+              g.footprint.push_back(
+                  c.leg.bottom.head<2>() +
+                  r * Eigen::Vector2d(std::cos(k * M_PI / 6), std::sin(k * M_PI / 6)));
+            b.factor("hidden_base", pat.params.number("hidden_base_grade"),
+                     "no base seen: it would lie in the band removed with the support plane");
+            Cue foot;
+            foot.id = cues::kSupportFootprint;
+            for (size_t k = 1; k < g.footprint.size(); ++k)
+              foot.points.push_back(Eigen::Vector3d(g.footprint[k].x(), g.footprint[k].y(), 0));
+            b.addCue(foot);
+          }
           gradeSupport(b, call, s, g, pat.params.number("max_centre_offset"),
                        P.number("min_support_fraction"));
         }

@@ -30,6 +30,10 @@ struct RelationCall {
   /// holds (object frame, m) — the tops of a support's legs, including legs the sensor
   /// could not see. Empty for a role: derive them from its primitive parts.
   std::vector<std::vector<Eigen::Vector3d>> role_contacts = {};
+  /// Per role (or empty): where the role's hypothesis says it stands on the ground
+  /// (object frame, m; z unused) beyond its primitive parts' own footprint — a base
+  /// the sensor could not see. Empty for a role: its primitive parts' footprint alone.
+  std::vector<std::vector<Eigen::Vector3d>> role_footprints = {};
 };
 
 struct RelationResult {

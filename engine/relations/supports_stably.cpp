@@ -35,7 +35,8 @@ ComponentSpec supportsStablySpec() {
 namespace {
 /// The two stability tests of stability.h on the support's connection points and
 /// footprint (supportGeometry; the connection points are the support's hypothesis's
-/// contacts when it published them, RelationCall::role_contacts) against the supported
+/// contacts when it published them, RelationCall::role_contacts, and its footprint grows
+/// by the unseen base it published, RelationCall::role_footprints) against the supported
 /// part's centroid and ground projection; first, the support's top must come within max_gap of the
 /// supported part. Grade: 0.5 + 0.5 × the support fraction; value: the support fraction.
 RelationResult evaluateSupportsStably(const RelationCall& c) {
@@ -52,6 +53,8 @@ RelationResult evaluateSupportsStably(const RelationCall& c) {
       g.footprint.push_back(t.head<2>());
     }
   }
+  if (!c.role_footprints.empty())
+    for (const Eigen::Vector3d& f : c.role_footprints[0]) g.footprint.push_back(f.head<2>());
   double gap = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& t : g.tops)
     gap = std::min(gap, distanceToParts(c.scan, t, supported));

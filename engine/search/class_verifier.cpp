@@ -212,11 +212,14 @@ class Verifier {
     RelationCall call{scan_, rel.params, {}, space_, {}};
     for (size_t idx : relation_parts_[r]) {
       call.roles.push_back(assigned_[idx] ? assigned_[idx]->primitives : std::vector<int>{});
-      std::vector<Eigen::Vector3d> contacts;
+      std::vector<Eigen::Vector3d> contacts, footprint;
       if (assigned_[idx])
-        for (const Cue& cue : assigned_[idx]->cues_out)
+        for (const Cue& cue : assigned_[idx]->cues_out) {
           if (cue.id == cues::kSupportTop) contacts = cue.points;
+          if (cue.id == cues::kSupportFootprint) footprint = cue.points;
+        }
       call.role_contacts.push_back(std::move(contacts));
+      call.role_footprints.push_back(std::move(footprint));
     }
     ++result_.stats.relation_checks;
     const RelationImpl* impl = relationImpls().find(rel.relation);

@@ -220,6 +220,34 @@ TEST_CASE("support_to_ground: one leg with a base, and a leg without one") {
         0);
 }
 
+TEST_CASE("support_to_ground: a column whose base could lie in the band removed with the floor") {
+  Fixture f;
+  SceneBuilder s;
+  const int seat = seatPlate(s);
+  const int column = s.stick({0.01, 0, 0.05}, {0.01, 0, 0.44}, 0.05);
+  s.scan.ground.removed_base = 0.04;  // a 4 cm band went with the plane: a star base's arms
+  std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  const Hypothesis* h = best(hs, "one_leg_with_base");
+  REQUIRE(h != nullptr);
+  CHECK(h->primitives == std::vector<int>{column});
+  CHECK(h->measurements.at("base_parts") == 0);
+  // the base is unseen: its factor (one half) joins height and leg thickness (both 1)
+  CHECK(h->conformance == Approx(std::cbrt(0.5)));
+  CHECK(h->grade == Approx(std::sqrt(0.15 / 0.45) * std::cbrt(0.5)));
+  const Cue* foot = nullptr;
+  for (const Cue& c : h->cues_out)
+    if (c.id == cues::kSupportFootprint) foot = &c;
+  REQUIRE(foot != nullptr);
+  REQUIRE(foot->points.size() == 12);
+  CHECK((foot->points[0].head<2>() - Eigen::Vector2d(0.01 + 0.25, 0)).norm() < 1e-9);
+
+  // where the band removed is thinner than the thinnest base (1 cm), a base would have
+  // been seen: none is assumed
+  s.scan.ground.removed_base = 0.005;
+  hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  CHECK(best(hs, "one_leg_with_base") == nullptr);
+}
+
 TEST_CASE("support_to_ground: a seat outside the height range is rejected") {
   Fixture f;
   SceneBuilder s;
@@ -252,6 +280,27 @@ TEST_CASE("support_to_ground: legs hidden behind the seat are extended when occl
   CHECK(hs.front().primitives == legs);
   REQUIRE(hs.front().cues_out.size() == 1);
   CHECK(hs.front().cues_out[0].value == Approx(0.45));  // the extended tops
+}
+
+TEST_CASE("support_to_ground: a leg extended unseen ends on the seen surface above it") {
+  Fixture f;
+  SceneBuilder s;
+  // a seat tilted 8 deg, rising toward +y: its plane is 2.4 cm higher over the rear legs
+  // than at its centre, and its lowest point 2.8 cm lower
+  const double slope = std::tan(8 * M_PI / 180);
+  const int seat = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4,
+                           Eigen::Vector3d(0, 1, slope).normalized(), 0.4);
+  std::vector<int> legs;
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) legs.push_back(s.stick({x, y, 0}, {x, y, 0.3}, 0.03));
+  for (int l : legs) s.relate(seat, l, Connection::kOccluded, 0.15);
+  const std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  REQUIRE(!hs.empty());
+  REQUIRE(hs.front().accepted());
+  REQUIRE(hs.front().cues_out.size() == 1);
+  const std::vector<Eigen::Vector3d>& tops = hs.front().cues_out[0].points;
+  REQUIRE(tops.size() == 4);
+  for (const Eigen::Vector3d& t : tops) CHECK(t.z() == Approx(0.45 + t.y() * slope).margin(0.003));
 }
 
 namespace {

@@ -2,6 +2,7 @@
 #include "engine/relations/supports_stably.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "tests/recognizers/scene_builder.h"
 
@@ -55,4 +56,25 @@ TEST_CASE("supports_stably: the support's own contacts (legs not seen) are its c
   CHECK(r.holds);
   // 12 x 12 samples of the seat; the contacts' square (0.34 m) holds 10 x 10 of them
   CHECK(r.value == Approx(100.0 / 144));
+}
+
+TEST_CASE("supports_stably: a column's unseen base, published as its footprint, holds the seat") {
+  test::SceneBuilder s;
+  const int seat =
+      s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int column = s.stick({0, 0, 0.05}, {0, 0, 0.44}, 0.05);
+  const ParamSet params = ParamSet::defaults(supportsStablySpec().params);
+  const RelationImpl impl = supportsStablyImpl();
+  RelationCall call{s.scan, params, {{column}, {seat}}};
+  RelationResult r = impl.evaluate(call);
+  CHECK_FALSE(r.holds);  // a bare pole's footprint is its own foot
+  // the support's hypothesis: a disc of 0.25 m round the foot, removed with the floor
+  std::vector<Eigen::Vector3d> disc;
+  for (int k = 0; k < 12; ++k)
+    disc.push_back({0.25 * std::cos(k * M_PI / 6), 0.25 * std::sin(k * M_PI / 6), 0});
+  call.role_footprints = {disc, {}};
+  r = impl.evaluate(call);
+  CHECK(r.holds);
+  // 12 x 12 samples of the seat; the four in its corners lie outside the 0.25 m dodecagon
+  CHECK(r.value == Approx(140.0 / 144));
 }
