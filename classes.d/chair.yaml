@@ -44,6 +44,10 @@ relations:
   - {relation: perpendicular, parts: [seat, back_support], params: {tolerance: {value: 25, units: deg}},
      p_given_class: 0.95, p_given_not_class: 0.3}
   - {relation: connected, parts: [seat, back_support], p_given_class: 0.9, p_given_not_class: 0.4}
+  # A back rises from the seat: its centre at least 10 cm above the seat's (half of the
+  # lowest backrests, about 20 cm tall); a face hanging below the seat is no back.
+  - {relation: above, parts: [back_support, seat], params: {min_height_difference: {value: 10, units: cm}},
+     p_given_class: 0.98, p_given_not_class: 0.5}
   - {relation: connected, parts: [support_to_ground, seat], p_given_class: 0.95, p_given_not_class: 0.5}
   - {relation: supports_stably, parts: [support_to_ground, seat], params: {min_support_fraction: 0.2},
      p_given_class: 0.95, p_given_not_class: 0.3}

@@ -75,8 +75,12 @@ TEST_CASE("the chair file says what the paper says a chair is") {
         std::vector<std::string>{"single_plate", "side_by_side_plates", "side_by_side_sticks"});
   CHECK(chair->part("support_to_ground")->design_patterns ==
         std::vector<std::string>{"four_legs", "three_legs", "one_leg_with_base", "blob"});
-  REQUIRE(chair->relations.size() == 4);
+  REQUIRE(chair->relations.size() == 5);
   CHECK(chair->relations[0].relation == "perpendicular");
+  // the back rises from the seat: its centre at least 10 cm above the seat's
+  CHECK(chair->relations[2].relation == "above");
+  CHECK(chair->relations[2].parts == std::vector<std::string>{"back_support", "seat"});
+  CHECK(chair->relations[2].params.number("min_height_difference") == Approx(0.1));
   CHECK(chair->relations[0].params.number("tolerance") == Approx(25 * M_PI / 180));
   CHECK(chair->relations[0].p_given_not_class == Approx(0.3));
   REQUIRE(chair->whole_object_tests.size() == 1);
