@@ -13,3 +13,9 @@ parts:
       diameter: {trapezoid: [0.035, 0.05, 0.1, 0.13], units: m}
       capacity: {trapezoid: [50, 100, 600, 900], units: ml}
       aperture_tilt: {gaussian: {mean: 0, sigma: 15}, units: deg}
+# A glass is its container: a handle, 10-20 % of a mug's surface (a 1.5 cm strap looped
+# 10 cm round, beside a body 8 cm across and 9 cm high), is something to grasp it by;
+# what else segmentation leaves beside a glass's container (specks of rim and base)
+# stays under 15 % of its points.
+whole_object_tests:
+  - {test: explains_object, parts: [container], params: {min_fraction: 0.85}}

@@ -119,3 +119,27 @@ TEST_CASE("classify reads the classes from --classes: a class is a YAML file") {
   REQUIRE(j["classes"].size() == 1);
   CHECK(j["classes"][0]["class"] == "glass");
 }
+
+TEST_CASE("a mug whose handle is blocked is no glass either: the handle is no part of a glass") {
+  const fs::path d =
+      fs::temp_directory_path() / ("fclass_test_cli_blocked_mug_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  REQUIRE(runFclass("synth " + std::string(FCLASS_SOURCE_DIR) +
+                    "/tools/recipes/mug_handle_blocked.yaml --out " + d.string() +
+                    " --count 3 --seed 1 --quiet")
+              .exit_code == 0);
+  for (const std::string scan : {"mug_handle_blocked_001.pcd", "mug_handle_blocked_002.pcd"}) {
+    INFO(scan);
+    const auto r = runFclass("classify " + (d / scan).string() + " --json --no-timing");
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["classification"].is_null());  // none of the known classes
+    for (const auto& c : j["classes"]) {
+      if (c["class"] != "glass") continue;
+      CHECK(c["verdict"] == "rejected");
+      CHECK(c["reason"].get<std::string>().rfind(
+                "whole-object test explains_object failed: the found parts hold ", 0) == 0);
+    }
+  }
+  fs::remove_all(d);
+}
