@@ -26,10 +26,16 @@ Classification classify(const ModelLibrary& library, const Catalog& catalog,
     out.stats += out.classes.back().stats;
   }
   const ClassResult* best = nullptr;
-  auto rank = [](const ClassResult& r) {
-    int found = 0;
+  // Among accepted classes the one with the most functional parts found wins; then the
+  // one with the most whole-object tests (all passed when accepted); then the grade. A
+  // backless seat that is also a small table top is a chair: both found a surface and a
+  // support, and the chair also found room to sit.
+  auto rank = [&](const ClassResult& r) {
+    int found = 0, tests = 0;
     for (const PartAssignment& a : r.parts) found += a.found ? 1 : 0;
-    return std::make_tuple(found, r.grade);
+    if (const ClassModel* m = library.findClass(r.class_name))
+      if (options.whole_object_tests) tests = static_cast<int>(m->whole_object_tests.size());
+    return std::make_tuple(found, tests, r.grade);
   };
   for (const ClassResult& r : out.classes) {
     if (r.verdict != Verdict::kAccepted) continue;

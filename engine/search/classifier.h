@@ -15,7 +15,9 @@ struct Classification {
   std::vector<ClassResult> classes;
   /// The accepted class that explains the object best, or empty when none is accepted:
   /// the one realizing the most functional parts (a handled container is a better
-  /// explanation than a container alone), then the highest grade, then the name.
+  /// explanation than a container alone), then the one with the most whole-object tests
+  /// (a backless seat that is also a small table top: the chair found room to sit), then
+  /// the highest grade, then the name.
   std::string best;
   SearchStats stats;  ///< summed over the classes
 };

@@ -3,20 +3,16 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "engine/model/bundled_paths.h"
 #include "engine/recognizers/builtin_catalog.h"
 #include "tests/recognizers/scene_builder.h"
+#include "tests/search/bundled_library.h"
 
 using Eigen::Vector3d;
 using fclass::Connection;
 
 namespace {
 
-const fclass::ModelLibrary& bundledLibrary() {
-  static const fclass::ModelLibrary lib = fclass::loadModelLibrary(
-      {fclass::bundledClassesDir(), fclass::bundledPatternsDir()}, fclass::builtinCatalog());
-  return lib;
-}
+using fclass::test::bundledLibrary;
 
 /// A chair in the object frame: a 0.42 × 0.40 m seat at 0.45 m, legs 3 cm thick at its
 /// corners (`legs` of the four: 0 front-left, 1 front-right, 2 back-right, 3 back-left),
