@@ -316,8 +316,14 @@ Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
     g.footprint.push_back(l.bottom.head<2>());
   }
   if (hidden > 0) {
+    // A hidden leg mirrors the seen ones at both ends: its top completes their tops'
+    // layout, its foot their feet's (splayed legs stand wider than they meet the seat).
     const std::vector<Eigen::Vector2d> places =
         hiddenLegPositions(g.connections, count, s.shape.centroid.head<2>());
+    // Legs splay symmetrically: their feet's layout has the same centre as their tops'.
+    const std::vector<Eigen::Vector2d> seen_feet(feet.begin(), feet.end());
+    const std::vector<Eigen::Vector2d> foot_places =
+        hiddenLegPositions(seen_feet, count, s.shape.centroid.head<2>());
     const std::vector<Eigen::Vector2d> under = convexHull(groundProjection(call.scan, s.parts));
     const double max_seen_free = pat.params.number("max_seen_free_fraction");
     for (size_t k = 0; k < places.size() && b.ok(); ++k) {
@@ -331,17 +337,25 @@ Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
       if (!b.require(call.space != nullptr,
                      "a hidden leg needs a space oracle to check that its place was not seen"))
         break;
-      // The column the leg would fill, from above the removed ground band to just
-      // under the surface: seen through, there is no leg.
-      const Eigen::Vector3d foot(xy.x(), xy.y(), 0);
+      // The column the leg would fill, from its foot above the removed ground band to
+      // its top just under the surface: seen through, there is no leg.
+      const Eigen::Vector2d& fxy = k < foot_places.size() ? foot_places[k] : xy;
+      const Eigen::Vector3d foot(fxy.x(), fxy.y(), 0);
       const double z0 = call.scan.removedHeightAt(foot) + 0.01;
       const double z1 = s.shape.min_z - 0.02;
       const double width = std::max(0.02, mean_thickness);
       VolumeCensus c;
-      if (z1 > z0)
-        c = censusBox(call.scan, call.space, Eigen::Vector3d(xy.x(), xy.y(), 0.5 * (z0 + z1)),
-                      Eigen::Matrix3d::Identity(), Eigen::Vector3d(width, width, z1 - z0),
-                      width / 3);
+      if (z1 > z0) {
+        // the leg's axis from (foot, z = 0) to (top, z = min_z), cut to [z0, z1]
+        const Eigen::Vector3d a(fxy.x(), fxy.y(), 0), t(xy.x(), xy.y(), s.shape.min_z);
+        const Eigen::Vector3d lo = a + (t - a) * (z0 / t.z()), hi = a + (t - a) * (z1 / t.z());
+        Eigen::Matrix3d axes;
+        axes.col(2) = (hi - lo).normalized();
+        axes.col(0) = axes.col(2).unitOrthogonal();
+        axes.col(1) = axes.col(2).cross(axes.col(0));
+        c = censusBox(call.scan, call.space, 0.5 * (lo + hi), axes,
+                      Eigen::Vector3d(width, width, (hi - lo).norm()), width / 3);
+      }
       b.record("hidden_leg_seen_free_fraction", c.freeFraction());
       char seen[160];
       std::snprintf(seen, sizeof seen,
@@ -350,7 +364,7 @@ Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
       if (!b.require(c.freeFraction() <= max_seen_free,
                      std::string("the place of a hidden leg ") + where + seen))
         break;
-      feet.push_back(xy);
+      feet.push_back(fxy);
       thick.push_back(mean_thickness);
       const Eigen::Vector3d top(xy.x(), xy.y(), s.shape.min_z);
       g.tops.push_back(top);

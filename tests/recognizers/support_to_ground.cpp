@@ -35,6 +35,12 @@ struct Fixture {
     blob = test::pattern("blob", "blob", 0.2, spec.realization("blob")->params);
     patterns = {&four, &three, &base, &blob};
   }
+  /// Only four legs, up to two of them hidden.
+  void allowTwoHiddenOfFour() {
+    four = test::pattern("four_legs", "legs", 0.45, spec.realization("legs")->params,
+                         {{"count", 4}, {"max_hidden", 2}});
+    patterns = {&four};
+  }
   std::vector<Hypothesis> run(const SegmentedScan& scan, const CueSet& cues) const {
     RecognizerCall call{scan, params, patterns, cues};
     return supportToGroundImpl().propose(call);
@@ -332,9 +338,7 @@ struct OracleScene {
 
 TEST_CASE("support_to_ground: legs the sensor could not see, and a leg's place seen empty") {
   Fixture f;
-  f.four = test::pattern("four_legs", "legs", 0.45, f.spec.realization("legs")->params,
-                         {{"count", 4}, {"max_hidden", 2}});
-  f.patterns = {&f.four};
+  f.allowTwoHiddenOfFour();
   SceneBuilder s;
   s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
   const int seat = seatPlate(s);
@@ -376,6 +380,39 @@ TEST_CASE("support_to_ground: legs the sensor could not see, and a leg's place s
   CHECK(hs.front().rejection ==
         "the place of a hidden leg (0.17, 0.17) m was seen empty: 100% of its column is free "
         "space (at most 30%)");
+}
+
+TEST_CASE("support_to_ground: a hidden splayed leg is looked for along its slant") {
+  Fixture f;
+  f.allowTwoHiddenOfFour();
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  const int seat = seatPlate(s);
+  // front legs splayed 23 deg: their feet stand 13 cm further out than their tops
+  s.stick({-0.30, -0.30, 0}, {-0.17, -0.17, 0.44}, 0.03);
+  s.stick({0.30, -0.30, 0}, {0.17, -0.17, 0.44}, 0.03);
+  // The wall behind is seen (3.5 m) only through a slit 11.6 px wide around the image's
+  // centre column; elsewhere a board 1 m away hides everything. The rear legs' tops
+  // (x = ±0.17 m, 1.67 m away: 5.1 px off centre) are in the slit, their splayed feet
+  // (x = ±0.30 m, 1.8 m away: 8.3 px off) behind the board: a vertical column under
+  // the top would be all seen free, the slanted leg's only near its top.
+  OracleScene view(3.5);
+  for (int v = 0; v < view.scan.height; ++v)
+    for (int u = 0; u < view.scan.width; ++u)
+      if (std::abs(u - 31.5) >= 5.8)
+        view.scan.points[v * view.scan.width + u] =
+            Eigen::Vector3f(float((u - 31.5) / 50.0), float((v - 23.5) / 50.0), 1.0f);
+  const SpaceOracle space(view.scan, view.sensor_to_object);
+  const CueSet cues = surfaceCue(seat, 0.45);
+  RecognizerCall call{s.scan, f.params, f.patterns, cues, &space};
+  const std::vector<Hypothesis> hs = supportToGroundImpl().propose(call);
+  REQUIRE(!hs.empty());
+  const Hypothesis& h = hs.front();
+  INFO(h.rejection);
+  CHECK(h.accepted());
+  CHECK(h.measurements.at("hidden_legs") == 2);
+  // the slit's share of the slanted column (of a vertical one it would be all)
+  CHECK(h.measurements.at("hidden_leg_seen_free_fraction") == Approx(0.234).margin(0.005));
 }
 
 TEST_CASE("support_to_ground: legs ending under the seat go on up to it where it was not seen") {
