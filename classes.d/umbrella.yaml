@@ -1,7 +1,8 @@
 # yaml-language-server: $schema=../schemas/class.schema.json
 # An umbrella: a shaft (a central axis) holding a canopy over the person or the place
-# it shelters, with a handle or a base. A closed umbrella shows only the shaft with the
-# furled canopy around it, so the canopy is optional.
+# it shelters, with a handle or a base. The canopy is what shelters: a shaft alone is
+# any upright rod (a lamp's stem, a pedestal's column, a cone), so it is required. A
+# closed umbrella is recognized only when its furled canopy is found as the canopy.
 format_version: 1
 class: umbrella
 primary_function: sheltering from rain or sun
@@ -17,7 +18,6 @@ parts:
       max_deformation: 0.1
   canopy:
     recognizer: placeable
-    optional: true
     design_patterns: [single_plate]
     params:
       area: {trapezoid: [0.15, 0.25, 8.0, 12.0], units: m2}  # visible: about half the canopy
@@ -35,5 +35,5 @@ relations:
 cues:
   - {from: shaft, give: attachment, to: [canopy]}
 whole_object_tests:
-  # A closed umbrella is its shaft and nothing else: a leg of a stool is not one.
+  # An umbrella is its shaft and canopy: a stool's leg and seat are not one.
   - {test: explains_object, parts: [shaft], params: {min_fraction: 0.7}}

@@ -206,3 +206,11 @@ TEST_CASE("on random part sets both orderings give every class the same verdict"
   CHECK(accepted >= 20);
   CHECK(accepted <= compared - 1000);
 }
+
+TEST_CASE("an upright rod alone is no umbrella: the canopy is what shelters") {
+  fclass::test::SceneBuilder b;
+  b.stick({0, 0, 0.02}, {0, 0, 0.9}, 0.05);  // a lamp's stem, a closed parasol's pole
+  const fclass::ClassResult r = verify("umbrella", b.scan);
+  CHECK(r.verdict == fclass::Verdict::kRejected);
+  CHECK(r.reason.rfind("canopy: no hypothesis", 0) == 0);
+}
