@@ -115,7 +115,7 @@ struct LowLevelOptions {
   /// height band of half-width max(level_face_min_band, 2 sigma of level_face_noise);
   /// 1.5 cm is a cushion's or a board's unevenness at close range. A support hangs at
   /// least level_face_min_drop below it: 10 cm is more than a board's thickness and
-  /// rounded edge (2-5 cm), less than the shortest legs of a low table (25 cm).
+  /// rounded edge (2-5 cm), less than the shortest legs of low furniture (25 cm).
   double level_face_angle_deg = 20;
   double level_face_min_band = 0.015;
   double level_face_min_drop = 0.1;

@@ -79,12 +79,12 @@ struct MergeOptions {
   /// noise, are two parts.
   double stick_corner_deg = 40;
   /// A level face never merges with a group hanging below it (a seat moulded into its
-  /// legs, a top rounding into its apron, a cushion into a sofa's front): a group is
+  /// legs, a top rounding into its apron, a cushion into the front of its base): a group is
   /// level when at least `level_fraction` of its normals lie within `level_angle_deg`
   /// of +z (a seat's or top's tilt tolerance, 12 deg, plus normal noise), and the other
   /// hangs when its lowest point lies `hanging_drop` (m) below the level group's median
   /// height (more than a board's thickness and rounded edge, 2-5 cm; less than the
-  /// legs of a low table, 25 cm). What rises above a face (a back, a vessel's wall)
+  /// legs of low furniture, 25 cm). What rises above a face (a back, a vessel's wall)
   /// is not affected.
   double level_angle_deg = 20;
   double level_fraction = 0.6;

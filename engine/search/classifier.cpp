@@ -28,8 +28,8 @@ Classification classify(const ModelLibrary& library, const Catalog& catalog,
   const ClassResult* best = nullptr;
   // Among accepted classes the one with the most functional parts found wins; then the
   // one with the most whole-object tests (all passed when accepted); then the grade. A
-  // backless seat that is also a small table top is a chair: both found a surface and a
-  // support, and the chair also found room to sit.
+  // backless seat that is also a small top to place things on: both classes found the
+  // surface and the support, the one that also found room to sit established more.
   auto rank = [&](const ClassResult& r) {
     int found = 0, tests = 0;
     for (const PartAssignment& a : r.parts) found += a.found ? 1 : 0;

@@ -16,7 +16,8 @@ struct Classification {
   /// The accepted class that explains the object best, or empty when none is accepted:
   /// the one realizing the most functional parts (a handled container is a better
   /// explanation than a container alone), then the one with the most whole-object tests
-  /// (a backless seat that is also a small table top: the chair found room to sit), then
+  /// (a backless seat that is also a small top to place things on: the class that also
+  /// found room to sit), then
   /// the highest grade, then the name.
   std::string best;
   SearchStats stats;  ///< summed over the classes
