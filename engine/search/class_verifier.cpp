@@ -35,6 +35,8 @@ struct Candidate {
   std::vector<double> relation_grades;  ///< of the relations this candidate completes
 };
 
+}  // namespace
+
 class Verifier {
  public:
   Verifier(const ClassModel& model, const ModelLibrary& library, const Catalog& catalog,
@@ -55,11 +57,23 @@ class Verifier {
     }
     result_.class_name = model.name;
     result_.threshold = model.threshold;
+    stack_.emplace_back();  // the root: nothing mapped
   }
 
-  ClassResult run() {
-    const double grade = verify(Likelihoods{}, 0, {});
-    result_.grade = std::max(result_.grade, grade);
+  bool finished() const { return stack_.empty(); }
+
+  /// P+ (eq. 3) of the mapping at the node the next step expands.
+  double nextPosterior() const { return posterior(stack_.back().likelihoods, model_.prior); }
+
+  /// Expands one node of the verification tree. Only while !finished().
+  void step() {
+    expand(stack_.back());
+    descend();
+  }
+
+  /// The result, once finished() (moved out: call once).
+  ClassResult result() {
+    result_.grade = std::max(result_.grade, root_grade_);
     if (accepted_) {
       result_.verdict = Verdict::kAccepted;
       result_.reason.clear();
@@ -287,17 +301,39 @@ class Verifier {
     return n ? std::exp(log_sum / n) : 0.0;
   }
 
-  /// Algorithm 1. `relation_grades`: grades of the relations checked on this path.
-  double verify(const Likelihoods& l, int depth, const std::vector<double>& relation_grades) {
+  /// One node of the verification tree (Algorithm 1's recursion, kept on an explicit
+  /// stack so that a search can be advanced one expansion at a time).
+  struct Node {
+    Likelihoods likelihoods;              ///< L+ and L- of the mapping at this node
+    int depth = 0;                        ///< 0: the root
+    std::vector<double> relation_grades;  ///< grades of the relations checked on the path
+    bool expanded = false;
+    bool terminal = false;  ///< a leaf, or cut by the budget: `best` is its value
+    size_t part = 0;        ///< inner nodes: the functional part explored here
+    double utility = 0;     ///< U of that part when it was chosen
+    std::vector<Candidate> candidates;
+    size_t next = 0;  ///< the next candidate to explore
+    double best = 0;  ///< the best grade found below
+    size_t step = 0;  ///< trace index of the candidate being explored
+  };
+
+  /// Expands the top node: a leaf is graded, an inner node chooses its part (Algorithm
+  /// 2) and the candidates extending the mapping by it, in decreasing P+.
+  void expand(Node& n) {
+    n.expanded = true;
     if (++result_.stats.expansions > options_.max_expansions) {
       budget_exhausted_ = true;
-      return 0.0;
+      n.terminal = true;
+      return;
     }
+    const Likelihoods& l = n.likelihoods;
+    const int depth = n.depth;
     const double p_plus = posterior(l, model_.prior);
     if (std::all_of(explored_.begin(), explored_.end(), [](bool e) { return e; })) {
+      n.terminal = true;
       std::vector<const Hypothesis*> mapped;
       const double g =
-          checkCompleteMapping(depth, &mapped) ? leaf(mapped, relation_grades, depth) : 0.0;
+          checkCompleteMapping(depth, &mapped) ? leaf(mapped, n.relation_grades, depth) : 0.0;
       if (g > 0 && g <= model_.threshold)
         fail(depth + 1, "best mapping grades " + fmt3(g) + ", not above the threshold " +
                             fmt3(model_.threshold));
@@ -315,18 +351,21 @@ class Verifier {
         result_.explored_order = path_;
       }
       if (g > model_.threshold) accepted_ = true;
-      return g;
+      n.best = g;
+      return;
     }
 
     // Algorithm 2: the part of highest utility, its hypotheses in decreasing P+.
     double u = 0;
     const size_t part = choosePart(p_plus, &u);
+    n.part = part;
+    n.utility = u;
     const PartModel& pm = model_.parts[part];
     const std::vector<Hypothesis>& hyps = hypothesesOf(part);
     explored_[part] = true;
     const std::vector<size_t> completed = relationsCompletedBy(part);
 
-    std::vector<Candidate> candidates;
+    std::vector<Candidate>& candidates = n.candidates;
     std::string first_drop;
     size_t accepted_count = 0;
     for (const Hypothesis& h : hyps) {
@@ -388,34 +427,51 @@ class Verifier {
       fail(depth, why);
       trace({depth, pm.name, "", {}, 0, p_plus, u, "failed: " + why});
     }
-
-    double best = 0;
     path_.push_back(pm.name);
-    for (const Candidate& c : candidates) {
-      assigned_[part] = c.hypothesis;
-      std::vector<double> grades = relation_grades;
-      grades.insert(grades.end(), c.relation_grades.begin(), c.relation_grades.end());
-      TraceStep step{depth,
-                     pm.name,
-                     c.hypothesis ? c.hypothesis->pattern : "(absent)",
-                     c.hypothesis ? c.hypothesis->primitives : std::vector<int>{},
-                     c.hypothesis ? c.hypothesis->grade : 0.0,
-                     c.posterior,
-                     u,
-                     "explored"};
-      const size_t step_index = result_.trace.size();
-      trace(step);
-      const double g = verify(c.likelihoods, depth + 1, grades);
-      if (step_index < result_.trace.size())
-        result_.trace[step_index].outcome =
-            g > model_.threshold ? "accepted leaf below" : "explored";
-      best = std::max(best, g);
-      assigned_[part] = nullptr;
-      if (best > model_.threshold || budget_exhausted_) break;
+  }
+
+  /// After an expansion: descends into the next candidate of the deepest node that has
+  /// one, finishing (and passing the best grade up from) every node that is done. A
+  /// node is done when its candidates are exhausted, a grade above the threshold was
+  /// found below it, or the budget ran out.
+  void descend() {
+    while (!stack_.empty()) {
+      Node& n = stack_.back();
+      if (!n.terminal && n.next < n.candidates.size() && !(n.best > model_.threshold) &&
+          !budget_exhausted_) {
+        const Candidate& c = n.candidates[n.next++];
+        assigned_[n.part] = c.hypothesis;
+        Node child;
+        child.likelihoods = c.likelihoods;
+        child.depth = n.depth + 1;
+        child.relation_grades = n.relation_grades;
+        child.relation_grades.insert(child.relation_grades.end(), c.relation_grades.begin(),
+                                     c.relation_grades.end());
+        n.step = result_.trace.size();
+        trace({n.depth, model_.parts[n.part].name,
+               c.hypothesis ? c.hypothesis->pattern : "(absent)",
+               c.hypothesis ? c.hypothesis->primitives : std::vector<int>{},
+               c.hypothesis ? c.hypothesis->grade : 0.0, c.posterior, n.utility, "explored"});
+        stack_.push_back(std::move(child));  // invalidates n
+        return;
+      }
+      const double value = n.best;
+      if (!n.terminal) {
+        path_.pop_back();
+        explored_[n.part] = false;
+      }
+      stack_.pop_back();
+      if (stack_.empty()) {
+        root_grade_ = value;
+        return;
+      }
+      Node& parent = stack_.back();
+      if (parent.step < result_.trace.size())
+        result_.trace[parent.step].outcome =
+            value > model_.threshold ? "accepted leaf below" : "explored";
+      parent.best = std::max(parent.best, value);
+      assigned_[parent.part] = nullptr;
     }
-    path_.pop_back();
-    explored_[part] = false;
-    return best;
   }
 
   const ClassModel& model_;
@@ -429,6 +485,8 @@ class Verifier {
   std::vector<const Hypothesis*> assigned_;
   std::vector<bool> explored_;
   std::vector<std::string> path_;
+  std::vector<Node> stack_;  ///< the path from the root; the top is not yet expanded
+  double root_grade_ = 0;    ///< the best grade found, once the stack is empty
   ClassResult result_;
   bool accepted_ = false;
   bool budget_exhausted_ = false;
@@ -436,12 +494,26 @@ class Verifier {
   int failure_depth_ = -1;
 };
 
-}  // namespace
-
 ClassResult verifyClass(const ClassModel& model, const ModelLibrary& library,
                         const Catalog& catalog, const SegmentedScan& scan, const SpaceOracle* space,
                         const SearchOptions& options) {
-  return Verifier(model, library, catalog, scan, space, options).run();
+  ClassVerification v(model, library, catalog, scan, space, options);
+  while (!v.finished()) v.step();
+  return v.result();
 }
+
+ClassVerification::ClassVerification(const ClassModel& model, const ModelLibrary& library,
+                                     const Catalog& catalog, const SegmentedScan& scan,
+                                     const SpaceOracle* space, const SearchOptions& options)
+    : verifier_(std::make_unique<Verifier>(model, library, catalog, scan, space, options)) {}
+
+ClassVerification::~ClassVerification() = default;
+ClassVerification::ClassVerification(ClassVerification&&) noexcept = default;
+ClassVerification& ClassVerification::operator=(ClassVerification&&) noexcept = default;
+
+bool ClassVerification::finished() const { return verifier_->finished(); }
+double ClassVerification::nextPosterior() const { return verifier_->nextPosterior(); }
+void ClassVerification::step() { verifier_->step(); }
+ClassResult ClassVerification::result() { return verifier_->result(); }
 
 }  // namespace fclass

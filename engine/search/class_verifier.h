@@ -2,6 +2,8 @@
 // verification) driven by Algorithm 2 (utility and probability), paper section 3.4–3.5.
 #pragma once
 
+#include <memory>
+
 #include "engine/model/component_spec.h"
 #include "engine/model/model_library.h"
 #include "engine/parts/segmented_scan.h"
@@ -43,5 +45,33 @@ namespace fclass {
 ClassResult verifyClass(const ClassModel& model, const ModelLibrary& library,
                         const Catalog& catalog, const SegmentedScan& scan, const SpaceOracle* space,
                         const SearchOptions& options);
+
+class Verifier;
+
+/// The search of verifyClass, advanced one expansion at a time (for interleaving
+/// classes, paper 5.4): `while (!v.finished()) v.step(); v.result()` is verifyClass.
+/// The arguments must outlive the object.
+class ClassVerification {
+ public:
+  ClassVerification(const ClassModel& model, const ModelLibrary& library, const Catalog& catalog,
+                    const SegmentedScan& scan, const SpaceOracle* space,
+                    const SearchOptions& options);
+  ~ClassVerification();
+  ClassVerification(ClassVerification&&) noexcept;
+  ClassVerification& operator=(ClassVerification&&) noexcept;
+
+  /// True when the search has ended (accepted, exhausted or out of budget).
+  bool finished() const;
+  /// P+ (eq. 3) of the mapping the next step extends: the root's is the class prior.
+  /// Only while !finished().
+  double nextPosterior() const;
+  /// Expands one node of the verification tree. Only while !finished().
+  void step();
+  /// The result; only once finished(), and once (it is moved out).
+  ClassResult result();
+
+ private:
+  std::unique_ptr<Verifier> verifier_;
+};
 
 }  // namespace fclass
