@@ -109,7 +109,7 @@ double estimateCentralAxis(const RecognizerCall& call) {
 }  // namespace
 
 RecognizerImpl centralAxisImpl() {
-  return {"central_axis", proposeCentralAxis, estimateCentralAxis};
+  return {"central_axis", proposeCentralAxis, estimateCentralAxis, "sticks"};
 }
 
 }  // namespace fclass

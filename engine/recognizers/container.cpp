@@ -146,6 +146,10 @@ double estimateContainer(const RecognizerCall& call) {
 
 }  // namespace
 
-RecognizerImpl containerImpl() { return {"container", proposeContainer, estimateContainer}; }
+RecognizerImpl containerImpl() {
+  return {"container", proposeContainer, estimateContainer,
+          "containers the segmentation found (with a seen aperture where one is required), and "
+          "cylindrical or conical parts"};
+}
 
 }  // namespace fclass

@@ -356,6 +356,8 @@ double estimateHandle(const RecognizerCall& call) {
 
 }  // namespace
 
-RecognizerImpl handleImpl() { return {"handle", proposeHandle, estimateHandle}; }
+RecognizerImpl handleImpl() {
+  return {"handle", proposeHandle, estimateHandle, "parts connected to another part"};
+}
 
 }  // namespace fclass

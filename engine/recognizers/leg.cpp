@@ -282,6 +282,6 @@ double estimateLeg(const RecognizerCall& call) {
 
 }  // namespace
 
-RecognizerImpl legImpl() { return {"leg", proposeLeg, estimateLeg}; }
+RecognizerImpl legImpl() { return {"leg", proposeLeg, estimateLeg, "sticks reaching the ground"}; }
 
 }  // namespace fclass

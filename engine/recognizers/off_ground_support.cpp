@@ -120,7 +120,8 @@ double estimateOffGroundSupport(const RecognizerCall& call) {
 }  // namespace
 
 RecognizerImpl offGroundSupportImpl() {
-  return {"off_ground_support", proposeOffGroundSupport, estimateOffGroundSupport};
+  return {"off_ground_support", proposeOffGroundSupport, estimateOffGroundSupport,
+          "pairs of plates"};
 }
 
 }  // namespace fclass

@@ -245,6 +245,8 @@ double estimatePlaceable(const RecognizerCall& call) {
 
 }  // namespace
 
-RecognizerImpl placeableImpl() { return {"placeable", proposePlaceable, estimatePlaceable}; }
+RecognizerImpl placeableImpl() {
+  return {"placeable", proposePlaceable, estimatePlaceable, "plates, and parts side by side"};
+}
 
 }  // namespace fclass

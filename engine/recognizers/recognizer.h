@@ -117,6 +117,10 @@ struct RecognizerImpl {
   /// over the parts, refined by the call's cues (the call's params and patterns are
   /// read, nothing is graded).
   double (*estimateCount)(const RecognizerCall& call) = nullptr;
+  /// What estimateCount counts, in words ("sticks reaching the ground"). Without cues
+  /// the count is 0 only when propose() can accept nothing: the class index
+  /// (class_index.h) skips a class on it and says so in these words.
+  const char* counted = "";
 };
 
 /// W_r (paper 3.5): the expected work per hypothesis under the given cues: the spec's

@@ -112,6 +112,8 @@ double estimateStabilizer(const RecognizerCall& call) {
 
 }  // namespace
 
-RecognizerImpl stabilizerImpl() { return {"stabilizer", proposeStabilizer, estimateStabilizer}; }
+RecognizerImpl stabilizerImpl() {
+  return {"stabilizer", proposeStabilizer, estimateStabilizer, "plates and pairs of plates"};
+}
 
 }  // namespace fclass

@@ -547,7 +547,8 @@ double estimateSupportToGround(const RecognizerCall& call) {
 }  // namespace
 
 RecognizerImpl supportToGroundImpl() {
-  return {"support_to_ground", proposeSupportToGround, estimateSupportToGround};
+  return {"support_to_ground", proposeSupportToGround, estimateSupportToGround,
+          "sticks reaching the ground (for n legs: sets of them) and blobs"};
 }
 
 }  // namespace fclass

@@ -92,6 +92,6 @@ double estimateWing(const RecognizerCall& call) {
 
 }  // namespace
 
-RecognizerImpl wingImpl() { return {"wing", proposeWing, estimateWing}; }
+RecognizerImpl wingImpl() { return {"wing", proposeWing, estimateWing, "plates"}; }
 
 }  // namespace fclass

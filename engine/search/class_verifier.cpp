@@ -61,6 +61,7 @@ class Verifier {
   }
 
   bool finished() const { return stack_.empty(); }
+  size_t expansions() const { return result_.stats.expansions; }
 
   /// P+ (eq. 3) of the mapping at the node the next step expands.
   double nextPosterior() const { return posterior(stack_.back().likelihoods, model_.prior); }
@@ -69,6 +70,15 @@ class Verifier {
   void step() {
     expand(stack_.back());
     descend();
+  }
+
+  /// The result so far of a search stopped before it finished: `undecided` with `why`
+  /// (moved out: call once, instead of result()).
+  ClassResult stopped(const std::string& why) {
+    result_.verdict = Verdict::kUndecided;
+    result_.reason = why;
+    result_.parts.clear();
+    return std::move(result_);
   }
 
   /// The result, once finished() (moved out: call once).
@@ -515,5 +525,7 @@ bool ClassVerification::finished() const { return verifier_->finished(); }
 double ClassVerification::nextPosterior() const { return verifier_->nextPosterior(); }
 void ClassVerification::step() { verifier_->step(); }
 ClassResult ClassVerification::result() { return verifier_->result(); }
+ClassResult ClassVerification::stopped(const std::string& why) { return verifier_->stopped(why); }
+size_t ClassVerification::expansions() const { return verifier_->expansions(); }
 
 }  // namespace fclass

@@ -69,6 +69,11 @@ class ClassVerification {
   void step();
   /// The result; only once finished(), and once (it is moved out).
   ClassResult result();
+  /// Instead of result(), for a search ended before it finished: verdict `undecided`,
+  /// reason `why`, the work done so far in its stats.
+  ClassResult stopped(const std::string& why);
+  /// Nodes expanded so far.
+  size_t expansions() const;
 
  private:
   std::unique_ptr<Verifier> verifier_;

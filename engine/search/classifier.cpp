@@ -5,8 +5,96 @@
 
 #include "engine/core/error.h"
 #include "engine/core/registry.h"
+#include "engine/search/class_index.h"
 
 namespace fclass {
+
+namespace {
+
+/// How well an accepted class explains the object: the functional parts found, then the
+/// whole-object tests (all passed when accepted), then the grade. A handled container
+/// explains more than a container; a backless seat that is also a small top to place
+/// things on: both classes found the surface and the support, the one that also found
+/// room to sit established more. Equal ranks go to the class first in name order.
+using Rank = std::tuple<int, int, double>;
+
+Rank rankOf(const ClassResult& r, const ClassIndexEntry& e) {
+  int found = 0;
+  for (const PartAssignment& a : r.parts) found += a.found ? 1 : 0;
+  return {found, e.tests, r.grade};
+}
+
+/// The best rank any mapping of the class could reach.
+Rank bestPossibleRank(const ClassIndexEntry& e) { return {e.max_parts, e.tests, 1.0}; }
+
+/// True when `rank` of class `name` beats the current best (name order breaks ties).
+bool outranks(const Rank& rank, const std::string& name, const Rank& best,
+              const std::string& best_name) {
+  return rank > best || (rank == best && name < best_name);
+}
+
+ClassResult skippedByIndex(const ClassIndexEntry& e) {
+  ClassResult r;
+  r.class_name = e.model->name;
+  r.threshold = e.model->threshold;
+  r.verdict = Verdict::kRejected;
+  r.reason = e.impossible;
+  return r;
+}
+
+std::string partsAndTests(int parts, int tests) {
+  return std::to_string(parts) + " functional part" + (parts == 1 ? "" : "s") + " and " +
+         std::to_string(tests) + " whole-object test" + (tests == 1 ? "" : "s");
+}
+
+/// The classes of `entries` verified together: each expansion goes to the unfinished
+/// class whose next node has the highest P+ (equal P+: `entries` order). Whenever a class
+/// is accepted, every unfinished class that cannot outrank the best accepted one is
+/// stopped, so the best class is the one verifying them one after another would find.
+std::vector<ClassResult> interleave(const std::vector<const ClassIndexEntry*>& entries,
+                                    const ModelLibrary& library, const Catalog& catalog,
+                                    const SegmentedScan& scan, const SpaceOracle* space,
+                                    const SearchOptions& options) {
+  std::vector<ClassVerification> running;
+  for (const ClassIndexEntry* e : entries)
+    running.emplace_back(*e->model, library, catalog, scan, space, options);
+  std::vector<ClassResult> results(entries.size());
+  std::vector<bool> done(entries.size(), false);
+  const ClassIndexEntry* best = nullptr;
+  Rank best_rank;
+  for (;;) {
+    size_t next = entries.size();
+    for (size_t i = 0; i < entries.size(); ++i)
+      if (!done[i] &&
+          (next == entries.size() || running[i].nextPosterior() > running[next].nextPosterior()))
+        next = i;
+    if (next == entries.size()) break;
+    running[next].step();
+    if (!running[next].finished()) continue;
+    done[next] = true;
+    results[next] = running[next].result();
+    if (results[next].verdict != Verdict::kAccepted) continue;
+    const Rank rank = rankOf(results[next], *entries[next]);
+    if (best && !outranks(rank, entries[next]->model->name, best_rank, best->model->name)) continue;
+    best = entries[next];
+    best_rank = rank;
+    for (size_t i = 0; i < entries.size(); ++i) {
+      if (done[i] || outranks(bestPossibleRank(*entries[i]), entries[i]->model->name, best_rank,
+                              best->model->name))
+        continue;
+      done[i] = true;
+      results[i] = running[i].stopped(
+          "interleaving stopped it after " + std::to_string(running[i].expansions()) +
+          " expansions: " + best->model->name + " is accepted with " +
+          partsAndTests(std::get<0>(best_rank), std::get<1>(best_rank)) +
+          ", at least as much as this class can explain with " +
+          partsAndTests(entries[i]->max_parts, entries[i]->tests));
+    }
+  }
+  return results;
+}
+
+}  // namespace
 
 Classification classify(const ModelLibrary& library, const Catalog& catalog,
                         const SegmentedScan& scan, const SpaceOracle* space,
@@ -19,27 +107,43 @@ Classification classify(const ModelLibrary& library, const Catalog& catalog,
     if (!library.findClass(name))
       throw InputError("unknown class '" + name + "'; known classes: " + joinIds(known));
 
-  Classification out;
-  for (const ClassModel& model : library.classes) {
-    if (!only.empty() && std::find(only.begin(), only.end(), model.name) == only.end()) continue;
-    out.classes.push_back(verifyClass(model, library, catalog, scan, space, options));
-    out.stats += out.classes.back().stats;
+  // The index's order is the order to try; results are reported in class-name order.
+  const std::vector<ClassIndexEntry> index =
+      indexClasses(library, scan, space, options.whole_object_tests, only);
+  std::vector<const ClassIndexEntry*> to_verify;
+  std::vector<ClassResult> results;
+  for (const ClassIndexEntry& e : index) {
+    if (options.class_index && !e.impossible.empty())
+      results.push_back(skippedByIndex(e));
+    else
+      to_verify.push_back(&e);
   }
+  if (options.interleave) {
+    std::vector<ClassResult> r = interleave(to_verify, library, catalog, scan, space, options);
+    results.insert(results.end(), std::make_move_iterator(r.begin()),
+                   std::make_move_iterator(r.end()));
+  } else {
+    for (const ClassIndexEntry* e : to_verify)
+      results.push_back(verifyClass(*e->model, library, catalog, scan, space, options));
+  }
+  std::sort(results.begin(), results.end(),
+            [](const ClassResult& a, const ClassResult& b) { return a.class_name < b.class_name; });
+
+  Classification out;
+  out.classes = std::move(results);
   const ClassResult* best = nullptr;
-  // Among accepted classes the one with the most functional parts found wins; then the
-  // one with the most whole-object tests (all passed when accepted); then the grade. A
-  // backless seat that is also a small top to place things on: both classes found the
-  // surface and the support, the one that also found room to sit established more.
-  auto rank = [&](const ClassResult& r) {
-    int found = 0, tests = 0;
-    for (const PartAssignment& a : r.parts) found += a.found ? 1 : 0;
-    if (const ClassModel* m = library.findClass(r.class_name))
-      if (options.whole_object_tests) tests = static_cast<int>(m->whole_object_tests.size());
-    return std::make_tuple(found, tests, r.grade);
-  };
+  Rank best_rank;
   for (const ClassResult& r : out.classes) {
+    out.stats += r.stats;
     if (r.verdict != Verdict::kAccepted) continue;
-    if (!best || rank(r) > rank(*best)) best = &r;  // name order breaks ties
+    const auto e = std::find_if(index.begin(), index.end(), [&](const ClassIndexEntry& x) {
+      return x.model->name == r.class_name;
+    });
+    const Rank rank = rankOf(r, *e);
+    if (!best || outranks(rank, r.class_name, best_rank, best->class_name)) {
+      best = &r;
+      best_rank = rank;
+    }
   }
   if (best) out.best = best->class_name;
   return out;

@@ -24,7 +24,12 @@ struct Classification {
 };
 
 /// Verifies each class of `library` in turn (only those named in `only`, when given:
-/// unknown names are an InputError listing the known classes).
+/// unknown names are an InputError listing the known classes). With
+/// SearchOptions::class_index the classes the index finds impossible are not searched
+/// (verdict `rejected`, the index's reason); with SearchOptions::interleave the classes
+/// are verified together and those that cannot outrank an accepted class are stopped
+/// (verdict `undecided`, the reason says by which class). Either way `best` is the class
+/// verifying every class to the end would choose.
 Classification classify(const ModelLibrary& library, const Catalog& catalog,
                         const SegmentedScan& scan, const SpaceOracle* space,
                         const SearchOptions& options, const std::vector<std::string>& only = {});

@@ -26,6 +26,13 @@ struct SearchOptions {
   std::size_t max_expansions = 20000;
   /// Most steps kept in a class result's trace (the search goes on past it).
   std::size_t max_trace_steps = 2000;
+  /// Verify the classes together (paper 5.4): the class whose next node has the highest
+  /// P+ gets the next expansion, and a class stops as soon as an accepted one explains
+  /// the object in a way it cannot outdo (classify). Off: one class after another.
+  bool interleave = false;
+  /// Skip the classes the class index (class_index.h) finds impossible; their verdict
+  /// is `rejected` with the index's reason.
+  bool class_index = false;
 
   /// False with a one-line reason naming the field, its value and the bound.
   bool IsValid(std::string* why) const;

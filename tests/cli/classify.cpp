@@ -71,6 +71,31 @@ TEST_CASE("classify --only verifies the named classes, and --trace writes the tr
   CHECK(fclass::test::readFile(corpus() + "/t.dot").rfind("digraph verification {", 0) == 0);
 }
 
+TEST_CASE("classify --interleave --index: same classification, less work, byte for byte again") {
+  const std::string scan = corpus() + "/mug_cylindrical_000.pcd";
+  const std::string t1 = corpus() + "/il1.json", t2 = corpus() + "/il2.json";
+  const auto seq = runFclass("classify " + scan + " --json --no-timing");
+  const auto a =
+      runFclass("classify " + scan + " --json --no-timing --interleave --index --trace " + t1);
+  const auto b =
+      runFclass("classify " + scan + " --json --no-timing --interleave --index --trace " + t2);
+  REQUIRE(a.exit_code == 0);
+  CHECK(a.out == b.out);
+  CHECK(fclass::test::readFile(t1) == fclass::test::readFile(t2));
+  const auto js = nlohmann::json::parse(seq.out), ji = nlohmann::json::parse(a.out);
+  CHECK(ji["classification"] == "mug");
+  CHECK(js["classification"] == "mug");
+  CHECK(js["search"]["expansions"] == 14);
+  CHECK(ji["search"]["expansions"] == 11);
+  // the glass is a container without a handle: it cannot outrank an accepted mug
+  CHECK(ji["classes"][4]["class"] == "glass");
+  CHECK(ji["classes"][4]["verdict"] == "undecided");
+  CHECK(ji["classes"][4]["reason"] ==
+        "interleaving stopped it after 0 expansions: mug is accepted with 2 functional parts and "
+        "0 whole-object tests, at least as much as this class can explain with 1 functional part "
+        "and 1 whole-object test");
+}
+
 TEST_CASE("classify reports bad input on one line with exit 2") {
   const auto missing = runFclass("classify /nonexistent/scan.pcd");
   CHECK(missing.exit_code == 2);

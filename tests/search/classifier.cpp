@@ -20,10 +20,8 @@ const fclass::ClassResult& resultOf(const fclass::Classification& c, const std::
   return c.classes.front();
 }
 
-}  // namespace
-
-TEST_CASE("a backless seat that is also a small table top is a chair: it found room to sit") {
-  // A stool: a 0.45 x 0.45 m seat at 0.46 m on four legs, nothing above it.
+/// A stool: 0.45 x 0.45 m seat at 0.46 m on four legs.
+fclass::SegmentedScan stool() {
   fclass::test::SceneBuilder b;
   const double h = 0.46, c = 0.2;
   const int seat = b.plate({0, 0, h}, Vector3d::UnitX(), 0.45, Vector3d::UnitY(), 0.45);
@@ -32,8 +30,19 @@ TEST_CASE("a backless seat that is also a small table top is a chair: it found r
       const int leg = b.stick({x, y, 0}, {x, y, h - 0.01}, 0.03);
       b.relate(seat, leg, fclass::Connection::kConnected);
     }
-  const fclass::Classification r = fclass::classify(bundledLibrary(), fclass::builtinCatalog(),
-                                                    b.scan, nullptr, fclass::SearchOptions{});
+  return b.scan;
+}
+
+fclass::Classification classifyWith(const fclass::SegmentedScan& scan,
+                                    const fclass::SearchOptions& options = {}) {
+  return fclass::classify(bundledLibrary(), fclass::builtinCatalog(), scan, nullptr, options);
+}
+
+}  // namespace
+
+TEST_CASE("a backless seat that is also a small table top is a chair: it found room to sit") {
+  const fclass::SegmentedScan scan = stool();
+  const fclass::Classification r = classifyWith(scan);
   const fclass::ClassResult& chair = resultOf(r, "chair");
   const fclass::ClassResult& table = resultOf(r, "table");
   INFO(chair.reason << " / " << table.reason);
@@ -44,4 +53,47 @@ TEST_CASE("a backless seat that is also a small table top is a chair: it found r
   CHECK(chair.grade == Approx(0.823).margin(0.001));
   CHECK(table.grade == Approx(0.867).margin(0.001));
   CHECK(r.best == "chair");
+}
+
+TEST_CASE("interleaved, the stool is still a chair and the classes that cannot outrank it stop") {
+  const fclass::SegmentedScan scan = stool();
+  const fclass::Classification seq = classifyWith(scan);
+  fclass::SearchOptions o;
+  o.interleave = true;
+  const fclass::Classification il = classifyWith(scan, o);
+  CHECK(il.best == "chair");
+  CHECK(il.best == seq.best);
+  const fclass::ClassResult& table = resultOf(il, "table");
+  CHECK(table.verdict == fclass::Verdict::kUndecided);
+  CHECK(table.reason ==
+        "interleaving stopped it after 0 expansions: chair is accepted with 2 functional parts "
+        "and 1 whole-object test, at least as much as this class can explain with 2 functional "
+        "parts and 0 whole-object tests");
+  // every class that ran to the end has the verdict and grade of the sequential run
+  for (const fclass::ClassResult& r : il.classes) {
+    if (r.verdict == fclass::Verdict::kUndecided) continue;
+    INFO(r.class_name);
+    CHECK(verdictName(r.verdict) == std::string(verdictName(resultOf(seq, r.class_name).verdict)));
+    CHECK(r.grade == resultOf(seq, r.class_name).grade);
+  }
+  CHECK(seq.stats.expansions == 20);
+  CHECK(il.stats.expansions == 12);
+}
+
+TEST_CASE("with the class index, a class whose required part has no candidate is not searched") {
+  const fclass::SegmentedScan scan = stool();
+  fclass::SearchOptions o;
+  o.class_index = true;
+  const fclass::Classification indexed = classifyWith(scan, o);
+  const fclass::Classification seq = classifyWith(scan);
+  const fclass::ClassResult& mug = resultOf(indexed, "mug");
+  CHECK(mug.verdict == fclass::Verdict::kRejected);
+  CHECK(mug.reason ==
+        "skipped by the class index: container has no candidate (the container recognizer "
+        "counts containers the segmentation found (with a seen aperture where one is "
+        "required), and cylindrical or conical parts: none)");
+  CHECK(mug.stats.expansions == 0);
+  CHECK(resultOf(seq, "mug").verdict == fclass::Verdict::kRejected);
+  CHECK(indexed.best == "chair");
+  CHECK(indexed.stats.expansions == 16);
 }

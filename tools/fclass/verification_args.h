@@ -17,6 +17,8 @@ struct VerificationArgs {
   std::vector<std::string> only;          ///< classes to verify (empty: all)
   std::string order = "probabilistic";    ///< "probabilistic" or "arbitrary"
   bool no_whole_object_test = false;
+  bool interleave = false;   ///< verify the classes together (SearchOptions::interleave)
+  bool class_index = false;  ///< skip impossible classes (SearchOptions::class_index)
 
   /// Registers the options on `cmd`; `this` must outlive the command's callback.
   void addTo(CLI::App& cmd);
