@@ -199,6 +199,10 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
     for (const PrimitivePart& p : scan.parts)
       if (isMember(p, members) && p.deformation <= max_def) cand.push_back(p.id);
     DisjointSets sets(scan.parts.size());  // neighbouring parallel members
+    // Members whose bounds are farther apart than max_gap are not neighbours: one box
+    // test per pair before the point-to-point gap (clutter brings many parallel sticks).
+    std::vector<Eigen::AlignedBox3d> bounds;
+    for (int id : cand) bounds.push_back(partsBounds(scan, {id}));
     for (size_t i = 0; i < cand.size(); ++i)
       for (size_t j = i + 1; j < cand.size(); ++j) {
         const PrimitivePart& a = scan.parts[cand[i]];
@@ -208,7 +212,8 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
         if (a.kind == PartKind::kPlate &&
             std::abs((c.centroid - a.centroid).dot(a.direction)) > max_step)
           continue;
-        if (partGap(scan, a.id, c.id) > max_gap) continue;
+        if (boundsGap(bounds[i], bounds[j]) > max_gap || partGap(scan, a.id, c.id) > max_gap)
+          continue;
         sets.unite(a.id, c.id);
       }
     std::map<int, std::vector<int>> groups;

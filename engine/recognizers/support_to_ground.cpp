@@ -166,9 +166,14 @@ std::vector<Candidate> legsReaching(const RecognizerCall& call, const Surface& s
   std::vector<Candidate> out;
   const double max_gap = call.params.number("max_top_gap");
   const std::vector<Eigen::Vector2d> under = convexHull(groundProjection(call.scan, surface.parts));
+  // A top farther than max_gap from the surface's bounds is farther from all its points:
+  // one box test per leg instead of a pass over the surface (clutter adds many legs).
+  const Eigen::AlignedBox3d bounds = partsBounds(call.scan, surface.parts);
   for (const LegShape& l : legs) {
     if (contains(surface.parts, l.part)) continue;
-    const double d = distanceToParts(call.scan, l.top, surface.parts);
+    const double d = bounds.exteriorDistance(l.top) > max_gap
+                         ? INFINITY
+                         : distanceToParts(call.scan, l.top, surface.parts);
     if (d <= max_gap) {
       out.push_back({l, d});
       continue;

@@ -232,6 +232,22 @@ double distanceToParts(const SegmentedScan& scan, const Eigen::Vector3d& p,
   return best;
 }
 
+Eigen::AlignedBox3d partsBounds(const SegmentedScan& scan, const std::vector<int>& ids) {
+  Eigen::AlignedBox3d box;
+  for (int id : ids) {
+    const PrimitivePart& part = scan.parts.at(id);
+    if (part.point_indices.empty()) box.extend(part.centroid);
+    for (int i : part.point_indices) box.extend(scan.points[size_t(i)]);
+  }
+  return box;
+}
+
+double boundsGap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  const Eigen::Vector3d gap =
+      (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(Eigen::Vector3d::Zero());
+  return gap.norm();
+}
+
 Eigen::Vector3d closestPointOfParts(const SegmentedScan& scan, const Eigen::Vector3d& p,
                                     const std::vector<int>& ids, int max_points) {
   double best = std::numeric_limits<double>::infinity();

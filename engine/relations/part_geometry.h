@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "engine/parts/segmented_scan.h"
@@ -60,6 +61,15 @@ PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& id
 /// `max_points` points per part, evenly strided; then the exact minimum near the best).
 double distanceToParts(const SegmentedScan& scan, const Eigen::Vector3d& p,
                        const std::vector<int>& ids, int max_points = 600);
+
+/// The axis-aligned bounds (object frame, m) of the points of parts `ids` (their
+/// centroids for parts without points): no point of them is nearer to a point than this
+/// box, so a box farther than a tolerance rules the parts out without distanceToParts.
+Eigen::AlignedBox3d partsBounds(const SegmentedScan& scan, const std::vector<int>& ids);
+
+/// The distance (m) between two boxes, 0 when they overlap: a lower bound of the gap
+/// between any points they hold.
+double boundsGap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b);
 
 /// The point of parts `ids` closest to `p` (same sampling as distanceToParts); `p` itself
 /// when the parts have no points.

@@ -59,7 +59,6 @@ std::vector<CorpusScan> generateCorpus(const std::vector<Recipe>& recipes,
     for (int k = 0; k < n; ++k) {
       const std::uint64_t seed = deriveSeed(recipe_seed, static_cast<std::uint64_t>(k));
       Rng param_rng(deriveSeed(seed, 0)), view_rng(deriveSeed(seed, 1));
-      Rng clutter_rng(deriveSeed(seed, 2));
       const ParamSet params = sampleParams(recipe, *gen, param_rng);
       TriangleMesh mesh;
       try {
@@ -69,12 +68,9 @@ std::vector<CorpusScan> generateCorpus(const std::vector<Recipe>& recipes,
       }
       checkMesh(mesh, recipe.file + " (generated mesh)");
       placeOnFloor(mesh);
-      Eigen::AlignedBox3d subject = mesh.bounds();
-      if (options.clutter > 0) {
-        ClutterOptions clutter;
-        clutter.count = options.clutter;
-        subject.extend(addClutterSticks(mesh, mesh.bounds(), clutter, clutter_rng));
-      }
+      // The view is framed on the object alone, so that a clutter series (the same
+      // object with 0, 1, 2, ... sticks) sees the object the same way at every step.
+      const Eigen::AlignedBox3d subject = mesh.bounds();
       FloorScanSetup setup;
       setup.sensor = sensorOptions(sensor_id);
       setup.azimuth_deg = recipe.azimuth_deg.sample(view_rng);
@@ -82,6 +78,20 @@ std::vector<CorpusScan> generateCorpus(const std::vector<Recipe>& recipes,
       setup.fit_fraction = recipe.fit.sample(view_rng);
       setup.seed = deriveSeed(seed, 3);
       setup.labels = true;  // needed for handle_visible even when not written
+      if (options.clutter > 0) {
+        ClutterOptions clutter;
+        clutter.count = options.clutter;
+        const double distance = fitDistance(subject, setup.azimuth_deg, setup.elevation_deg,
+                                            setup.sensor, setup.fit_fraction);
+        ClutterView view{
+            orbitPose(subject.center(), setup.azimuth_deg, setup.elevation_deg, distance),
+            setup.sensor};
+        try {
+          addClutterSticks(mesh, subject, clutter, deriveSeed(seed, 2), view);
+        } catch (const InputError& e) {
+          throw InputError(recipe.file + " (scan " + std::to_string(k) + "): " + e.what());
+        }
+      }
       const FloorScan fs = scanOnFloor(mesh, setup, subject);
 
       char name[32];

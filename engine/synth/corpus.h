@@ -14,10 +14,12 @@
 namespace fclass::synth {
 
 struct CorpusOptions {
-  std::string out_dir;                ///< must exist
-  std::optional<int> count;           ///< scans per recipe; default: each recipe's count
-  std::uint64_t seed = 1;             ///< the whole corpus follows from it
-  int clutter = 0;                    ///< sticks added around every object
+  std::string out_dir;       ///< must exist
+  std::optional<int> count;  ///< scans per recipe; default: each recipe's count
+  std::uint64_t seed = 1;    ///< the whole corpus follows from it
+  /// Sticks added around every object (clutter.h), where the sensor sees them; scan k
+  /// of a recipe with N sticks is scan k with N - 1 sticks plus one more stick.
+  int clutter = 0;
   std::optional<std::string> sensor;  ///< overrides the recipes' sensors
   bool labels = true;                 ///< write the per-point part label field
   /// Called after each scan with (scans done, scans in total, file name).
@@ -33,10 +35,10 @@ struct CorpusScan {
 
 /// Makes options.count (or recipe.count) scans of each recipe, in order: draws the
 /// parameters and view, builds and checks the mesh, stands it on the floor, adds the
-/// clutter, scans it and writes `<recipe>_<k>.pcd` (k from 000) into out_dir. Scan k of
-/// a recipe depends only on (seed, recipe name, k), not on the other recipes. Does not
-/// write the manifest (see writeManifest). Throws fclass::InputError for bad options or a
-/// recipe whose parameters make no valid object.
+/// clutter in view (the view is framed on the object alone), scans it and writes `<recipe>_<k>.pcd`
+/// (k from 000) into out_dir. Scan k of a recipe depends only on (seed, recipe name, k), not on the
+/// other recipes. Does not write the manifest (see writeManifest). Throws fclass::InputError for
+/// bad options or a recipe whose parameters make no valid object.
 std::vector<CorpusScan> generateCorpus(const std::vector<Recipe>& recipes,
                                        const CorpusOptions& options);
 

@@ -100,27 +100,86 @@ TEST_CASE("generated scans are organized Kinect frames with part labels") {
   CHECK(count[6] > 10000);  // floor
 }
 
-TEST_CASE("clutter sticks are added to every scan") {
+TEST_CASE("clutter sticks are added to every scan, where the sensor sees them") {
   CorpusOptions o;
   o.count = 1;
   o.clutter = 6;
   o.out_dir = freshDir("clutter");
-  // Labels 2..7 are the sticks (0 body, 1 handle, 8 floor): most must be in view.
-  int sticks_seen = 0;
-  o.on_scan = [&sticks_seen](const ManifestRow&, const fclass::Scan& scan) {
-    std::vector<int> hits(9, 0);
+  // Labels 2..7 are the sticks (0 body, 1 handle, 8 floor).
+  std::vector<int> hits(9, 0);
+  o.on_scan = [&hits](const ManifestRow&, const fclass::Scan& scan) {
     for (std::int32_t l : scan.labels) {
       if (l >= 0 && l < 9) ++hits[static_cast<size_t>(l)];
     }
-    for (int k = 2; k <= 7; ++k) sticks_seen += hits[static_cast<size_t>(k)] >= 10;
   };
   const auto scans = generateCorpus({bundled("mug_cylindrical")}, o);
-  CHECK(sticks_seen >= 4);
+  int sticks_seen = 0;
+  for (int k = 2; k <= 7; ++k) sticks_seen += hits[static_cast<size_t>(k)] >= 30;
+  CHECK(sticks_seen == 6);
   REQUIRE(scans.size() == 1);
   CHECK(scans[0].row.notes.find("clutter=6") != std::string::npos);
   CHECK(scans[0].row.notes.find(
             "2:stick_0 3:stick_1 4:stick_2 5:stick_3 6:stick_4 7:stick_5 8:floor") !=
         std::string::npos);
+}
+
+TEST_CASE("a clutter series sees the same object: scans differ only where sticks are") {
+  // The same chair with 0, 3 and 8 sticks: wherever neither scan sees a stick, the two
+  // scans have the same point (same view, same noise).
+  std::vector<fclass::Scan> series;
+  for (int n : {0, 3, 8}) {
+    CorpusOptions o;
+    o.count = 1;
+    o.clutter = n;
+    o.out_dir = freshDir("series_" + std::to_string(n));
+    o.on_scan = [&series](const ManifestRow&, const fclass::Scan& scan) { series.push_back(scan); };
+    generateCorpus({bundled("chair_four_legs")}, o);
+  }
+  REQUIRE(series.size() == 3);
+  // The chair's parts come first, then the sticks, then the floor: the clean scan's
+  // largest label is its floor, the first stick's label in the others.
+  int first_stick = 0;
+  for (std::int32_t l : series[0].labels) first_stick = std::max(first_stick, int(l));
+  const int sticks[] = {0, 3, 8};
+  auto isStick = [&](size_t k, size_t i) {
+    return series[k].labels[i] >= first_stick && series[k].labels[i] < first_stick + sticks[k];
+  };
+  // A ray that grazes a stick is dropped (a hole, no label): such holes must lie next to
+  // pixels of that stick.
+  auto nearStick = [&](size_t k, size_t i) {
+    const int w = series[k].width, h = series[k].height;
+    const int u = int(i) % w, v = int(i) / w;
+    for (int dv = -2; dv <= 2; ++dv)
+      for (int du = -2; du <= 2; ++du) {
+        const int uu = u + du, vv = v + dv;
+        if (uu >= 0 && vv >= 0 && uu < w && vv < h && isStick(k, size_t(vv) * w + uu)) return true;
+      }
+    return false;
+  };
+  size_t compared = 0, differ = 0, stick_pixels = 0, grazing = 0;
+  for (size_t k = 1; k < 3; ++k) {
+    for (size_t i = 0; i < series[0].points.size(); ++i) {
+      if (isStick(k, i) || isStick(k - 1, i)) {
+        ++stick_pixels;
+        continue;
+      }
+      const Eigen::Vector3f& a = series[k - 1].points[i];
+      const Eigen::Vector3f& b = series[k].points[i];
+      const bool hole_a = a.array().isNaN().all(), hole_b = b.array().isNaN().all();
+      if (hole_a != hole_b) {
+        const bool grazed = hole_b ? nearStick(k, i) : nearStick(k - 1, i);
+        CHECK(grazed);
+        ++grazing;
+        continue;
+      }
+      ++compared;
+      differ += (hole_a || a == b) ? 0 : 1;
+    }
+  }
+  CHECK(compared > 500000);
+  CHECK(stick_pixels > 1000);
+  CHECK(differ == 0);
+  CHECK(grazing < stick_pixels / 10);
 }
 
 TEST_CASE("bad corpus options are input errors") {

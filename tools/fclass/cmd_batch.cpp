@@ -55,6 +55,7 @@ void describeResult(const PipelineResult& p, bool timing, nlohmann::json& line) 
     classes.push_back(cj);
   }
   line["classes"] = classes;
+  line["primitive_parts"] = p.segmented.parts.size();
   line["search"] = {{"expansions", c.stats.expansions},
                     {"recognizer_calls", c.stats.recognizer_calls},
                     {"hypotheses", c.stats.hypotheses}};
