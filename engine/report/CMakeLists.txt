@@ -8,4 +8,4 @@ target_link_libraries(fclass_report PUBLIC fclass::parts nlohmann_json::nlohmann
 target_sources(fclass_report PRIVATE classification_json.cpp classification_table.cpp)
 target_link_libraries(fclass_report PUBLIC fclass::search)
 target_sources(fclass_report PRIVATE batch_summary.cpp run_comparison.cpp html_text.cpp
-  scan_page_names.cpp batch_report_html.cpp trace_tree_text.cpp)
+  scan_page_names.cpp batch_report_html.cpp trace_tree_text.cpp recognizer_work_table.cpp)

@@ -78,6 +78,18 @@ nlohmann::json summarizeBatch(const std::vector<nlohmann::json>& lines) {
                       {"search", fieldStatistics(lines, "search")}};
   const nlohmann::json timing = fieldStatistics(lines, "timing_ms");
   if (!timing.empty()) s["timing_ms"] = timing;
+  // Per recognizer, every counter summed over the scans.
+  std::map<std::string, std::map<std::string, double>> work;
+  for (const nlohmann::json& l : lines) {
+    if (!l.contains("recognizer_work") || !l["recognizer_work"].is_object()) continue;
+    for (const auto& [id, counters] : l["recognizer_work"].items())
+      for (const auto& [key, v] : counters.items())
+        if (v.is_number()) work[id][key] += v.get<double>();
+  }
+  nlohmann::json w = nlohmann::json::object();
+  for (const auto& [id, counters] : work)
+    for (const auto& [key, v] : counters) w[id][key] = number(v);
+  s["recognizer_work"] = w;
   return s;
 }
 

@@ -14,6 +14,16 @@ const char* verdictName(Verdict v) {
   return "rejected";
 }
 
+RecognizerWork& RecognizerWork::operator+=(const RecognizerWork& o) {
+  calls += o.calls;
+  estimated_hypotheses += o.estimated_hypotheses;
+  hypotheses += o.hypotheses;
+  accepted += o.accepted;
+  estimated_work += o.estimated_work;
+  seconds += o.seconds;
+  return *this;
+}
+
 SearchStats& SearchStats::operator+=(const SearchStats& o) {
   expansions += o.expansions;
   recognizer_calls += o.recognizer_calls;
@@ -21,6 +31,7 @@ SearchStats& SearchStats::operator+=(const SearchStats& o) {
   hypotheses += o.hypotheses;
   relation_checks += o.relation_checks;
   whole_object_tests += o.whole_object_tests;
+  for (const auto& [id, w] : o.recognizers) recognizers[id] += w;
   return *this;
 }
 

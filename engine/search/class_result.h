@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,19 @@ enum class Verdict {
 /// "accepted", "rejected" or "undecided".
 const char* verdictName(Verdict v);
 
+/// What one recognizer's propose() calls returned and cost, beside what Algorithm 2
+/// estimated for the same calls (paper 3.5: n_h and W_r), so a wrong estimate shows.
+struct RecognizerWork {
+  std::size_t calls = 0;
+  double estimated_hypotheses = 0;  ///< sum of n_h (estimateCount) under each call's cues
+  std::size_t hypotheses = 0;       ///< sum of hypotheses returned, accepted or not
+  std::size_t accepted = 0;         ///< sum of accepted hypotheses returned
+  double estimated_work = 0;        ///< sum of W_r (expectedWork) under each call's cues
+  double seconds = 0;  ///< measured propose() time, steady clock (varies from run to run)
+
+  RecognizerWork& operator+=(const RecognizerWork& o);
+};
+
 /// Work done by a search, counted so that orderings compare by work, not by clocks.
 struct SearchStats {
   std::size_t expansions = 0;        ///< nodes of the verification tree visited
@@ -27,6 +41,7 @@ struct SearchStats {
   std::size_t hypotheses = 0;        ///< hypotheses returned by those calls
   std::size_t relation_checks = 0;   ///< relation evaluations
   std::size_t whole_object_tests = 0;
+  std::map<std::string, RecognizerWork> recognizers;  ///< by recognizer id
 
   SearchStats& operator+=(const SearchStats& o);
 };

@@ -1,6 +1,7 @@
 #include "engine/search/class_verifier.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -180,9 +181,19 @@ class Verifier {
       const CueSet cues = repository_.cuesFor(part, assigned_, routes);
       const std::vector<const DesignPattern*> patterns = patternsOf(p);
       RecognizerCall call{scan_, p.params, patterns, cues, space_};
+      const auto start = std::chrono::steady_clock::now();
       hyps = impl->propose(call);
+      const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
       ++result_.stats.recognizer_calls;
       result_.stats.hypotheses += hyps.size();
+      RecognizerWork& work = result_.stats.recognizers[p.recognizer];
+      ++work.calls;
+      work.seconds += took.count();
+      work.hypotheses += hyps.size();
+      for (const Hypothesis& h : hyps) work.accepted += h.accepted() ? 1 : 0;
+      if (impl->estimateCount) work.estimated_hypotheses += impl->estimateCount(call);
+      if (const ComponentSpec* spec = catalog_.recognizers.find(p.recognizer))
+        work.estimated_work += expectedWork(*spec, cues);
     }
     return repository_.remember(part, key, std::move(hyps));
   }

@@ -53,6 +53,17 @@ TEST_CASE("fclass batch prints accuracy and a confusion matrix, writes JSON line
   const auto s = nlohmann::json::parse(fclass::test::readFile((d / "s.json").string()));
   CHECK(s["scans"] == 2);
   CHECK(s["confusion"].is_object());
+  CHECK(s["recognizer_work"]["container"]["calls"].get<int>() >= 2);
+
+  // --recognizer-work: the estimates beside what the calls returned, times when timed
+  const auto work = runFclass("batch " + manifest + " --recognizer-work");
+  REQUIRE(work.exit_code == 0);
+  CHECK(work.out.find("\nrecognizer work (per call: n_h estimated / returned / accepted; W_r "
+                      "estimated; measured time)\nrecognizer             calls   n_h est  "
+                      "returned  accepted      W_r   ms/call     ms/hyp ms/hyp/W_r\n") !=
+        std::string::npos);
+  CHECK(work.out.find("\ncontainer ") != std::string::npos);
+  CHECK(work.out.find("        -          -          -\n") == std::string::npos);
 }
 
 TEST_CASE("fclass batch: a missing manifest or column is exit 2, an unreadable scan an error row") {

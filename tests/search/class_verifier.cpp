@@ -101,6 +101,26 @@ TEST_CASE("clutter sticks on the floor do not change the verdict, and the reposi
   INFO(r.reason);
   REQUIRE(r.verdict == fclass::Verdict::kAccepted);
   CHECK(assignment(r, "support_to_ground").hypothesis.primitives == std::vector<int>{1, 2, 3, 4});
+  // every recognizer call is counted with what the search estimated for it
+  size_t calls = 0, hypotheses = 0;
+  for (const auto& [id, w] : r.stats.recognizers) {
+    INFO(id);
+    CHECK(w.accepted <= w.hypotheses);
+    CHECK(w.estimated_work > 0);
+    CHECK(w.seconds >= 0);
+    calls += w.calls;
+    hypotheses += w.hypotheses;
+  }
+  CHECK(calls == r.stats.recognizer_calls);
+  CHECK(hypotheses == r.stats.hypotheses);
+  const fclass::RecognizerWork& legs = r.stats.recognizers.at("support_to_ground");
+  CHECK(legs.calls == 1);
+  // the estimate counts, under every pattern, the sets of the four legs the seat's cue
+  // leaves (the clutter lies far below the seat): 25, as many as proposed, one stable
+  CHECK(legs.estimated_hypotheses == 25);
+  CHECK(legs.hypotheses == 25);
+  CHECK(legs.accepted == 1);
+  CHECK(legs.estimated_work == 3);
 }
 
 TEST_CASE("both part orderings find the chair, and the budget makes the verdict undecided") {

@@ -5,6 +5,7 @@
 
 #include "engine/core/error.h"
 #include "engine/report/batch_summary.h"
+#include "engine/report/recognizer_work_table.h"
 #include "engine/report/run_comparison.h"
 #include "tools/fclass/json_lines.h"
 
@@ -19,6 +20,9 @@ void BatchOutputArgs::addTo(CLI::App& cmd) {
                  "write an HTML report into this folder (index.html and a page per scan)");
   cmd.add_option("--compare", compare,
                  "mark what changed against an earlier run's --out file (fixed, broken)");
+  cmd.add_flag("--recognizer-work", recognizer_work,
+               "print, per recognizer, the hypothesis counts and work the search estimated "
+               "(n_h, W_r) beside what its calls returned and cost");
 }
 
 std::vector<nlohmann::json> readComparedRun(const BatchOutputArgs& args) {
@@ -37,6 +41,7 @@ void writeBatchOutputs(const std::vector<nlohmann::json>& lines, const BatchOutp
   if (!manifest.empty()) summary["manifest"] = manifest;
   if (!shard.empty()) summary["shard"] = shard;
   std::fputs(batchSummaryText(summary).c_str(), stdout);
+  if (args.recognizer_work) std::fputs(recognizerWorkText(summary).c_str(), stdout);
 
   RunComparison comparison;
   BatchReportComparison compared;

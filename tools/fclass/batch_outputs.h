@@ -15,12 +15,13 @@
 namespace fclass::cli {
 
 struct BatchOutputArgs {
-  std::string out;           ///< --out: the JSON lines, in manifest order
-  std::string summary_json;  ///< --summary-json
-  std::string report;        ///< --report DIR
-  std::string compare;       ///< --compare OLD.jsonl
+  std::string out;               ///< --out: the JSON lines, in manifest order
+  std::string summary_json;      ///< --summary-json
+  std::string report;            ///< --report DIR
+  std::string compare;           ///< --compare OLD.jsonl
+  bool recognizer_work = false;  ///< --recognizer-work: print recognizerWorkText
 
-  /// Registers --out, --summary-json, --report and --compare on `cmd`.
+  /// Registers --out, --summary-json, --report, --compare and --recognizer-work on `cmd`.
   void addTo(CLI::App& cmd);
 };
 

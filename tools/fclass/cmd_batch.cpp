@@ -59,6 +59,17 @@ void describeResult(const PipelineResult& p, bool timing, nlohmann::json& line) 
   line["search"] = {{"expansions", c.stats.expansions},
                     {"recognizer_calls", c.stats.recognizer_calls},
                     {"hypotheses", c.stats.hypotheses}};
+  nlohmann::json work = nlohmann::json::object();
+  for (const auto& [id, w] : c.stats.recognizers) {
+    nlohmann::json e = {{"calls", w.calls},
+                        {"estimated_hypotheses", roundForJson(w.estimated_hypotheses)},
+                        {"hypotheses", w.hypotheses},
+                        {"accepted", w.accepted},
+                        {"estimated_work", roundForJson(w.estimated_work)}};
+    if (timing) e["propose_ms"] = roundForJson(1000 * w.seconds);
+    work[id] = e;
+  }
+  line["recognizer_work"] = work;
   if (timing)
     line["timing_ms"] = {{"load", round1(p.read_ms)},
                          {"segment", round1(p.segment_ms)},
