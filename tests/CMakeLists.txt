@@ -40,3 +40,5 @@ fclass_add_test_suite(cli_batch SOURCES cli/batch.cpp DEPS fclass::core nlohmann
 add_dependencies(test_cli_batch fclass)
 fclass_add_test_suite(cli_search_order SOURCES cli/search_order.cpp DEPS fclass::core nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_search_order fclass)
+fclass_add_test_suite(cli_clutter_experiment SOURCES cli/clutter_experiment.cpp DEPS fclass::core)
+add_dependencies(test_cli_clutter_experiment fclass fclass-scanner)
