@@ -37,7 +37,7 @@ void splitLevelFaces(const Scan& scan, const std::vector<float>& ranges, const N
   int next_id = regions.next_id;
   const float cos_level = static_cast<float>(std::cos(options.level_face_angle_deg * kPi / 180));
   std::vector<int> part_of;  // frame-sized scratch, -1 outside the region in hand
-  std::vector<int> queue;
+  std::vector<int> queue;    // the piece below the face in hand
   for (const auto& [id, pts] : regions.points) {
     if (static_cast<int>(pts.size()) < 2 * options.min_region_points) continue;
     std::vector<float> level_heights;
@@ -55,7 +55,7 @@ void splitLevelFaces(const Scan& scan, const std::vector<float>& ranges, const N
     std::sort(level_heights.begin(), level_heights.end());
     const float centre = densestBandCentre(level_heights, half);
     if (part_of.empty()) part_of.assign(n, -1);
-    // 0: in the face band; components of the rest get 1, 2, ...
+    // Band points: face-level normal and height within the band.
     auto inBand = [&](int i) {
       const Eigen::Vector3f& nv = field.normals[i];
       return std::isfinite(nv.x()) && nv.dot(up) >= cos_level &&
@@ -65,19 +65,14 @@ void splitLevelFaces(const Scan& scan, const std::vector<float>& ranges, const N
     std::vector<std::vector<int>> band_comps;
     for (int s : pts) {
       if (part_of[s] >= 0 || !inBand(s)) continue;
-      band_comps.emplace_back();
-      const int c = static_cast<int>(band_comps.size()) - 1;
-      queue = {s};
+      const int c = static_cast<int>(band_comps.size());
       part_of[s] = c;
-      for (std::size_t head = 0; head < queue.size(); ++head) {
-        const int i = queue[head];
-        band_comps[c].push_back(i);
-        neighbours.forEachDirect(i, [&](int j, int) {
-          if (label[j] != id || part_of[j] >= 0 || !inBand(j)) return;
-          part_of[j] = c;
-          queue.push_back(j);
-        });
-      }
+      band_comps.emplace_back();
+      growComponent(neighbours, s, &band_comps.back(), [&](int j, int) {
+        if (label[j] != id || part_of[j] >= 0 || !inBand(j)) return false;
+        part_of[j] = c;
+        return true;
+      });
     }
     for (int i : pts) part_of[i] = -1;
     std::size_t face = 0;
@@ -92,18 +87,14 @@ void splitLevelFaces(const Scan& scan, const std::vector<float>& ranges, const N
     auto isLow = [&](int i) { return scan.points[i].dot(up) < rim; };
     for (int s : pts) {
       if (part_of[s] >= 0 || !isLow(s)) continue;
-      queue = {s};
       part_of[s] = 1;
+      growComponent(neighbours, s, &queue, [&](int j, int) {
+        if (label[j] != id || part_of[j] >= 0 || !isLow(j)) return false;
+        part_of[j] = 1;
+        return true;
+      });
       float lowest = INFINITY;
-      for (std::size_t head = 0; head < queue.size(); ++head) {
-        const int i = queue[head];
-        lowest = std::min(lowest, scan.points[i].dot(up));
-        neighbours.forEachDirect(i, [&](int j, int) {
-          if (label[j] != id || part_of[j] >= 0 || !isLow(j)) return;
-          part_of[j] = 1;
-          queue.push_back(j);
-        });
-      }
+      for (int i : queue) lowest = std::min(lowest, scan.points[i].dot(up));
       if (static_cast<int>(queue.size()) < options.min_region_points ||
           lowest > centre - half - drop)
         continue;

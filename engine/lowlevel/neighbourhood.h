@@ -115,6 +115,22 @@ class Neighbourhood {
   double median_spacing_ = 0;
 };
 
+/// Grows one connected component from `seed` over direct neighbours (forEachDirect),
+/// breadth first: `take(j, i)` is asked for each neighbour j of a member i and adds j
+/// when it returns true (it must mark j, so that no point is taken twice). `*members`
+/// ends with the component in visiting order, seed first (the caller marks the seed).
+template <typename Take>
+void growComponent(const Neighbourhood& neighbours, int seed, std::vector<int>* members,
+                   Take&& take) {
+  members->assign(1, seed);
+  for (std::size_t head = 0; head < members->size(); ++head) {
+    const int i = (*members)[head];
+    neighbours.forEachDirect(i, [&](int j, int) {
+      if (take(j, i)) members->push_back(j);
+    });
+  }
+}
+
 /// Distance of every point from the sensor origin (m); NaN for holes.
 std::vector<float> pointRanges(const Scan& scan);
 

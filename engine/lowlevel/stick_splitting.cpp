@@ -110,19 +110,14 @@ void splitStickRegions(const Scan& scan, const NormalField& field, const Neighbo
     for (int seed : pts) {
       if (!linear[seed] || component[seed] >= 0) continue;
       const int c = static_cast<int>(comps.size());
-      comps.emplace_back();
-      queue = {seed};
       component[seed] = c;
-      for (std::size_t head = 0; head < queue.size(); ++head) {
-        const int i = queue[head];
-        comps[c].push_back(i);
-        neighbours.forEachDirect(i, [&](int j, int) {
-          if (label[j] != id || !linear[j] || component[j] >= 0) return;
-          if (std::abs(direction[i].dot(direction[j])) < cos_split) return;
-          component[j] = c;
-          queue.push_back(j);
-        });
-      }
+      comps.emplace_back();
+      growComponent(neighbours, seed, &comps.back(), [&](int j, int i) {
+        if (label[j] != id || !linear[j] || component[j] >= 0) return false;
+        if (std::abs(direction[i].dot(direction[j])) < cos_split) return false;
+        component[j] = c;
+        return true;
+      });
     }
     std::vector<int> big;
     for (std::size_t c = 0; c < comps.size(); ++c)

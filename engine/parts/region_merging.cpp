@@ -358,9 +358,12 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     std::optional<SurfaceShape> shape;
   };
   std::map<std::pair<int, int>, Candidate> cache;
-  // Per group: the median height of its level points when it is a level face, else NaN.
+  // Per group: the median height of its level points when it is a level face, else NaN;
+  // and its lowest point. Cached per group until it merges.
   const double cos_level = std::cos(o.level_angle_deg * M_PI / 180);
+  std::vector<std::optional<double>> level_height(static_cast<size_t>(n)), lowest_z(level_height);
   auto levelHeight = [&](int g) -> double {
+    if (level_height[g]) return *level_height[g];
     std::vector<double> z;
     int with_normal = 0;
     for (int i : pts[g]) {
@@ -368,16 +371,25 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
       ++with_normal;
       if (normals[i].z() >= cos_level) z.push_back(points[i].z());
     }
-    if (with_normal == 0 || z.size() < o.level_fraction * with_normal) return NAN;
-    std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
-    return z[z.size() / 2];
+    if (with_normal == 0 || z.size() < o.level_fraction * with_normal) {
+      level_height[g] = NAN;
+    } else {
+      std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+      level_height[g] = z[z.size() / 2];
+    }
+    return *level_height[g];
+  };
+  auto lowestOf = [&](int g) -> double {
+    if (!lowest_z[g]) {
+      double lowest = INFINITY;
+      for (int i : pts[g]) lowest = std::min(lowest, points[i].z());
+      lowest_z[g] = lowest;
+    }
+    return *lowest_z[g];
   };
   auto hangsBelow = [&](int hanging, int face) {
     const double h = levelHeight(face);
-    if (!std::isfinite(h)) return false;
-    double lowest = INFINITY;
-    for (int i : pts[hanging]) lowest = std::min(lowest, points[i].z());
-    return lowest < h - o.hanging_drop;
+    return std::isfinite(h) && lowestOf(hanging) < h - o.hanging_drop;
   };
   auto evaluate = [&](int ga, int gb) -> Candidate& {
     auto it = cache.find({ga, gb});
@@ -437,6 +449,8 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     own_sq[best_a] += own_sq[best_b];
     shape[best_a] = best_shape;  // measured on the same sorted points, or unknown
     axis[best_a].reset();
+    level_height[best_a].reset();
+    lowest_z[best_a].reset();
     for (auto it = cache.begin(); it != cache.end();) {
       const auto& k = it->first;
       if (k.first == best_a || k.second == best_a || k.first == best_b || k.second == best_b)
