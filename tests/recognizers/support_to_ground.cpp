@@ -65,6 +65,15 @@ int seatPlate(SceneBuilder& s, double side = 0.4) {
   return s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), side, Eigen::Vector3d::UnitY(), side);
 }
 
+/// A scene with the 0.4 m seat at 0.45 m, seen from 1.5 m in front of it (-y) and 0.3 m up,
+/// as the oracle scenes below see it; `*seat` is the seat's part id.
+SceneBuilder seatSeenFromFront(int* seat) {
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  *seat = seatPlate(s);
+  return s;
+}
+
 const Hypothesis* best(const std::vector<Hypothesis>& hs, const std::string& pattern) {
   for (const Hypothesis& h : hs)
     if (h.pattern == pattern && h.accepted()) return &h;
@@ -339,9 +348,8 @@ struct OracleScene {
 TEST_CASE("support_to_ground: legs the sensor could not see, and a leg's place seen empty") {
   Fixture f;
   f.allowTwoHiddenOfFour();
-  SceneBuilder s;
-  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
-  const int seat = seatPlate(s);
+  int seat = -1;
+  SceneBuilder s = seatSeenFromFront(&seat);
   const int left = s.stick({-0.17, -0.17, 0}, {-0.17, -0.17, 0.44}, 0.03);
   const int right = s.stick({0.17, -0.17, 0}, {0.17, -0.17, 0.44}, 0.03);
   const CueSet cues = surfaceCue(seat, 0.45);
@@ -385,9 +393,8 @@ TEST_CASE("support_to_ground: legs the sensor could not see, and a leg's place s
 TEST_CASE("support_to_ground: a hidden splayed leg is looked for along its slant") {
   Fixture f;
   f.allowTwoHiddenOfFour();
-  SceneBuilder s;
-  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
-  const int seat = seatPlate(s);
+  int seat = -1;
+  SceneBuilder s = seatSeenFromFront(&seat);
   // front legs splayed 23 deg: their feet stand 13 cm further out than their tops
   s.stick({-0.30, -0.30, 0}, {-0.17, -0.17, 0.44}, 0.03);
   s.stick({0.30, -0.30, 0}, {0.17, -0.17, 0.44}, 0.03);
@@ -417,9 +424,8 @@ TEST_CASE("support_to_ground: a hidden splayed leg is looked for along its slant
 
 TEST_CASE("support_to_ground: legs ending under the seat go on up to it where it was not seen") {
   Fixture f;
-  SceneBuilder s;
-  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
-  const int seat = seatPlate(s);
+  int seat = -1;
+  SceneBuilder s = seatSeenFromFront(&seat);
   std::vector<int> legs;
   for (double x : {-0.17, 0.17})
     for (double y : {-0.17, 0.17}) legs.push_back(s.stick({x, y, 0}, {x, y, 0.3}, 0.03));
