@@ -45,6 +45,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/leg.h"
@@ -145,14 +146,56 @@ struct Candidate {
   double top_gap = 0;
 };
 
+/// Census of the stretch of a leg's axis from `a` to `b` (object frame, m), as wide as
+/// the leg (at least 2 cm: a thin leg's column still holds a few samples).
+VolumeCensus censusAlongLeg(const RecognizerCall& call, const LegShape& l, const Eigen::Vector3d& a,
+                            const Eigen::Vector3d& b) {
+  const double width = std::max(0.02, l.thickness);
+  Eigen::Matrix3d axes;
+  axes.col(2) = (l.top - l.bottom).normalized();
+  axes.col(0) = axes.col(2).unitOrthogonal();
+  axes.col(1) = axes.col(2).cross(axes.col(0));
+  return censusBox(call.scan, call.space, 0.5 * (a + b), axes,
+                   Eigen::Vector3d(width, width, (b - a).norm()), width / 3);
+}
+
+/// Most of a leg's unseen lower stretch that scan points may fill (the floor's band at
+/// its bottom), so that a leg is never extended through another surface.
+constexpr double kMaxFilledFootGap = 0.25;
+
+/// A leg whose seen lower end is above the ground, extended along its axis down to the
+/// ground when the sensor did not see that stretch (at most kMaxSeenFreeGap of it seen
+/// free, at most kMaxFilledFootGap filled by scan points): its foot is behind something
+/// in front of it, and the length the view cut short is a lower bound (DESIGN.md,
+/// "Evidence, not absence"). nullopt when it was seen not to reach the ground, or
+/// without a space oracle.
+std::optional<LegShape> extendedToGround(const RecognizerCall& call, const LegShape& l) {
+  const Eigen::Vector3d axis = l.top - l.bottom;
+  if (!call.space || axis.z() <= 1e-6) return std::nullopt;
+  const Eigen::Vector3d foot = l.bottom - axis * (l.bottom.z() / axis.z());
+  const VolumeCensus c = censusAlongLeg(call, l, foot, l.bottom);
+  if (c.samples == 0 || c.freeFraction() > kMaxSeenFreeGap ||
+      c.occupiedFraction() > kMaxFilledFootGap)
+    return std::nullopt;
+  LegShape out = l;
+  out.length += (l.bottom - foot).norm();
+  out.bottom = foot;
+  return out;
+}
+
 /// Candidate legs ignoring the surface (ground, tilt, thickness); `need_ground` false
-/// keeps legs whose lower end is above the ground (carried by a base).
+/// keeps legs whose lower end is above the ground (carried by a base). With
+/// `need_ground`, a leg whose foot was not seen reaches the ground (extendedToGround).
 std::vector<LegShape> legCandidates(const RecognizerCall& call, bool need_ground) {
   const ParamSet& P = call.params;
   std::vector<LegShape> out;
   for (const PrimitivePart& p : call.scan.parts)
-    for (const LegShape& l : legShapes(call.scan, p)) {
-      if (need_ground && l.bottom.z() > groundGapAt(call, l.bottom)) continue;
+    for (LegShape l : legShapes(call.scan, p)) {
+      if (need_ground && l.bottom.z() > groundGapAt(call, l.bottom)) {
+        const std::optional<LegShape> reaching = extendedToGround(call, l);
+        if (!reaching) continue;
+        l = *reaching;
+      }
       if (l.tilt > P.number("max_leg_tilt")) continue;
       if (P.distribution("leg_thickness").grade(l.thickness) < kMinPropertyGrade) continue;
       out.push_back(l);
@@ -205,13 +248,7 @@ std::vector<Candidate> legsReaching(const RecognizerCall& call, const Surface& s
     // sensor: what it shows there is no evidence that the leg stops short.
     if (!occluded && gap <= 2 * call.scan.noiseAt(l.top)) occluded = true;
     if (!occluded && call.space) {
-      const double width = std::max(0.02, l.thickness);
-      Eigen::Matrix3d axes;
-      axes.col(2) = axis.normalized();
-      axes.col(0) = axes.col(2).unitOrthogonal();
-      axes.col(1) = axes.col(2).cross(axes.col(0));
-      const VolumeCensus c = censusBox(call.scan, call.space, 0.5 * (l.top + extended.top), axes,
-                                       Eigen::Vector3d(width, width, gap), width / 3);
+      const VolumeCensus c = censusAlongLeg(call, l, l.top, extended.top);
       occluded = c.samples > 0 && c.freeFraction() <= kMaxSeenFreeGap;
     }
     if (!occluded) continue;

@@ -41,8 +41,9 @@ struct Fixture {
                          {{"count", 4}, {"max_hidden", 2}});
     patterns = {&four};
   }
-  std::vector<Hypothesis> run(const SegmentedScan& scan, const CueSet& cues) const {
-    RecognizerCall call{scan, params, patterns, cues};
+  std::vector<Hypothesis> run(const SegmentedScan& scan, const CueSet& cues,
+                              const SpaceOracle* space = nullptr) const {
+    RecognizerCall call{scan, params, patterns, cues, space};
     return supportToGroundImpl().propose(call);
   }
   double count(const SegmentedScan& scan, const CueSet& cues) const {
@@ -353,10 +354,7 @@ TEST_CASE("support_to_ground: legs the sensor could not see, and a leg's place s
   const int left = s.stick({-0.17, -0.17, 0}, {-0.17, -0.17, 0.44}, 0.03);
   const int right = s.stick({0.17, -0.17, 0}, {0.17, -0.17, 0.44}, 0.03);
   const CueSet cues = surfaceCue(seat, 0.45);
-  auto run = [&](const SpaceOracle* space) {
-    RecognizerCall call{s.scan, f.params, f.patterns, cues, space};
-    return supportToGroundImpl().propose(call);
-  };
+  auto run = [&](const SpaceOracle* space) { return f.run(s.scan, cues, space); };
   // two front legs alone stand in a line: without an oracle the rear ones cannot be
   // hypothesized
   std::vector<Hypothesis> hs = run(nullptr);
@@ -430,10 +428,7 @@ TEST_CASE("support_to_ground: legs ending under the seat go on up to it where it
   for (double x : {-0.17, 0.17})
     for (double y : {-0.17, 0.17}) legs.push_back(s.stick({x, y, 0}, {x, y, 0.3}, 0.03));
   const CueSet cues = surfaceCue(seat, 0.45);
-  auto run = [&](const SpaceOracle* space) {
-    RecognizerCall call{s.scan, f.params, f.patterns, cues, space};
-    return supportToGroundImpl().propose(call);
-  };
+  auto run = [&](const SpaceOracle* space) { return f.run(s.scan, cues, space); };
   // the 15 cm between the legs' tops and the seat hidden behind a board: extended
   const OracleScene hidden(1.0);
   const SpaceOracle behind(hidden.scan, hidden.sensor_to_object);
@@ -477,4 +472,33 @@ TEST_CASE(
   CHECK(kinect.front().primitives == legs);
   s.scan.depth_noise.per_m2 = 0;
   CHECK(run().empty());
+}
+
+TEST_CASE("support_to_ground: a leg whose foot was hidden reaches the ground, one seen short not") {
+  Fixture f;
+  int seat = -1;
+  SceneBuilder s = seatSeenFromFront(&seat);
+  std::vector<int> legs;
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) {
+      // the rear right leg is seen only from 0.2 m up: something in front hides its foot
+      const double bottom = x > 0 && y > 0 ? 0.2 : 0.0;
+      legs.push_back(s.stick({x, y, bottom}, {x, y, 0.44}, 0.03));
+    }
+  const CueSet cues = surfaceCue(seat, 0.45);
+  auto run = [&](const SpaceOracle* space) { return f.run(s.scan, cues, space); };
+  // hidden behind a board: the leg goes on down to the floor, four legs stand
+  const OracleScene hidden(1.0);
+  const SpaceOracle behind(hidden.scan, hidden.sensor_to_object);
+  const std::vector<Hypothesis> seen_behind = run(&behind);
+  const Hypothesis* four = best(seen_behind, "four_legs");
+  REQUIRE(four);
+  CHECK(four->primitives == legs);
+  CHECK(four->grade == 1.0);
+  // seen through to the wall: the leg was seen to stop 0.2 m above the floor
+  const OracleScene open(3.5);
+  const SpaceOracle through(open.scan, open.sensor_to_object);
+  CHECK(best(run(&through), "four_legs") == nullptr);
+  // without an oracle nothing tells whether the foot was hidden: not extended
+  CHECK(best(run(nullptr), "four_legs") == nullptr);
 }
