@@ -19,6 +19,11 @@ parts:
       tilt: {gaussian: {mean: 0, sigma: 12}, units: deg}
       max_deformation: 0.12
       clearance_above: {value: 0.25, units: m}
+      # 3 % for stray returns, plus the back's edge: the clearance box keeps 2 sigma of
+      # depth noise in from the seat's sides, and the back's points past that (its
+      # gaussian tail, a strip about 1 sigma deep: 1.8 cm at 3.5 m for a Kinect) block
+      # another 3-4 % of a 0.5 m deep seat's columns. An object on the seat covers more.
+      max_occupied_fraction: 0.06
   back_support:
     recognizer: placeable
     optional: true
