@@ -281,9 +281,24 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h, const
                  along * (between - m).dot(along);
     census = censusBox(scan, call.space, box, std::max(0.0015, std::min(clearance, inner) / 6));
   } else {
-    // the distal half: from the centre to the end without contacts
-    const Eigen::Vector3d a = h.centroid;
-    const Eigen::Vector3d e = h.centroid + u * (n1 > 0 ? tmax : tmin);
+    // the distal half: from the centre to the end without contacts, round the grip's
+    // axis. A single view sees the grip's near half, whose points' centroid lies in front
+    // of the axis (2/pi of a radius for a cylinder); round the centroid the grip's own
+    // sides would stand in the finger space. The axis lies a radius behind the grip's
+    // front (its 5th percentile toward the sensor, against stray points).
+    Eigen::Vector3d away = h.centroid - scan.sensor_origin;
+    away -= away.dot(u) * u;
+    Eigen::Vector3d to_axis = Eigen::Vector3d::Zero();
+    if (away.norm() > 1e-9 && !pts.empty()) {
+      away.normalize();
+      std::vector<double> depth;
+      for (const Eigen::Vector3d& q : pts) depth.push_back((q - h.centroid).dot(away));
+      std::nth_element(depth.begin(), depth.begin() + depth.size() / 20, depth.end());
+      const double front = depth[depth.size() / 20];  // <= 0: in front of the centroid
+      to_axis = away * std::clamp(thickness / 2 + front, 0.0, thickness / 2);
+    }
+    const Eigen::Vector3d a = h.centroid + to_axis;
+    const Eigen::Vector3d e = a + u * (n1 > 0 ? tmax : tmin);
     const double len = (e - a).norm();
     const double r_in = thickness / 2 + margin, r_out = thickness / 2 + clearance;
     Box box;

@@ -138,6 +138,21 @@ TEST_CASE("handle: a bar attached at one end is a one-sided handle") {
   CHECK(two->rejection == "attached at one end only");
 }
 
+TEST_CASE("handle: a grip seen from one side keeps its own points out of the finger space") {
+  Fixture f;
+  test::setDistribution(f.params, "offset", Distribution::uniform(0.0, 0.2, Dimension::kLength));
+  SceneBuilder s;
+  s.cylinder({0, 0, 0}, 0.04, 0.1);
+  // the sensor sees the bar's near half: its points' centroid lies in front of its axis
+  const int bar = s.polyline({{0.04, 0, 0.05}, {0.14, 0, 0.05}}, 0.03, true);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  const Hypothesis* one = find(hs, bar, "one_sided");
+  REQUIRE(one != nullptr);
+  INFO(one->rejection);
+  CHECK(one->accepted());
+  CHECK(one->measurements.at("finger_space_blocked_fraction") == 0.0);
+}
+
 TEST_CASE("handle: the attachment cue restricts the handle to parts on that attachment") {
   Fixture f;
   SceneBuilder s;

@@ -24,8 +24,9 @@ class SceneBuilder {
     return polyline({a, b}, thickness);
   }
 
-  /// A (possibly bent) stick along the polyline `path`.
-  int polyline(const std::vector<Eigen::Vector3d>& path, double thickness) {
+  /// A (possibly bent) stick along the polyline `path`; with `near_half`, only the half
+  /// of each ring facing the sensor (what a single view sees).
+  int polyline(const std::vector<Eigen::Vector3d>& path, double thickness, bool near_half = false) {
     std::vector<Eigen::Vector3d> pts;
     double length = 0;
     for (size_t s = 0; s + 1 < path.size(); ++s) {
@@ -34,11 +35,14 @@ class SceneBuilder {
       length += len;
       const Eigen::Vector3d e = d / len, p = e.unitOrthogonal(), q = e.cross(p);
       const int n = std::max(2, int(len / 0.004));
+      const int ring = near_half ? 32 : 8;  // a seen half ring: its sides too
       for (int i = 0; i <= n; ++i)
-        for (int k = 0; k < 8; ++k) {
-          const double ang = 2 * M_PI * k / 8;
-          pts.push_back(path[s] + d * (double(i) / n) +
-                        0.5 * thickness * (std::cos(ang) * p + std::sin(ang) * q));
+        for (int k = 0; k < ring; ++k) {
+          const double ang = 2 * M_PI * k / ring;
+          const Eigen::Vector3d out = std::cos(ang) * p + std::sin(ang) * q;
+          const Eigen::Vector3d at = path[s] + d * (double(i) / n);
+          if (near_half && out.dot(scan.sensor_origin - at) <= 0) continue;
+          pts.push_back(at + 0.5 * thickness * out);
         }
     }
     PrimitivePart& part = add(pts, PartKind::kStick);
