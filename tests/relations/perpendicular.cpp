@@ -42,3 +42,19 @@ TEST_CASE("perpendicular / parallel / normals_perpendicular: a seat, a back and 
   CHECK_FALSE(r.holds);
   CHECK(r.reason == "normals at 60.0 deg (33.3% off 90 deg, at most 1.0%)");
 }
+
+TEST_CASE("parallel: a stick and a flat bar compare the lines they run along") {
+  test::SceneBuilder s;
+  // a flat grip 10 x 2.5 cm lying along x, and round grips along x and along y
+  const int bar =
+      s.plate({0, 0, 0.05}, Eigen::Vector3d::UnitX(), 0.1, Eigen::Vector3d::UnitY(), 0.025);
+  const int along = s.stick({0.3, 0, 0.05}, {0.4, 0, 0.05}, 0.025);
+  const int across = s.stick({0.3, 0.2, 0.05}, {0.3, 0.3, 0.05}, 0.025);
+  const ParamSet par = ParamSet::defaults(parallelSpec().params);  // 15 deg
+  RelationResult r = parallelImpl().evaluate({s.scan, par, {{bar}, {along}}});
+  CHECK(r.holds);
+  CHECK(r.value == Approx(0.0).margin(1e-6));
+  r = parallelImpl().evaluate({s.scan, par, {{across}, {bar}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason == "directions at 90.0 deg (at most 15.0 deg)");
+}
