@@ -396,7 +396,7 @@ PrimitivePart fitPart(const std::vector<Eigen::Vector3d>& points, const std::vec
   } else {
     for (size_t i = 0; i < pts.size(); ++i) fit_normals.push_back(ms.voxel_normal[ms.voxel_of[i]]);
   }
-  part.quadric = fitBestQuadric(pts, fit_normals, o.quadric);
+  if (o.fit_quadric) part.quadric = fitBestQuadric(pts, fit_normals, o.quadric);
 
   const Eigen::Vector3d to_sensor = sensor_origin - f.mean;
   if (part.kind == PartKind::kPlate) {

@@ -31,6 +31,9 @@ struct PartFitOptions {
   double voxel_spacing_factor = 2.5;
   double max_voxels_per_length = 120;
   QuadricFitOptions quadric;
+  /// Fit the quadric at all (off: `quadric` stays kNone, for callers that only need the
+  /// part's frame, size and kind, where the fits would cost most of the time).
+  bool fit_quadric = true;
   /// The sensor's depth noise: a part that is a plate only by the width the noise adds
   /// is a stick (fitPart). Zero for exact points.
   DepthNoise depth_noise;

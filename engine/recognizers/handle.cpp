@@ -9,7 +9,10 @@
 // its end discs past them; otherwise distances to its points. Unless attach_at_ends, a
 // handle whose contacts lie on a cylinder's end disc (continuing its axis) is rejected.
 //
-// For every other part H (stick or plate), with u its principal axis and t the position
+// A candidate H is every other part, and every chain of two or three connected parts
+// off the attachment (a loop the segmentation cut into pieces at its bends), fitted as
+// one part (fitPart on their points). For every candidate H (stick or plate), with u
+// its principal axis and t the position
 // of its points along u: the points within max_attachment_gap of the attachment are its
 // contacts; the quarters of H at either end of u are its ends.
 //  - two_sided: both ends have contacts; one_sided: exactly one end has contacts.
@@ -37,8 +40,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
+#include "engine/parts/part_fitting.h"
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/recognizer_common.h"
 #include "engine/relations/free_space.h"
@@ -180,12 +185,14 @@ int findAttachment(const RecognizerCall& call, const PrimitivePart& h, double ga
   return best;
 }
 
-Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h, const Attachment& att,
-                       const DesignPattern& pat, int rank, double prior) {
+/// Grades candidate `h` (one part, or pieces fitted as one: `ids`, sorted).
+Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h,
+                       const std::vector<int>& ids, const Attachment& att, const DesignPattern& pat,
+                       int rank, double prior) {
   const SegmentedScan& scan = call.scan;
   const ParamSet& P = call.params;
   const bool two = pat.realization == "two_sided";
-  HypothesisBuilder b({h.id}, pat, rank, prior);
+  HypothesisBuilder b(ids, pat, rank, prior);
   b.record("attachment_part", att.parts.empty() ? -1 : att.parts.front());
   if (!b.require(h.area < att.area, "not smaller than the part it is attached to"))
     return b.finish();
@@ -325,12 +332,89 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h, const
   return b.finish();
 }
 
+/// Most pieces one handle is joined from: a loop cut at its two bends is three.
+constexpr size_t kMaxHandlePieces = 3;
+/// A piece of a handle is a small appendage of what it is on: at most this share of the
+/// attachment's area (a mug's handle pieces are about a tenth of its body's).
+constexpr double kMaxPieceAreaFraction = 0.25;
+
+/// The chains of 2..kMaxHandlePieces parts that start at `first`, each next part
+/// connected (or occluded) with the one before, none of them in `att`, larger than
+/// kMaxPieceAreaFraction of it, or longer than `max_piece` (m), and whose two end parts
+/// both touch the attachment
+/// (a loop from the body back to it); sorted part ids, each chain once.
+std::vector<std::vector<int>> pieceChains(const SegmentedScan& scan, int first,
+                                          const Attachment& att, double max_piece) {
+  std::vector<std::vector<int>> out;
+  if (scan.parts[first].extents(0) > max_piece ||
+      scan.parts[first].area > kMaxPieceAreaFraction * att.area)
+    return out;
+  auto touches = [&](int id) {
+    for (int a : att.parts)
+      if (partConnection(scan, id, a) != Connection::kDisconnected) return true;
+    return false;
+  };
+  if (!touches(first)) return out;
+  std::vector<int> chain = {first};
+  auto usable = [&](int id) {
+    return !contains(att.parts, id) && scan.parts[id].area <= kMaxPieceAreaFraction * att.area &&
+           scan.parts[id].extents(0) <= max_piece &&
+           std::find(chain.begin(), chain.end(), id) == chain.end();
+  };
+  std::function<void()> extend = [&] {
+    if (chain.size() >= kMaxHandlePieces) return;
+    for (const PrimitivePart& next : scan.parts) {
+      const Connection c = partConnection(scan, chain.back(), next.id);
+      if (c == Connection::kDisconnected || !usable(next.id)) continue;
+      chain.push_back(next.id);
+      std::vector<int> ids = chain;
+      std::sort(ids.begin(), ids.end());
+      if (touches(next.id) && std::find(out.begin(), out.end(), ids) == out.end())
+        out.push_back(ids);
+      extend();
+      chain.pop_back();
+    }
+  };
+  extend();
+  return out;
+}
+
+/// The pieces `ids` fitted as one part (object frame).
+PrimitivePart joinedPieces(const SegmentedScan& scan, const std::vector<int>& ids) {
+  std::vector<int> idx;
+  double roughness = 0;
+  for (int id : ids) {
+    const PrimitivePart& p = scan.parts[id];
+    idx.insert(idx.end(), p.point_indices.begin(), p.point_indices.end());
+    roughness = std::max(roughness, p.roughness);
+  }
+  std::sort(idx.begin(), idx.end());
+  PartFitOptions options;
+  options.fit_quadric = false;  // grading reads the frame, size and kind only
+  PrimitivePart joined = fitPart(scan.points, idx, scan.sensor_origin, options);
+  joined.roughness = std::max(joined.roughness, roughness);
+  return joined;
+}
+
 std::vector<Hypothesis> proposeHandle(const RecognizerCall& call) {
   const SegmentedScan& scan = call.scan;
   const double gap = call.params.number("max_attachment_gap");
   const Cue* cue = call.cues.find(cues::kAttachment);
   std::vector<Hypothesis> out;
   const Attachment cued = cue ? makeAttachment(scan, cue->parts) : Attachment{};
+  std::vector<std::vector<int>> joined;  // chains graded so far
+  // A piece of a handle is no longer than the whole loop: its grip and the two offsets
+  // out to it and back (the largest the class allows).
+  const double max_piece = call.params.distribution("grasp_length").upper() +
+                           2 * call.params.distribution("offset").upper();
+  auto grade = [&](const PrimitivePart& h, const std::vector<int>& ids, const Attachment& att) {
+    forPatterns(call, "two_sided", [&](const DesignPattern& pat, int rank, double prior) {
+      out.push_back(gradeHandle(call, h, ids, att, pat, rank, prior));
+    });
+    forPatterns(call, "one_sided", [&](const DesignPattern& pat, int rank, double prior) {
+      out.push_back(gradeHandle(call, h, ids, att, pat, rank, prior));
+    });
+  };
   for (const PrimitivePart& h : scan.parts) {
     if (cue && contains(cue->parts, h.id)) continue;
     Attachment att = cued;
@@ -339,12 +423,12 @@ std::vector<Hypothesis> proposeHandle(const RecognizerCall& call) {
       if (a < 0) continue;  // nothing to be a handle of
       att = makeAttachment(scan, {a});
     }
-    forPatterns(call, "two_sided", [&](const DesignPattern& pat, int rank, double prior) {
-      out.push_back(gradeHandle(call, h, att, pat, rank, prior));
-    });
-    forPatterns(call, "one_sided", [&](const DesignPattern& pat, int rank, double prior) {
-      out.push_back(gradeHandle(call, h, att, pat, rank, prior));
-    });
+    grade(h, {h.id}, att);
+    for (const std::vector<int>& ids : pieceChains(scan, h.id, att, max_piece)) {
+      if (std::find(joined.begin(), joined.end(), ids) != joined.end()) continue;
+      joined.push_back(ids);
+      grade(joinedPieces(scan, ids), ids, att);
+    }
   }
   return finishHypotheses(std::move(out));
 }

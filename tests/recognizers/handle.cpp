@@ -77,6 +77,39 @@ TEST_CASE("handle: a loop attached at both ends is a two-sided handle") {
   CHECK(one->rejection == "attached at both ends");
 }
 
+TEST_CASE("handle: a loop the segmentation cut into three pieces is one handle") {
+  Fixture f;
+  SceneBuilder s;
+  const int body = s.cylinder({0, 0, 0}, 0.04, 0.1);
+  // the loop of the test above, cut at its two bends
+  const double r = 0.04, reach = 0.03;
+  const int top = s.stick({r, 0, 0.075}, {r + reach, 0, 0.075}, 0.008);
+  const int grip = s.stick({r + reach, 0, 0.075}, {r + reach, 0, 0.025}, 0.008);
+  const int bottom = s.stick({r + reach, 0, 0.025}, {r, 0, 0.025}, 0.008);
+  s.relate(body, top, Connection::kConnected);
+  s.relate(top, grip, Connection::kConnected);
+  s.relate(grip, bottom, Connection::kConnected);
+  s.relate(bottom, body, Connection::kConnected);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  const Hypothesis* whole = nullptr;
+  for (const Hypothesis& h : hs)
+    if (h.primitives == std::vector<int>{top, grip, bottom} && h.pattern == "two_sided") whole = &h;
+  REQUIRE(whole != nullptr);
+  INFO(whole->rejection);
+  CHECK(whole->accepted());
+  CHECK(whole->measurements.at("attachment_part") == body);
+  CHECK(whole->measurements.at("offset") == Approx(0.034).margin(0.002));
+  CHECK(whole->measurements.at("grasp_length") == Approx(0.05).margin(0.003));
+  // the grip alone touches no body: nothing to be a handle of; an arm alone is attached
+  // at one end only
+  CHECK(find(hs, grip, "two_sided") == nullptr);
+  const Hypothesis* arm = find(hs, top, "two_sided");
+  REQUIRE(arm != nullptr);
+  CHECK(arm->rejection == "attached at one end only");
+  // a chain must run from the body back to it: the top arm and the grip do not
+  for (const Hypothesis& h : hs) CHECK(h.primitives != std::vector<int>{top, grip});
+}
+
 TEST_CASE("handle: a loop whose opening is filled is rejected") {
   Fixture f;
   SceneBuilder s;
