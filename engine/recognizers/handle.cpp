@@ -335,7 +335,7 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h,
 /// Most pieces one handle is joined from: a loop cut at its two bends is three.
 constexpr size_t kMaxHandlePieces = 3;
 /// A piece of a handle is a small appendage of what it is on: at most this share of the
-/// attachment's area (a mug's handle pieces are about a tenth of its body's).
+/// attachment's area (a cup's handle pieces are about a tenth of its body's).
 constexpr double kMaxPieceAreaFraction = 0.25;
 
 /// The chains of 2..kMaxHandlePieces parts that start at `first`, each next part

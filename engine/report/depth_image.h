@@ -15,7 +15,8 @@ Rgb depthColor(double t);
 /// return in its block, coloured by depth (z) between the 1st and 99th percentile of the
 /// depths in the central half of the image (where the subject is), and darkened by up
 /// to 40 % where the surface turns away from the sensor (normal from the grid points
-/// 3 blocks to either side; 20 % where no normal can be computed); holes are black. Unorganized or empty scans give a black 1×1 image.
+/// 3 blocks to either side; 20 % where no normal can be computed); holes are black. Unorganized or
+/// empty scans give a black 1×1 image.
 RgbImage depthImage(const Scan& scan, int max_width);
 
 }  // namespace fclass

@@ -1,4 +1,4 @@
-// The table `fclass batch --recognizer-work` prints: per recognizer, the hypothesis
+// What `fclass batch --recognizer-work` prints: per recognizer, the hypothesis
 // counts and work Algorithm 2 estimated (n_h, W_r; paper 3.5) beside what the calls
 // returned and cost, so that a wrong estimate is visible.
 #pragma once

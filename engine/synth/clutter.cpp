@@ -108,7 +108,8 @@ Eigen::AlignedBox3d addClutterSticks(TriangleMesh& scene, const Eigen::AlignedBo
   if (options.count <= 0) return all;
   const size_t object_triangles = scene.triangles.size();
   // Sticks and distances scale with objects smaller than furniture (0.5 m across):
-  // beside a mug the sticks are pencils, beside a chair rods as thick as its legs.
+  // beside a cup-sized object the sticks are pencils, beside furniture rods as thick as
+  // its legs.
   const double scale =
       std::clamp(std::max(footprint.sizes().x(), footprint.sizes().y()) / 0.5, 0.3, 1.0);
   const double lo = scale * options.min_distance_m, hi = scale * options.max_distance_m;

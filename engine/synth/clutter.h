@@ -1,4 +1,4 @@
-// Clutter for the paper's clutter experiment (section 5.4, Table 2): sticks around an
+// Clutter for the paper's clutter experiment (section 5.4): sticks around an
 // object, where the sensor sees them, some leaning on the object.
 #pragma once
 
@@ -44,13 +44,13 @@ struct ClutterView {
 ///   A stick flat on the floor would need to be thicker than the floor band the
 ///   segmentation removes with the ground (4 cm at 2.5 m for a Kinect) to be seen at all.
 /// Sizes and distances are for furniture and shrink with smaller objects, by the
-/// footprint's larger side / 0.5 m, down to 0.3 (pencils 8–21 cm long beside a mug).
+/// footprint's larger side / 0.5 m, down to 0.3 (pencils 8–21 cm long beside a 10 cm cup).
 /// Every free stick stays within [min_distance_m, max_distance_m] of the footprint and
 /// min_gap_m from the others; a leaning one has its foot in that band. With `view`,
-/// every stick's foot and at least 60 % of its centre line project inside the image. Stick k depends only on `seed`, k and the
-/// sticks before it, so the first N sticks of a larger count are the same N sticks (a
-/// nested series). Parts are "stick_0", "stick_1", ... Returns the bounds of all sticks
-/// (empty if none). Throws fclass::InputError when a stick finds no place after many
+/// every stick's foot and at least 60 % of its centre line project inside the image. Stick k
+/// depends only on `seed`, k and the sticks before it, so the first N sticks of a larger count are
+/// the same N sticks (a nested series). Parts are "stick_0", "stick_1", ... Returns the bounds of
+/// all sticks (empty if none). Throws fclass::InputError when a stick finds no place after many
 /// attempts.
 Eigen::AlignedBox3d addClutterSticks(TriangleMesh& scene, const Eigen::AlignedBox3d& footprint,
                                      const ClutterOptions& options, std::uint64_t seed,
