@@ -9,7 +9,8 @@ namespace fclass {
 
 std::vector<ClassIndexEntry> indexClasses(const ModelLibrary& library, const SegmentedScan& scan,
                                           const SpaceOracle* space, bool whole_object_tests,
-                                          const std::vector<std::string>& only) {
+                                          const std::vector<std::string>& only,
+                                          bool find_impossible) {
   std::vector<ClassIndexEntry> out;
   const CueSet no_cues;
   for (const ClassModel& model : library.classes) {
@@ -19,6 +20,7 @@ std::vector<ClassIndexEntry> indexClasses(const ModelLibrary& library, const Seg
     e.max_parts = static_cast<int>(model.parts.size());
     e.tests = whole_object_tests ? static_cast<int>(model.whole_object_tests.size()) : 0;
     for (const PartModel& part : model.parts) {
+      if (!find_impossible) break;
       if (part.optional) continue;
       const RecognizerImpl* impl = recognizerImpls().find(part.recognizer);
       if (!impl || !impl->estimateCount) continue;

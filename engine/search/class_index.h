@@ -32,9 +32,11 @@ struct ClassIndexEntry {
 /// parts, the recognizer's estimateCount without cues is 0: the count is one linear
 /// pass over the primitive parts (sticks reaching the ground, plates, ...), and without
 /// a candidate of that kind the recognizer accepts nothing, so the search would reject
-/// the class anyway.
+/// the class anyway. With `find_impossible` false the counts are not run (every class
+/// may hold): the order alone costs nothing per part.
 std::vector<ClassIndexEntry> indexClasses(const ModelLibrary& library, const SegmentedScan& scan,
                                           const SpaceOracle* space, bool whole_object_tests,
-                                          const std::vector<std::string>& only = {});
+                                          const std::vector<std::string>& only = {},
+                                          bool find_impossible = true);
 
 }  // namespace fclass

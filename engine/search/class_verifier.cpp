@@ -328,10 +328,9 @@ class Verifier {
     Likelihoods likelihoods;              ///< L+ and L- of the mapping at this node
     int depth = 0;                        ///< 0: the root
     std::vector<double> relation_grades;  ///< grades of the relations checked on the path
-    bool expanded = false;
-    bool terminal = false;  ///< a leaf, or cut by the budget: `best` is its value
-    size_t part = 0;        ///< inner nodes: the functional part explored here
-    double utility = 0;     ///< U of that part when it was chosen
+    bool terminal = false;                ///< a leaf, or cut by the budget: `best` is its value
+    size_t part = 0;                      ///< inner nodes: the functional part explored here
+    double utility = 0;                   ///< U of that part when it was chosen
     std::vector<Candidate> candidates;
     size_t next = 0;  ///< the next candidate to explore
     double best = 0;  ///< the best grade found below
@@ -341,7 +340,6 @@ class Verifier {
   /// Expands the top node: a leaf is graded, an inner node chooses its part (Algorithm
   /// 2) and the candidates extending the mapping by it, in decreasing P+.
   void expand(Node& n) {
-    n.expanded = true;
     if (++result_.stats.expansions > options_.max_expansions) {
       budget_exhausted_ = true;
       n.terminal = true;

@@ -108,8 +108,9 @@ Classification classify(const ModelLibrary& library, const Catalog& catalog,
       throw InputError("unknown class '" + name + "'; known classes: " + joinIds(known));
 
   // The index's order is the order to try; results are reported in class-name order.
+  // Its counts run only when impossible classes are to be skipped.
   const std::vector<ClassIndexEntry> index =
-      indexClasses(library, scan, space, options.whole_object_tests, only);
+      indexClasses(library, scan, space, options.whole_object_tests, only, options.class_index);
   std::vector<const ClassIndexEntry*> to_verify;
   std::vector<ClassResult> results;
   for (const ClassIndexEntry& e : index) {
