@@ -29,6 +29,8 @@ parts:
     params:
       height: {trapezoid: [0.15, 0.3, 0.7, 0.9], units: m}
 relations:
+  # What carries the mattress touches it, as a chair's support touches its seat.
+  - {relation: connected, parts: [support_to_ground, mattress], p_given_class: 0.95, p_given_not_class: 0.5}
   - {relation: supports_stably, parts: [support_to_ground, mattress], p_given_class: 0.95, p_given_not_class: 0.3}
   - {relation: perpendicular, parts: [mattress, headboard], p_given_class: 0.9, p_given_not_class: 0.3}
   - {relation: connected, parts: [mattress, headboard], p_given_class: 0.85, p_given_not_class: 0.4}

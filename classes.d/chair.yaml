@@ -39,7 +39,7 @@ parts:
   support_to_ground:
     recognizer: support_to_ground
     p_given_not_class: 0.25
-    design_patterns: [four_legs, three_legs, one_leg_with_base, blob]
+    design_patterns: [four_legs, three_legs, one_leg_with_base, blob, body]
     params:
       ground_gap: {value: 5, units: cm}
       height: {trapezoid: [0.25, 0.35, 0.62, 0.85], units: m}

@@ -13,7 +13,11 @@ parts:
     params:
       area: {trapezoid: [0.15, 0.25, 3.0, 5.0], units: m2}
       length: {trapezoid: [0.4, 0.55, 2.5, 3.5], units: m}
-      width: {trapezoid: [0.3, 0.4, 1.5, 2.0], units: m}
+      # The top's short side: coffee tables 0.4-0.7 m, desks 0.6-0.8 m, dining tables
+      # 0.8-1.1 m (a place setting of about 0.4 m each side and a shared middle),
+      # square tables for eight about 1.2-1.5 m (catalogue ranges). A surface wider
+      # than that is a double bed's (1.4-2.0 m).
+      width: {trapezoid: [0.3, 0.4, 1.25, 1.6], units: m}
       height_above_ground: {trapezoid: [0.35, 0.45, 0.85, 1.1], units: m}
       tilt: {gaussian: {mean: 0, sigma: 6}, units: deg}
       max_deformation: 0.04

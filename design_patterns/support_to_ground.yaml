@@ -22,5 +22,12 @@ patterns:
       max_centre_offset: {value: 5, units: cm}
   blob:
     realization: blob
-    prior: 0.2
+    prior: 0.1
+    params: {min_footprint_fraction: 0.5}
+  # Side panels, a plinth or an upholstered base (a sofa's front and arms, a bed's panel
+  # ends, a desk's pedestals): what hangs below the surface, joined to it, down to the
+  # ground. Half of the surface over its footprint, as for a blob.
+  body:
+    realization: body
+    prior: 0.1
     params: {min_footprint_fraction: 0.5}

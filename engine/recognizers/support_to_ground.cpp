@@ -31,6 +31,15 @@
 //    multiplies in hidden_base_grade.
 //  - blob: a mid-level blob reaching the ground whose top comes within max_top_gap of the
 //    surface (or that contains it; then its other parts are the support).
+//  - body: the parts of any kind hanging below the surface (lowest point more than
+//    max_top_gap under the surface's), joined to it through connected parts that hang
+//    below it too: side panels, a plinth, an upholstered base, panel ends. What rises from
+//    the surface's level (a back) is not part of it. Its stability polygon (connections
+//    and footprint) is the hull of its points within ground_gap of the ground and of the
+//    places under the surface whose column the sensor did not see free (at most
+//    max_seen_free_fraction; each lowers the grade) when the body is closed underneath
+//    (at most kMaxOpenColumns of those columns seen free); a level part in it of half
+//    the surface's area or more is what the surface rests on (an object on a seat).
 // Stability (stability.h) is a hard test for every realization: the connection points
 // (leg tops; a blob's top band) must enclose the surface's centre (one leg: within
 // max_centre_offset of it), and at least min_support_fraction (blob:
@@ -61,7 +70,7 @@ ComponentSpec supportToGroundSpec() {
   ComponentSpec s;
   s.id = "support_to_ground";
   s.kind = ComponentKind::kRecognizer;
-  s.doc = "legs, one leg with a base, or a blob holding a part stably at a height";
+  s.doc = "legs, one leg with a base, a blob or the body below holding a part stably at a height";
   s.cost = 3.0;
   s.params = {
       ParamSpec::distribution("height", Dimension::kLength,
@@ -117,6 +126,16 @@ ComponentSpec supportToGroundSpec() {
        {ParamSpec::number("min_footprint_fraction", 0.5, 0.0, 1.0,
                           "smallest fraction of the supported part's ground projection covered "
                           "by the blob's footprint")}},
+      {"body",
+       "the parts hanging below the supported part and joined to it, down to the ground "
+       "(side panels, a plinth, an upholstered base, panel ends)",
+       {ParamSpec::number("min_footprint_fraction", 0.5, 0.0, 1.0,
+                          "smallest fraction of the supported part's ground projection covered "
+                          "by the body's footprint"),
+        ParamSpec::number("max_seen_free_fraction", 0.3, 0.0, 1.0,
+                          "the body may stand unseen under a place of the supported part "
+                          "whose column down to the ground the sensor saw free at most this "
+                          "much (behind a sofa's front, inside a plinth)")}},
   };
   s.cues_read = {cues::kSupportedSurface};
   s.cues_written = {cues::kSupportTop, cues::kSupportFootprint};
@@ -550,18 +569,150 @@ void proposeBlob(const RecognizerCall& call, const std::vector<Surface>& surfs,
   });
 }
 
+/// The parts hanging below `s` (lowest point more than `drop` under the surface's) that
+/// are joined to it through connected parts hanging below it too; ascending ids.
+std::vector<int> bodyBelow(const SegmentedScan& scan, const Surface& s, double drop) {
+  const auto hangs = [&](int id) {
+    return !contains(s.parts, id) && scan.parts[id].min_z < s.shape.min_z - drop;
+  };
+  std::vector<int> body, frontier = s.parts;
+  std::vector<char> taken(scan.parts.size(), 0);
+  while (!frontier.empty()) {
+    const int v = frontier.back();
+    frontier.pop_back();
+    for (const PartRelation& r : scan.relations) {
+      if (r.connection != Connection::kConnected || (r.a != v && r.b != v)) continue;
+      const int w = r.a == v ? r.b : r.a;
+      if (w < 0 || w >= int(taken.size()) || taken[w] || !hangs(w)) continue;
+      taken[w] = 1;
+      body.push_back(w);
+      frontier.push_back(w);
+    }
+  }
+  std::sort(body.begin(), body.end());
+  return body;
+}
+
+/// A level part in the body with at least this fraction of the surface's area is a
+/// surface the object rests on (a box on a seat), not what holds it: a support's level
+/// faces are rails and rims, strips far smaller than what they carry.
+constexpr double kMaxLevelFaceFraction = 0.5;
+/// A part of any kind is level when its height range is at most this fraction of its
+/// second extent (its width: a long upright panel is not level): tan 20 deg, the
+/// seat-tilt spread of the furniture classes.
+constexpr double kLevelHeightRatio = 0.36;
+/// A body seen open underneath (more than this fraction of the columns under the surface
+/// seen free: the floor seen between legs) stands only where it is seen to; a closed one
+/// (a sofa's base, a plinth) also where the sensor could not see.
+constexpr double kMaxOpenColumns = 0.1;
+/// Side (m) of the column tested under a place of the surface where the body may stand
+/// unseen: a leg's width, as for a hidden leg's column.
+constexpr double kHiddenColumnWidth = 0.04;
+
+void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
+                 std::vector<Hypothesis>& out) {
+  const ParamSet& P = call.params;
+  forPatterns(call, "body", [&](const DesignPattern& pat, int rank, double prior) {
+    for (const Surface& s : surfs) {
+      const std::vector<int> body = bodyBelow(call.scan, s, P.number("max_top_gap"));
+      if (body.empty()) continue;
+      HypothesisBuilder b(body, pat, rank, prior);
+      b.record("supported_part", s.parts.front());
+      b.record("body_parts", double(body.size()));
+      // Only the parts that reach the ground hold the surface up (a leg ending above
+      // the floor hangs from it): they give the connections and the footprint.
+      std::vector<int> grounded;
+      for (int id : body) {
+        const PrimitivePart& p = call.scan.parts[id];
+        if (p.min_z <= groundGapAt(call, p)) grounded.push_back(id);
+        const bool level = p.max_z - p.min_z <= kLevelHeightRatio * p.extents(1);
+        if (b.ok() && level)
+          b.require(p.area < kMaxLevelFaceFraction * s.shape.area,
+                    "the surface rests on level part " + std::to_string(id) + " (" +
+                        formatSi(p.area, Dimension::kArea) + ", the surface " +
+                        formatSi(s.shape.area, Dimension::kArea) + "): an object on a surface");
+      }
+      if (b.ok() && grounded.empty()) {
+        const PrimitivePart* lowest = &call.scan.parts[body.front()];
+        for (int id : body)
+          if (call.scan.parts[id].min_z < lowest->min_z) lowest = &call.scan.parts[id];
+        const Eigen::Vector3d bottom(lowest->centroid.x(), lowest->centroid.y(), lowest->min_z);
+        b.require(false, "the body's lowest point is " +
+                             formatSi(lowest->min_z, Dimension::kLength) + " above the ground (" +
+                             groundGapText(call, bottom) + ")");
+      }
+      if (b.ok()) {
+        // It stands where it meets the ground: the connections and the footprint are the
+        // hull of its grounded parts' points within the ground gap (a leg's foot, a
+        // panel's lower edge), not of their tops — an L of leg and seat rim meets the
+        // seat all along its rim but stands on one foot. A body is joined to the surface
+        // (connected parts) and carries it straight up: the support_top cue the
+        // supports_stably relation reads is that hull at the surface's underside.
+        std::vector<Eigen::Vector2d> contacts;
+        for (int id : grounded)
+          for (int i : call.scan.parts[id].point_indices) {
+            const Eigen::Vector3d& q = call.scan.points[i];
+            if (q.z() <= groundGapAt(call, q)) contacts.push_back(q.head<2>());
+          }
+        // Under the surface, where the sensor could not see down to the ground (behind
+        // the body's front, inside it), the body may stand unseen: those places count,
+        // and the grade drops by half their share of the surface (DESIGN.md, "Evidence,
+        // not absence"). A place seen free (the floor seen under a seat) holds nothing.
+        const std::vector<Eigen::Vector2d> under = groundProjection(call.scan, s.parts, 6);
+        std::vector<Eigen::Vector2d> hidden;
+        int open = 0;
+        if (call.space)
+          for (const Eigen::Vector2d& xy : under) {
+            const Eigen::Vector3d foot(xy.x(), xy.y(), 0);
+            const double z0 = call.scan.removedHeightAt(foot) + 0.01;
+            const double z1 = s.shape.min_z - 0.02;
+            if (z1 <= z0) continue;
+            const VolumeCensus c =
+                censusBox(call.scan, call.space, Eigen::Vector3d(xy.x(), xy.y(), 0.5 * (z0 + z1)),
+                          Eigen::Matrix3d::Identity(),
+                          Eigen::Vector3d(kHiddenColumnWidth, kHiddenColumnWidth, z1 - z0),
+                          kHiddenColumnWidth / 3);
+            if (c.samples == 0) continue;
+            if (c.freeFraction() > pat.params.number("max_seen_free_fraction"))
+              ++open;
+            else
+              hidden.push_back(xy);
+          }
+        const double open_fraction = under.empty() ? 0.0 : double(open) / double(under.size());
+        b.record("open_column_fraction", open_fraction);
+        if (open_fraction <= kMaxOpenColumns && !hidden.empty()) {
+          contacts.insert(contacts.end(), hidden.begin(), hidden.end());
+          const double share = double(hidden.size()) / double(under.size());
+          b.record("unseen_footprint_fraction", share);
+          b.factor("unseen_footprint", 1 - 0.5 * share,
+                   "the body stands unseen under too much of the surface");
+        }
+        SupportGeometry g;
+        g.connections = convexHull(contacts);
+        g.footprint = g.connections;
+        for (const Eigen::Vector2d& c : g.connections)
+          g.tops.emplace_back(c.x(), c.y(), s.shape.min_z);
+        gradeSupport(b, call, s, g, 0.0, pat.params.number("min_footprint_fraction"));
+      }
+      out.push_back(b.finish());
+    }
+  });
+}
+
 std::vector<Hypothesis> proposeSupportToGround(const RecognizerCall& call) {
   const std::vector<Surface> surfs = surfaces(call);
   std::vector<Hypothesis> out;
   proposeLegs(call, surfs, out);
   proposeLegWithBase(call, surfs, out);
   proposeBlob(call, surfs, out);
+  proposeBody(call, surfs, out);
   return finishHypotheses(std::move(out));
 }
 
 /// s = sticks whose lower end is within ground_gap (and, with a supported_surface cue,
 /// whose top is within max_top_gap + 5 cm of the surface's height); n_h = Σ over legs
-/// patterns of C(min(s, kMaxLegCandidates), N) + s (leg_with_base) + blobs (blob).
+/// patterns of C(min(s, kMaxLegCandidates), N) + s (leg_with_base) + blobs (blob) + the
+/// surfaces with a connected part (body: one per surface; the cue's, or every plate).
 double estimateSupportToGround(const RecognizerCall& call) {
   const Cue* surface = call.cues.find(cues::kSupportedSurface);
   int s = 0;
@@ -572,6 +723,22 @@ double estimateSupportToGround(const RecognizerCall& call) {
     ++s;
   }
   const int m = std::min<int>(s, int(kMaxLegCandidates));
+  // A body hangs from a surface through a connected part: the surfaces (the cue's, or
+  // every plate) with a connected neighbour.
+  std::vector<char> joined(call.scan.parts.size(), 0);
+  for (const PartRelation& r : call.scan.relations)
+    if (r.connection == Connection::kConnected && r.a >= 0 && r.b >= 0 &&
+        r.a < int(joined.size()) && r.b < int(joined.size()))
+      joined[r.a] = joined[r.b] = 1;
+  int bodies = 0;
+  if (surface) {
+    for (int id : surface->parts)
+      if (id >= 0 && id < int(joined.size()) && joined[id]) bodies = 1;
+  } else {
+    for (const PrimitivePart& p : call.scan.parts)
+      bodies +=
+          p.kind == PartKind::kPlate && p.id >= 0 && p.id < int(joined.size()) && joined[p.id];
+  }
   double n = 0;
   for (const DesignPattern* p : call.patterns) {
     if (p->realization == "legs") {
@@ -582,6 +749,7 @@ double estimateSupportToGround(const RecognizerCall& call) {
     }
     if (p->realization == "leg_with_base") n += s;
     if (p->realization == "blob") n += double(call.scan.blobs.size());
+    if (p->realization == "body") n += bodies;
   }
   return n;
 }
@@ -590,7 +758,8 @@ double estimateSupportToGround(const RecognizerCall& call) {
 
 RecognizerImpl supportToGroundImpl() {
   return {"support_to_ground", proposeSupportToGround, estimateSupportToGround,
-          "sticks reaching the ground (for n legs: sets of them) and blobs"};
+          "sticks reaching the ground (for n legs: sets of them), blobs and surfaces with a "
+          "connected part (the body below)"};
 }
 
 }  // namespace fclass

@@ -68,7 +68,9 @@ SupportGeometry supportGeometry(const SegmentedScan& scan, const std::vector<int
   SupportGeometry g;
   for (int id : support) {
     const PrimitivePart& p = scan.parts.at(id);
-    if (p.kind == PartKind::kStick) {
+    // A straight stick meets and stands at its ends; a bent one (a sled's runner, a
+    // band round a base) along its length: its points tell, as a plate's do.
+    if (p.kind == PartKind::kStick && !p.deformed) {
       const Eigen::Vector3d top = upperEnd(p), bottom = lowerEnd(p);
       g.tops.push_back(top);
       g.connections.emplace_back(top.x(), top.y());

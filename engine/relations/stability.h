@@ -38,11 +38,12 @@ StabilityResult assessStability(const std::vector<Eigen::Vector2d>& connections,
 
 /// Where a support meets the part it holds and what it stands on, in ground projection.
 struct SupportGeometry {
-  /// Connection points (xy, m): each stick's upper end; for plates, the convex hull of
-  /// their points within kTopBand of their top.
+  /// Connection points (xy, m): each straight stick's upper end; for plates and bent
+  /// (deformed) sticks, the convex hull of their points within kTopBand of their top.
   std::vector<Eigen::Vector2d> connections;
   std::vector<Eigen::Vector3d> tops;  ///< the same points in 3-D (m)
-  /// The whole support's projection (xy, m): stick ends and the hull of plate points.
+  /// The whole support's projection (xy, m): straight stick ends and the hull of the
+  /// other parts' points.
   std::vector<Eigen::Vector2d> footprint;
 };
 

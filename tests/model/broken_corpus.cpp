@@ -101,7 +101,7 @@ const std::vector<Case> kCorpus = {
      }},
     {"06_unknown_pattern.yaml",
      {
-         "@:8:34: parts.support_to_ground.design_patterns[1]: 'support_to_ground' has no design pattern 'ten_legs'; its patterns: four_legs, three_legs, one_leg_with_base, blob",
+         "@:8:34: parts.support_to_ground.design_patterns[1]: 'support_to_ground' has no design pattern 'ten_legs'; its patterns: four_legs, three_legs, one_leg_with_base, blob, body",
      }},
     {"07_undeclared_parameter.yaml",
      {
@@ -199,7 +199,7 @@ const std::vector<Case> kCorpus = {
      }},
     {"29_unknown_realization.yaml",
      {
-         "@:6:25: patterns.tripod.realization: recognizer 'support_to_ground' has no realization 'tripod'; its realizations: legs, leg_with_base, blob",
+         "@:6:25: patterns.tripod.realization: recognizer 'support_to_ground' has no realization 'tripod'; its realizations: legs, leg_with_base, blob, body",
      }},
     {"30_unknown_generic_part.yaml",
      {

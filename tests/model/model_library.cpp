@@ -74,7 +74,7 @@ TEST_CASE("the chair file says what the paper says a chair is") {
   CHECK(seat->design_patterns ==
         std::vector<std::string>{"single_plate", "side_by_side_plates", "side_by_side_sticks"});
   CHECK(chair->part("support_to_ground")->design_patterns ==
-        std::vector<std::string>{"four_legs", "three_legs", "one_leg_with_base", "blob"});
+        std::vector<std::string>{"four_legs", "three_legs", "one_leg_with_base", "blob", "body"});
   REQUIRE(chair->relations.size() == 5);
   CHECK(chair->relations[0].relation == "perpendicular");
   // the back rises from the seat: its centre at least 10 cm above the seat's

@@ -39,7 +39,7 @@ TEST_CASE("the design-pattern schema lists realizations per generic part") {
   const auto schema =
       nlohmann::json::parse(fclass::designPatternFileSchema(fclass::builtinCatalog()));
   CHECK(schema["definitions"]["pattern_support_to_ground"]["properties"]["realization"]["enum"] ==
-        nlohmann::json::array({"legs", "leg_with_base", "blob"}));
+        nlohmann::json::array({"legs", "leg_with_base", "blob", "body"}));
   CHECK(schema["definitions"]["realization_params_support_to_ground_legs"]["properties"]["count"]
               ["maximum"] == 12);
 }

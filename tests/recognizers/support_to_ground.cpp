@@ -502,3 +502,95 @@ TEST_CASE("support_to_ground: a leg whose foot was hidden reaches the ground, on
   // without an oracle nothing tells whether the foot was hidden: not extended
   CHECK(best(run(nullptr), "four_legs") == nullptr);
 }
+
+namespace {
+
+/// Only the body realization, at its defaults.
+void onlyBody(Fixture& f, DesignPattern& body) {
+  body = test::pattern("body", "body", 1.0, f.spec.realization("body")->params);
+  f.patterns = {&body};
+}
+
+}  // namespace
+
+TEST_CASE("support_to_ground: a sofa's front and arm carry its seat, standing unseen behind") {
+  Fixture f;
+  DesignPattern body;
+  onlyBody(f, body);
+  // A 1.2 x 0.5 m seat at 0.45 m; a front panel under its front edge and the front 0.3 m
+  // of one arm down to the floor (the rest, the other arm and the back out of view).
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  const int seat =
+      s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 1.2, Eigen::Vector3d::UnitY(), 0.5);
+  const int front =
+      s.plate({0, -0.25, 0.2}, Eigen::Vector3d::UnitX(), 1.2, Eigen::Vector3d::UnitZ(), 0.4);
+  const int arm =
+      s.plate({0.6, -0.1, 0.3}, Eigen::Vector3d::UnitY(), 0.3, Eigen::Vector3d::UnitZ(), 0.6);
+  s.relate(seat, front, Connection::kConnected);
+  s.relate(front, arm, Connection::kConnected);
+  const CueSet cues = surfaceCue(seat, 0.45);
+  auto run = [&](const SpaceOracle* space) { return f.run(s.scan, cues, space); };
+  // seen: the front's and the arm's lower edges, a triangle in front of the seat's centre
+  std::vector<Hypothesis> hs = run(nullptr);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].primitives == std::vector<int>{front, arm});
+  CHECK(hs[0].measurements.at("body_parts") == 2);
+  CHECK(!hs[0].accepted());
+  CHECK(hs[0].rejection ==
+        "unstable: the supported centre lies 0.097 m outside the polygon of the connection "
+        "points");
+  // behind a board the sensor could not see under the seat: the body stands there too
+  const OracleScene hidden(1.0);
+  const SpaceOracle behind(hidden.scan, hidden.sensor_to_object);
+  hs = run(&behind);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].accepted());
+  CHECK(hs[0].measurements.at("open_column_fraction") == 0.0);
+  CHECK(hs[0].measurements.at("unseen_footprint_fraction") == 1.0);
+  // all of it unseen: the factor 0.5, averaged with the height's full grade
+  CHECK(hs[0].grade == Approx(std::sqrt(0.5)));
+  // the wall far behind: the floor was seen under the seat, nothing stands there
+  const OracleScene open(3.5);
+  const SpaceOracle through(open.scan, open.sensor_to_object);
+  hs = run(&through);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].measurements.at("open_column_fraction") == 1.0);
+  CHECK(!hs[0].accepted());
+}
+
+TEST_CASE("support_to_ground: a body stands on what reaches the ground, not on a seat below") {
+  Fixture f;
+  DesignPattern body;
+  onlyBody(f, body);
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  const int seat = seatPlate(s);
+  std::vector<int> legs;
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) {
+      // the two front legs end 0.15 m above the floor
+      legs.push_back(s.stick({x, y, y < 0 ? 0.15 : 0.0}, {x, y, 0.44}, 0.03));
+      s.relate(seat, legs.back(), Connection::kConnected);
+    }
+  // a 0.2 m box on the seat: its top at 0.65 m, its front face down to the seat
+  const int box_top =
+      s.plate({0, 0, 0.65}, Eigen::Vector3d::UnitX(), 0.2, Eigen::Vector3d::UnitY(), 0.2);
+  const int box_front =
+      s.plate({0, -0.1, 0.55}, Eigen::Vector3d::UnitX(), 0.2, Eigen::Vector3d::UnitZ(), 0.2);
+  s.relate(box_top, box_front, Connection::kConnected);
+  s.relate(box_front, seat, Connection::kConnected);
+  // the seat: only the rear legs reach the ground, and they stand in a line
+  std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].primitives == legs);
+  CHECK(!hs[0].accepted());
+  CHECK(hs[0].rejection.rfind("unstable: ", 0) == 0);
+  // the box's top rests on the seat, which is no support of it
+  hs = f.run(s.scan, surfaceCue(box_top, 0.65));
+  REQUIRE(hs.size() == 1);
+  CHECK(!hs[0].accepted());
+  CHECK(hs[0].rejection ==
+        "the surface rests on level part 0 (0.1600 m2, the surface 0.0400 m2): an object on a "
+        "surface");
+}

@@ -1,7 +1,10 @@
-// The two stability tests on hand-made polygons.
+// The two stability tests on hand-made polygons, and the geometry a support offers them.
 #include "engine/relations/stability.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+
+#include "tests/recognizers/scene_builder.h"
 
 using Catch::Detail::Approx;
 using namespace fclass;
@@ -53,4 +56,23 @@ TEST_CASE("stability: a single connection must be at the centre") {
   const StabilityResult r = assessStability({{0.1, 0}}, base, {0, 0}, grid(0.2, 10), 0.05, 0.6);
   CHECK_FALSE(r.stable);
   CHECK(r.reason == "the single connection is 0.100 m from the supported centre (at most 0.050 m)");
+}
+
+TEST_CASE("stability: a bent stick meets what it holds along its top, a straight one at its end") {
+  test::SceneBuilder b;
+  // a frame bent into a U: up 0.45 m, across 0.4 m, down again
+  const int frame = b.polyline({{-0.2, 0, 0}, {-0.2, 0, 0.45}, {0.2, 0, 0.45}, {0.2, 0, 0}}, 0.02);
+  const int leg = b.stick({0.5, 0, 0}, {0.5, 0, 0.45}, 0.02);
+  const SupportGeometry bent = supportGeometry(b.scan, {frame});
+  double lo = INFINITY, hi = -INFINITY;
+  for (const Eigen::Vector2d& c : bent.connections)
+    lo = std::min(lo, c.x()), hi = std::max(hi, c.x());
+  // the crossbar's top band, the bar's diameter beyond each bend
+  CHECK(lo == Approx(-0.21).margin(1e-6));
+  CHECK(hi == Approx(0.21).margin(1e-6));
+  CHECK(bent.tops.size() == bent.connections.size());
+  const SupportGeometry straight = supportGeometry(b.scan, {leg});
+  REQUIRE(straight.connections.size() == 1);
+  CHECK(straight.connections[0].isApprox(Eigen::Vector2d(0.5, 0), 1e-9));
+  CHECK(straight.footprint.size() == 2);
 }

@@ -55,8 +55,8 @@ TEST_CASE("the class index finds the classes a scan without sticks cannot hold")
   CHECK(summary(index) == "chair:3/1! mug:2/0!");
   CHECK(index[0].impossible ==
         "skipped by the class index: support_to_ground has no candidate (the support_to_ground "
-        "recognizer counts sticks reaching the ground (for n legs: sets of them) and blobs: "
-        "none)");
+        "recognizer counts sticks reaching the ground (for n legs: sets of them), blobs and "
+        "surfaces with a connected part (the body below): none)");
   // a cylinder is not a container with a seen opening, which the mug requires
   CHECK(index[1].impossible ==
         "skipped by the class index: container has no candidate (the container recognizer "

@@ -116,9 +116,10 @@ TEST_CASE("clutter sticks on the floor do not change the verdict, and the reposi
   const fclass::RecognizerWork& legs = r.stats.recognizers.at("support_to_ground");
   CHECK(legs.calls == 1);
   // the estimate counts, under every pattern, the sets of the four legs the seat's cue
-  // leaves (the clutter lies far below the seat): 25, as many as proposed, one stable
-  CHECK(legs.estimated_hypotheses == 25);
-  CHECK(legs.hypotheses == 25);
+  // leaves (the clutter lies far below the seat) and the body below the seat: 26, as
+  // many as proposed, one stable
+  CHECK(legs.estimated_hypotheses == 26);
+  CHECK(legs.hypotheses == 26);
   CHECK(legs.accepted == 1);
   CHECK(legs.estimated_work == 3);
 }
