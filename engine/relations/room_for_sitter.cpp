@@ -18,6 +18,13 @@ ComponentSpec roomForSitterSpec() {
                           "free height needed above the seat, in front of the back"),
       ParamSpec::quantity("leg_room", Dimension::kLength, 0.25,
                           "free depth needed below the seat's front edge for the legs"),
+      ParamSpec::quantity("sitter_width", Dimension::kLength, 0.45,
+                          "widest room one sitter needs across the seat: seated hip breadth, "
+                          "95th percentile of adults about 0.43 m (ISO 7250 / ANSUR II)"),
+      ParamSpec::quantity("sitter_depth", Dimension::kLength, 0.45,
+                          "deepest room one sitter needs from the back forward: "
+                          "buttock-popliteal length, 95th percentile about 0.5 m, less the "
+                          "front edge the thighs leave"),
       ParamSpec::number("max_occupied_fraction", 0.02, 0.0, 1.0,
                         "largest fraction of each tested volume's cross-section (columns along "
                         "up) that scan points may block"),
@@ -32,7 +39,10 @@ ComponentSpec roomForSitterSpec() {
 namespace {
 /// Body volume: the box over the seat's rectangle (80% of it) from 2 cm above the seat
 /// to body_clearance; with a back, the box is moved away from the back by 15% of the
-/// seat's depth and shortened as much. Leg room (only with a back, which defines the
+/// seat's depth and shortened as much. It is one sitter's room, at most sitter_width
+/// across and sitter_depth deep (without a back: sitter_width both ways), about its
+/// centre: the arms beside an armchair's seat and the other places of a sofa or bench
+/// are not where that sitter sits. Leg room (only with a back, which defines the
 /// front): a box in front of the front edge, leg_room deep, 60% of the seat's width
 /// wide, from 10 cm above the ground to 5 cm under the seat. Each fails when scan points
 /// block more than max_occupied_fraction of its columns (along up); grade: the product
@@ -57,6 +67,16 @@ RelationResult evaluateRoomForSitter(const RelationCall& c) {
       box.extents(k) = std::max(box.extents(k) - cut, 0.01);
       box.center += (box.axes.col(k).dot(front) >= 0 ? 1.0 : -1.0) * box.axes.col(k) * (cut / 2);
     }
+  }
+  {
+    // one sitter's room: `front` (when known) picks the depth axis
+    int depth_axis = -1;
+    if (front.norm() > 0)
+      depth_axis =
+          std::abs(box.axes.col(0).dot(front)) >= std::abs(box.axes.col(1).dot(front)) ? 0 : 1;
+    for (int k = 0; k < 2; ++k)
+      box.extents(k) = std::min(box.extents(k),
+                                c.params.number(k == depth_axis ? "sitter_depth" : "sitter_width"));
   }
   const VolumeCensus above = censusBox(c.scan, c.space, box, std::max(0.01, body / 15));
   const double g_body = clearanceGrade(above, max_occ);

@@ -41,3 +41,24 @@ TEST_CASE(
   // without a back there is no front: only the body volume is tested
   CHECK(impl.evaluate({c.s.scan, params, {{c.seat}, {}, {}}}).holds);
 }
+
+TEST_CASE("room_for_sitter: one sitter's room, not the whole of a long seat") {
+  const ParamSet params = ParamSet::defaults(roomForSitterSpec().params);
+  const RelationImpl impl = roomForSitterImpl();
+  // a 1.6 m bench seat; a 0.3 m box on it at one end, or in the middle
+  auto bench = [](double box_x) {
+    test::SceneBuilder s;
+    s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 1.6, Eigen::Vector3d::UnitY(), 0.45);
+    s.plate({box_x, 0, 0.65}, Eigen::Vector3d::UnitX(), 0.3, Eigen::Vector3d::UnitY(), 0.3);
+    return s;
+  };
+  // the box over the end leaves a sitter's 0.45 m in the middle free
+  const test::SceneBuilder end = bench(0.6);
+  RelationResult r = impl.evaluate({end.scan, params, {{0}, {}, {}}});
+  CHECK(r.holds);
+  CHECK(r.value == 0.0);
+  const test::SceneBuilder middle = bench(0.0);
+  r = impl.evaluate({middle.scan, params, {{0}, {}, {}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason.rfind("no room above the seat: ", 0) == 0);
+}
