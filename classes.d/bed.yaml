@@ -27,11 +27,17 @@ parts:
   support_to_ground:
     recognizer: support_to_ground
     params:
+      # A foot's seen lower end within 5 cm of the floor band, as for chairs and tables:
+      # the same sensor, the same noise at 3-4 m.
+      ground_gap: {value: 5, units: cm}
       height: {trapezoid: [0.15, 0.3, 0.7, 0.9], units: m}
 relations:
   # What carries the mattress touches it, as a chair's support touches its seat.
   - {relation: connected, parts: [support_to_ground, mattress], p_given_class: 0.95, p_given_not_class: 0.5}
-  - {relation: supports_stably, parts: [support_to_ground, mattress], p_given_class: 0.95, p_given_not_class: 0.3}
+  # Half of the mattress over the support's polygon: the bound the support's own
+  # stability test uses (a frame's or a body's footprint).
+  - {relation: supports_stably, parts: [support_to_ground, mattress], params: {min_support_fraction: 0.5},
+     p_given_class: 0.95, p_given_not_class: 0.3}
   - {relation: perpendicular, parts: [mattress, headboard], p_given_class: 0.9, p_given_not_class: 0.3}
   - {relation: connected, parts: [mattress, headboard], p_given_class: 0.85, p_given_not_class: 0.4}
 cues:

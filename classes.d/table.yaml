@@ -32,6 +32,8 @@ parts:
       min_support_fraction: 0.5
 relations:
   - {relation: connected, parts: [support_to_ground, top], p_given_class: 0.95, p_given_not_class: 0.5}
-  - {relation: supports_stably, parts: [support_to_ground, top], p_given_class: 0.95, p_given_not_class: 0.3}
+  # The bound of the support's own stability test (min_support_fraction above).
+  - {relation: supports_stably, parts: [support_to_ground, top], params: {min_support_fraction: 0.5},
+     p_given_class: 0.95, p_given_not_class: 0.3}
 cues:
   - {from: top, give: supported_surface, to: [support_to_ground]}

@@ -35,11 +35,14 @@
 //    max_top_gap under the surface's), joined to it through connected parts that hang
 //    below it too: side panels, a plinth, an upholstered base, panel ends. What rises from
 //    the surface's level (a back) is not part of it. Its stability polygon (connections
-//    and footprint) is the hull of its points within ground_gap of the ground and of the
-//    places under the surface whose column the sensor did not see free (at most
-//    max_seen_free_fraction; each lowers the grade) when the body is closed underneath
-//    (at most kMaxOpenColumns of those columns seen free); a level part in it of half
-//    the surface's area or more is what the surface rests on (an object on a seat).
+//    and footprint) is the hull of its points within ground_gap of the ground; where
+//    that hull does not hold the surface, also of the hull's corners mirrored through
+//    the surface's centre that lie under it and whose column the sensor did not see
+//    free (at most max_seen_free_fraction; they lower the grade); where even that does
+//    not, and the body is closed underneath (at most kMaxOpenColumns of the columns
+//    under the surface seen free), also the places under the surface the sensor could
+//    not see down to (lowering the grade too). A level part in it of half the surface's
+//    area or more is what the surface rests on (an object on a seat).
 // Stability (stability.h) is a hard test for every realization: the connection points
 // (leg tops; a blob's top band) must enclose the surface's centre (one leg: within
 // max_centre_offset of it), and at least min_support_fraction (blob:
@@ -133,9 +136,10 @@ ComponentSpec supportToGroundSpec() {
                           "smallest fraction of the supported part's ground projection covered "
                           "by the body's footprint"),
         ParamSpec::number("max_seen_free_fraction", 0.3, 0.0, 1.0,
-                          "the body may stand unseen under a place of the supported part "
-                          "whose column down to the ground the sensor saw free at most this "
-                          "much (behind a sofa's front, inside a plinth)")}},
+                          "a seen contact mirrored through the supported part's centre "
+                          "(the unseen half of a symmetric body: a sofa's back edge, a far "
+                          "panel end) counts when the sensor saw at most this much of its "
+                          "column down to the ground free")}},
   };
   s.cues_read = {cues::kSupportedSurface};
   s.cues_written = {cues::kSupportTop, cues::kSupportFootprint};
@@ -601,13 +605,26 @@ constexpr double kMaxLevelFaceFraction = 0.5;
 /// second extent (its width: a long upright panel is not level): tan 20 deg, the
 /// seat-tilt spread of the furniture classes.
 constexpr double kLevelHeightRatio = 0.36;
-/// A body seen open underneath (more than this fraction of the columns under the surface
-/// seen free: the floor seen between legs) stands only where it is seen to; a closed one
-/// (a sofa's base, a plinth) also where the sensor could not see.
-constexpr double kMaxOpenColumns = 0.1;
-/// Side (m) of the column tested under a place of the surface where the body may stand
+/// Side (m) of the column tested under a mirrored contact, where the body may stand
 /// unseen: a leg's width, as for a hidden leg's column.
 constexpr double kHiddenColumnWidth = 0.04;
+/// A body seen open underneath (more than this fraction of the columns under the surface
+/// seen free: the floor seen between legs) stands only where it is seen or mirrored; a
+/// closed one (a sofa's base, a plinth) also where the sensor could not see.
+constexpr double kMaxOpenColumns = 0.1;
+
+/// Census of the column under surface `s` at `xy` (m), a leg's width wide, from just
+/// above the band removed with the floor to 2 cm under the surface; empty (no samples)
+/// where that leaves nothing.
+VolumeCensus columnUnder(const RecognizerCall& call, const Surface& s, const Eigen::Vector2d& xy) {
+  const double z0 = call.scan.removedHeightAt(Eigen::Vector3d(xy.x(), xy.y(), 0)) + 0.01;
+  const double z1 = s.shape.min_z - 0.02;
+  if (z1 <= z0) return {};
+  return censusBox(call.scan, call.space, Eigen::Vector3d(xy.x(), xy.y(), 0.5 * (z0 + z1)),
+                   Eigen::Matrix3d::Identity(),
+                   Eigen::Vector3d(kHiddenColumnWidth, kHiddenColumnWidth, z1 - z0),
+                   kHiddenColumnWidth / 3);
+}
 
 void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
                  std::vector<Hypothesis>& out) {
@@ -647,51 +664,105 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
         // panel's lower edge), not of their tops — an L of leg and seat rim meets the
         // seat all along its rim but stands on one foot. A body is joined to the surface
         // (connected parts) and carries it straight up: the support_top cue the
-        // supports_stably relation reads is that hull at the surface's underside.
+        // supports_stably relation reads is that hull carried up to the surface.
         std::vector<Eigen::Vector2d> contacts;
         for (int id : grounded)
           for (int i : call.scan.parts[id].point_indices) {
             const Eigen::Vector3d& q = call.scan.points[i];
             if (q.z() <= groundGapAt(call, q)) contacts.push_back(q.head<2>());
           }
-        // Under the surface, where the sensor could not see down to the ground (behind
-        // the body's front, inside it), the body may stand unseen: those places count,
-        // and the grade drops by half their share of the surface (DESIGN.md, "Evidence,
-        // not absence"). A place seen free (the floor seen under a seat) holds nothing.
-        const std::vector<Eigen::Vector2d> under = groundProjection(call.scan, s.parts, 6);
-        std::vector<Eigen::Vector2d> hidden;
-        int open = 0;
-        if (call.space)
-          for (const Eigen::Vector2d& xy : under) {
-            const Eigen::Vector3d foot(xy.x(), xy.y(), 0);
-            const double z0 = call.scan.removedHeightAt(foot) + 0.01;
-            const double z1 = s.shape.min_z - 0.02;
-            if (z1 <= z0) continue;
-            const VolumeCensus c =
-                censusBox(call.scan, call.space, Eigen::Vector3d(xy.x(), xy.y(), 0.5 * (z0 + z1)),
-                          Eigen::Matrix3d::Identity(),
-                          Eigen::Vector3d(kHiddenColumnWidth, kHiddenColumnWidth, z1 - z0),
-                          kHiddenColumnWidth / 3);
+        // Furniture stands symmetrically: where the seen contacts do not hold the surface,
+        // the unseen half mirrors them through the centre of the surface's outline (a sofa's back
+        // edge its front, a desk's far panel end its near one), as hidden legs mirror the seen
+        // ones. A mirrored place counts when it lies under the surface (or overhangs it as
+        // much as its seen counterpart) and its column
+        // down to the ground was not seen free; the grade drops by half the share of
+        // contacts so inferred (DESIGN.md, "Evidence, not absence").
+        std::vector<Eigen::Vector2d> seen = convexHull(contacts);
+        const std::vector<Eigen::Vector2d> projection = groundProjection(call.scan, s.parts);
+        const double min_fraction = pat.params.number("min_footprint_fraction");
+        const StabilityResult alone =
+            assessStability(seen, seen, s.shape.centroid.head<2>(), projection, 0.0, min_fraction);
+        const bool held = alone.stable && alone.centre_margin >= P.number("min_centre_margin");
+        if (!held && call.space && !seen.empty()) {
+          const std::vector<Eigen::Vector2d> under = convexHull(projection);
+          // the centre of the surface's outline, not of its seen points
+          const Eigen::Vector2d centre = polygonCentroid(under);
+          int mirrored = 0;
+          for (const Eigen::Vector2d& p : seen) {
+            const Eigen::Vector2d xy = 2 * centre - p;
+            // as far outside the surface as the seen contact is (a frame wider than its
+            // mattress), within max_top_gap
+            const double overhang = std::max(0.0, signedDistanceConvex(under, p));
+            if (!insideConvex(under, xy, P.number("max_top_gap") + overhang)) continue;
+            const VolumeCensus c = columnUnder(call, s, xy);
+            if (c.samples == 0 || c.freeFraction() > pat.params.number("max_seen_free_fraction"))
+              continue;
+            contacts.push_back(xy);
+            ++mirrored;
+          }
+          const double share = double(mirrored) / double(seen.size());
+          b.record("mirrored_contact_fraction", share);
+          if (mirrored > 0)
+            b.factor("mirrored_contacts", 1 - 0.5 * share,
+                     "the body stands unseen on too many mirrored contacts");
+        }
+        // A body closed underneath (at most kMaxOpenColumns of the columns under the
+        // surface seen free: a sofa's base, a plinth, a bed's frame) may stand anywhere
+        // under it the sensor could not see down to; a body the floor was seen through
+        // (legs, a frame) stands only where it was seen or mirrored. The grade drops by
+        // half the share of the surface so taken.
+        std::vector<Eigen::Vector2d> hull = convexHull(contacts);
+        const StabilityResult mirrored_alone =
+            assessStability(hull, hull, s.shape.centroid.head<2>(), projection, 0.0, min_fraction);
+        if (call.space && !(mirrored_alone.stable &&
+                            mirrored_alone.centre_margin >= P.number("min_centre_margin"))) {
+          const std::vector<Eigen::Vector2d> columns = groundProjection(call.scan, s.parts, 6);
+          std::vector<Eigen::Vector2d> unseen;
+          int open = 0;
+          for (const Eigen::Vector2d& xy : columns) {
+            const VolumeCensus c = columnUnder(call, s, xy);
             if (c.samples == 0) continue;
             if (c.freeFraction() > pat.params.number("max_seen_free_fraction"))
               ++open;
             else
-              hidden.push_back(xy);
+              unseen.push_back(xy);
           }
-        const double open_fraction = under.empty() ? 0.0 : double(open) / double(under.size());
-        b.record("open_column_fraction", open_fraction);
-        if (open_fraction <= kMaxOpenColumns && !hidden.empty()) {
-          contacts.insert(contacts.end(), hidden.begin(), hidden.end());
-          const double share = double(hidden.size()) / double(under.size());
-          b.record("unseen_footprint_fraction", share);
-          b.factor("unseen_footprint", 1 - 0.5 * share,
-                   "the body stands unseen under too much of the surface");
+          const double open_fraction = double(open) / double(std::max<size_t>(1, columns.size()));
+          b.record("open_column_fraction", open_fraction);
+          if (open_fraction <= kMaxOpenColumns && !unseen.empty()) {
+            contacts.insert(contacts.end(), unseen.begin(), unseen.end());
+            const double share = double(unseen.size()) / double(columns.size());
+            b.record("unseen_footprint_fraction", share);
+            b.factor("unseen_footprint", 1 - 0.5 * share,
+                     "the body stands unseen under too much of the surface");
+          }
         }
         SupportGeometry g;
         g.connections = convexHull(contacts);
         g.footprint = g.connections;
-        for (const Eigen::Vector2d& c : g.connections)
-          g.tops.emplace_back(c.x(), c.y(), s.shape.min_z);
+        // A contact outside the surface's outline (a frame wider than its mattress)
+        // carries it at the outline: moved toward the outline's centre until inside.
+        const std::vector<Eigen::Vector2d> outline = convexHull(projection);
+        const Eigen::Vector2d middle = polygonCentroid(outline);
+        for (const Eigen::Vector2d& c : g.connections) {
+          Eigen::Vector2d at = c;
+          if (outline.size() >= 3 && signedDistanceConvex(outline, c) > 0) {
+            double in = 0, beyond = 1;  // fractions of the way from the centre to c
+            for (int k = 0; k < 20; ++k) {
+              const double mid = 0.5 * (in + beyond);
+              (signedDistanceConvex(outline, middle + mid * (c - middle)) > 0 ? beyond : in) = mid;
+            }
+            at = middle + in * (c - middle);
+          }
+          // at the surface's plane there (its underside's points hide behind its top)
+          const Eigen::Vector3d& n = s.shape.normal;
+          const double z =
+              n.z() > 0.5
+                  ? s.shape.centroid.z() - n.head<2>().dot(at - s.shape.centroid.head<2>()) / n.z()
+                  : s.shape.min_z;
+          g.tops.emplace_back(at.x(), at.y(), z);
+        }
         gradeSupport(b, call, s, g, 0.0, pat.params.number("min_footprint_fraction"));
       }
       out.push_back(b.finish());

@@ -78,6 +78,25 @@ double polygonArea(const std::vector<Eigen::Vector2d>& poly) {
   return std::abs(a) / 2;
 }
 
+Eigen::Vector2d polygonCentroid(const std::vector<Eigen::Vector2d>& poly) {
+  if (poly.empty()) return Eigen::Vector2d::Zero();
+  double a = 0;
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d& p = poly[i];
+    const Eigen::Vector2d& q = poly[(i + 1) % poly.size()];
+    const double w = p.x() * q.y() - q.x() * p.y();
+    a += w;
+    c += w * (p + q);
+  }
+  if (std::abs(a) <= 1e-12) {
+    Eigen::Vector2d m = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& p : poly) m += p;
+    return m / double(poly.size());
+  }
+  return c / (3 * a);
+}
+
 double signedDistanceConvex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p) {
   if (hull.size() < 3) return std::numeric_limits<double>::infinity();
   double worst = -std::numeric_limits<double>::infinity();  // max over edges of outside distance

@@ -20,6 +20,11 @@ std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
 /// Area of a simple polygon (m², absolute).
 double polygonArea(const std::vector<Eigen::Vector2d>& polygon);
 
+/// Area centroid of a simple polygon (m): the centre of its outline, whatever the
+/// density of the points it was drawn round. A degenerate polygon (zero area) gives the
+/// mean of its vertices; an empty one the origin.
+Eigen::Vector2d polygonCentroid(const std::vector<Eigen::Vector2d>& polygon);
+
 /// Whether `p` lies inside the convex counter-clockwise polygon `hull` or within
 /// `tolerance` (m) of its interior side. Degenerate hulls (fewer than 3 vertices)
 /// contain nothing.

@@ -24,7 +24,7 @@ TEST_CASE("the clutter experiment prints a row per step, the fits and the order 
   // stick leaning on a leg merges with it, and the body below the seat still holds it
   CHECK(r.out.find("\n0 | 2/2 / 2/2 | 5.5 | 4 / 4 | 3 / 3 | 24 / 24 | ") != std::string::npos);
   CHECK(r.out.find("\n3 | 2/2 / 2/2 | 8 | 4.5 / 4.5 | 3 / 3 | 25 / 25 | ") != std::string::npos);
-  CHECK(r.out.find("\n20 | 2/2 / 2/2 | 23 | 9.5 / 9.5 | 3 / 3 | 39 / 39 | ") != std::string::npos);
+  CHECK(r.out.find("\n20 | 2/2 / 2/2 | 23 | 10 / 10 | 3 / 3 | 39 / 39 | ") != std::string::npos);
   CHECK(r.out.find("\nexpansions (probabilistic) | ") != std::string::npos);
   CHECK(r.out.find("\nat 20+ sticks, arbitrary / probabilistic: expansions ") != std::string::npos);
   CHECK(fs::exists(d / "20" / "chair_four_legs_001.pcd"));

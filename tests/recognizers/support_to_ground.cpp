@@ -505,64 +505,94 @@ TEST_CASE("support_to_ground: a leg whose foot was hidden reaches the ground, on
 
 namespace {
 
-/// Only the body realization, at its defaults.
-void onlyBody(Fixture& f, DesignPattern& body) {
-  body = test::pattern("body", "body", 1.0, f.spec.realization("body")->params);
-  f.patterns = {&body};
-}
+/// A 1.2 x 0.5 m seat at 0.45 m seen from the front, held by the body realization alone
+/// (at its defaults); `body` runs it with no space oracle, behind a board that hides
+/// everything under the seat, and with the wall far behind (everything seen through).
+struct BodyScene {
+  Fixture f;
+  DesignPattern body;
+  SceneBuilder s;
+  int seat = -1;
+  BodyScene() {
+    body = test::pattern("body", "body", 1.0, f.spec.realization("body")->params);
+    f.patterns = {&body};
+    s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+    seat = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 1.2, Eigen::Vector3d::UnitY(), 0.5);
+  }
+  /// The single body hypothesis, without oracle (`view` 0), behind the board (1) or
+  /// seen through (2).
+  Hypothesis run(int view) const {
+    const OracleScene board(1.0), wall(3.5);
+    const SpaceOracle behind(board.scan, board.sensor_to_object);
+    const SpaceOracle through(wall.scan, wall.sensor_to_object);
+    const SpaceOracle* space = view == 0 ? nullptr : view == 1 ? &behind : &through;
+    std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45), space);
+    REQUIRE(hs.size() == 1);
+    return hs[0];
+  }
+};
 
 }  // namespace
 
 TEST_CASE("support_to_ground: a sofa's front and arm carry its seat, standing unseen behind") {
-  Fixture f;
-  DesignPattern body;
-  onlyBody(f, body);
-  // A 1.2 x 0.5 m seat at 0.45 m; a front panel under its front edge and the front 0.3 m
-  // of one arm down to the floor (the rest, the other arm and the back out of view).
-  SceneBuilder s;
-  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
-  const int seat =
-      s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 1.2, Eigen::Vector3d::UnitY(), 0.5);
+  BodyScene b;
+  // a front panel under the seat's front edge and the front 0.3 m of one arm down to the
+  // floor (the rest, the other arm and the back out of view)
   const int front =
-      s.plate({0, -0.25, 0.2}, Eigen::Vector3d::UnitX(), 1.2, Eigen::Vector3d::UnitZ(), 0.4);
+      b.s.plate({0, -0.25, 0.2}, Eigen::Vector3d::UnitX(), 1.2, Eigen::Vector3d::UnitZ(), 0.4);
   const int arm =
-      s.plate({0.6, -0.1, 0.3}, Eigen::Vector3d::UnitY(), 0.3, Eigen::Vector3d::UnitZ(), 0.6);
-  s.relate(seat, front, Connection::kConnected);
-  s.relate(front, arm, Connection::kConnected);
-  const CueSet cues = surfaceCue(seat, 0.45);
-  auto run = [&](const SpaceOracle* space) { return f.run(s.scan, cues, space); };
+      b.s.plate({0.6, -0.1, 0.3}, Eigen::Vector3d::UnitY(), 0.3, Eigen::Vector3d::UnitZ(), 0.6);
+  b.s.relate(b.seat, front, Connection::kConnected);
+  b.s.relate(front, arm, Connection::kConnected);
   // seen: the front's and the arm's lower edges, a triangle in front of the seat's centre
-  std::vector<Hypothesis> hs = run(nullptr);
-  REQUIRE(hs.size() == 1);
-  CHECK(hs[0].primitives == std::vector<int>{front, arm});
-  CHECK(hs[0].measurements.at("body_parts") == 2);
-  CHECK(!hs[0].accepted());
-  CHECK(hs[0].rejection ==
+  Hypothesis h = b.run(0);
+  CHECK(h.primitives == std::vector<int>{front, arm});
+  CHECK(h.measurements.at("body_parts") == 2);
+  CHECK(!h.accepted());
+  CHECK(h.rejection ==
         "unstable: the supported centre lies 0.097 m outside the polygon of the connection "
         "points");
-  // behind a board the sensor could not see under the seat: the body stands there too
-  const OracleScene hidden(1.0);
-  const SpaceOracle behind(hidden.scan, hidden.sensor_to_object);
-  hs = run(&behind);
-  REQUIRE(hs.size() == 1);
-  CHECK(hs[0].accepted());
-  CHECK(hs[0].measurements.at("open_column_fraction") == 0.0);
-  CHECK(hs[0].measurements.at("unseen_footprint_fraction") == 1.0);
-  // all of it unseen: the factor 0.5, averaged with the height's full grade
-  CHECK(hs[0].grade == Approx(std::sqrt(0.5)));
-  // the wall far behind: the floor was seen under the seat, nothing stands there
-  const OracleScene open(3.5);
-  const SpaceOracle through(open.scan, open.sensor_to_object);
-  hs = run(&through);
-  REQUIRE(hs.size() == 1);
-  CHECK(hs[0].measurements.at("open_column_fraction") == 1.0);
-  CHECK(!hs[0].accepted());
+  // behind a board the sensor could not see under the seat: the unseen half mirrors the
+  // seen one through the seat's centre (the back edge, the other arm)
+  h = b.run(1);
+  CHECK(h.accepted());
+  CHECK(h.measurements.at("mirrored_contact_fraction") == 1.0);
+  CHECK(h.measurements.count("unseen_footprint_fraction") == 0);
+  // every corner mirrored: the factor 0.5, averaged with the height's full grade
+  CHECK(h.grade == Approx(std::sqrt(0.5)));
+  // the wall far behind: the floor was seen where the mirrored corners would stand
+  h = b.run(2);
+  CHECK(h.measurements.at("mirrored_contact_fraction") == 0.0);
+  CHECK(h.measurements.at("open_column_fraction") == 1.0);
+  CHECK(!h.accepted());
+}
+
+TEST_CASE("support_to_ground: a plinth closed underneath stands where the sensor could not see") {
+  BodyScene b;
+  // of the seat's plinth only 0.3 m of its front, at one end, is in view
+  const int front =
+      b.s.plate({0.45, -0.25, 0.2}, Eigen::Vector3d::UnitX(), 0.3, Eigen::Vector3d::UnitZ(), 0.4);
+  b.s.relate(b.seat, front, Connection::kConnected);
+  CHECK(!b.run(0).accepted());
+  // behind a board: mirrored, the piece and its twin at the far end hold a quarter of the
+  // seat; nothing under it was seen, so the plinth fills it
+  Hypothesis h = b.run(1);
+  CHECK(h.accepted());
+  CHECK(h.measurements.at("mirrored_contact_fraction") == 1.0);
+  CHECK(h.measurements.at("open_column_fraction") == 0.0);
+  CHECK(h.measurements.at("unseen_footprint_fraction") == 1.0);
+  // two factors of 0.5 (all mirrored, all unseen) and the height's 1
+  CHECK(h.grade == Approx(std::cbrt(0.25)));
+  // seen through to the wall: open underneath, it stands only on what was seen
+  h = b.run(2);
+  CHECK(!h.accepted());
+  CHECK(h.measurements.at("open_column_fraction") == 1.0);
 }
 
 TEST_CASE("support_to_ground: a body stands on what reaches the ground, not on a seat below") {
   Fixture f;
-  DesignPattern body;
-  onlyBody(f, body);
+  DesignPattern body = test::pattern("body", "body", 1.0, f.spec.realization("body")->params);
+  f.patterns = {&body};
   SceneBuilder s;
   s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
   const int seat = seatPlate(s);
