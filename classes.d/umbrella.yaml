@@ -24,6 +24,10 @@ parts:
       height_above_ground: {trapezoid: [0.5, 0.8, 2.5, 3.0], units: m}
       tilt: {gaussian: {mean: 0, sigma: 20}, units: deg}
       max_deformation: 0.5
+      # A canopy sheds rain: it slopes from its centre, a dome or a cone of at least
+      # about 7 deg (a cone's deformation is 0.118 tan(slope): 0.015); a flat top on a
+      # pedestal is a table's.
+      min_deformation: 0.015
 relations:
   - {relation: above, parts: [canopy, shaft], p_given_class: 0.95, p_given_not_class: 0.5}
   - {relation: connected, parts: [shaft, canopy], p_given_class: 0.9, p_given_not_class: 0.4}

@@ -5,15 +5,24 @@
 // stick with deformation ≤ max_deformation, and every plate fitted by a cylinder or cone
 // at least three diameters long (a body of revolution seen from one side).
 // Measured and graded: length, thickness (diameter), tilt (angle between the axis and
-// up, [0, 90] deg).
-// Cues read: none. Cue written: attachment (the axis part, point = its centroid,
-// direction = its axis, value = its length).
+// up, [0, 90] deg). A stick's seen length is a lower bound where the view cut it short
+// (DESIGN.md, "Evidence, not absence": a shaft under a canopy): beyond each end the axis
+// goes on while the space oracle did not see its stretch free (at most kMaxSeenFree of
+// each step), up to the first other part it runs into, the ground, or the length
+// distribution's upper bound. The length graded is the best within [seen, seen +
+// unseen], and the share of it not seen lowers the grade by half.
+// Cues read: none. Cues written: attachment (the axis part, point = its centroid,
+// direction = its axis, value = its length) and, when the axis went on unseen above
+// its seen top, support_top (the point where it then ends: what a relation measures a
+// supported part against).
 #include "engine/recognizers/central_axis.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/recognizer_common.h"
+#include "engine/relations/free_space.h"
 #include "engine/relations/part_geometry.h"
 
 namespace fclass {
@@ -38,7 +47,7 @@ ComponentSpec centralAxisSpec() {
       {"straight_stick", "one proper stick", {}},
       {"deformed_stick", "one bent stick (a fuselage, a curved shaft)", {}},
   };
-  s.cues_written = {cues::kAttachment};
+  s.cues_written = {cues::kAttachment, cues::kSupportTop};
   s.implemented = true;
   return s;
 }
@@ -53,6 +62,43 @@ struct AxisShape {
   double length = 0, thickness = 0;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
 };
+
+/// A step of an axis's unseen continuation holds it when at most this much of the step
+/// was seen free (as a hidden leg's column, support_to_ground).
+constexpr double kMaxSeenFree = 0.3;
+/// Samples of the length interval [seen, seen + unseen] the best grade is looked for at.
+constexpr int kLengthSamples = 32;
+
+/// Where the axis through `end` along the unit `dir` goes on unseen: steps of the axis's
+/// thickness (at least 1 cm) while a box of that size around the step was not seen free,
+/// at most `limit` (m), inside `object` (the bounds of the object's parts) and never
+/// below the band removed with the floor. Stops after the first step holding scan
+/// points of another part (the axis meets it there). Returns the length gone on (m); 0
+/// without a space oracle.
+double unseenContinuation(const RecognizerCall& call, const PrimitivePart& p,
+                          const Eigen::Vector3d& end, const Eigen::Vector3d& dir, double width,
+                          double limit, const Eigen::AlignedBox3d& object) {
+  if (!call.space || limit <= 0) return 0;
+  const double step = std::max(0.01, width);
+  Eigen::Matrix3d axes;
+  axes.col(2) = dir;
+  axes.col(0) = dir.unitOrthogonal();
+  axes.col(1) = dir.cross(axes.col(0));
+  double gone = 0;
+  while (gone + step <= limit) {
+    const Eigen::Vector3d centre = end + dir * (gone + 0.5 * step);
+    if (!object.contains(centre)) break;
+    if (centre.z() - 0.5 * step < call.scan.removedHeightAt(centre) + 0.01) break;
+    const VolumeCensus c =
+        censusBox(call.scan, call.space, centre, axes, Eigen::Vector3d(step, step, step), step / 3);
+    if (c.samples == 0 || c.freeFraction() > kMaxSeenFree) break;
+    gone += step;
+    bool other = false;
+    for (const auto& [part, n] : c.points_by_part) other |= part >= 0 && part != p.id && n > 0;
+    if (other) break;
+  }
+  return gone;
+}
 
 AxisShape axisShape(const PrimitivePart& p) {
   AxisShape a;
@@ -69,6 +115,9 @@ AxisShape axisShape(const PrimitivePart& p) {
 std::vector<Hypothesis> proposeCentralAxis(const RecognizerCall& call) {
   const ParamSet& P = call.params;
   std::vector<Hypothesis> out;
+  std::vector<int> all;
+  for (const PrimitivePart& p : call.scan.parts) all.push_back(p.id);
+  const Eigen::AlignedBox3d object = partsBounds(call.scan, all);
   auto grade = [&](const PrimitivePart& p, const AxisShape& a, const DesignPattern& pat, int rank,
                    double prior) {
     HypothesisBuilder b({p.id}, pat, rank, prior);
@@ -78,15 +127,46 @@ std::vector<Hypothesis> proposeCentralAxis(const RecognizerCall& call) {
                 "deformation " + formatSi(p.deformation, Dimension::kNone) +
                     " above max_deformation " +
                     formatSi(P.number("max_deformation"), Dimension::kNone));
-    b.measure("length", a.length, P.distribution("length"));
+    // The seen length is a lower bound where the axis goes on unseen beyond its ends.
+    const Distribution& length = P.distribution("length");
+    double up = 0, down = 0;
+    Eigen::Vector3d top = upperEnd(p);
+    if (p.kind == PartKind::kStick) {
+      Eigen::Vector3d dir = a.axis.normalized();
+      if (dir.z() < 0) dir = -dir;
+      const double room = std::max(0.0, length.upper() - a.length);
+      up = unseenContinuation(call, p, top, dir, a.thickness, room, object);
+      down = unseenContinuation(call, p, lowerEnd(p), -dir, a.thickness, room - up, object);
+      top += dir * up;
+    }
+    double best = a.length;
+    if (up + down > 0)
+      for (int k = 0; k <= kLengthSamples; ++k) {
+        const double l = a.length + (up + down) * k / kLengthSamples;
+        if (length.grade(l) > length.grade(best)) best = l;
+      }
+    b.record("length_seen", a.length);
+    b.record("length_unseen", up + down);
+    b.measure("length", best, length);
+    if (best > a.length)
+      b.factor("unseen_length", 1 - 0.5 * (best - a.length) / best,
+               "too much of the axis's length unseen");
     b.measure("thickness", a.thickness, P.distribution("thickness"));
     b.measure("tilt", tiltFromUp(a.axis), P.distribution("tilt"));
     Cue c;
     c.id = cues::kAttachment;
     c.point = p.centroid;
     c.direction = a.axis.normalized();
-    c.value = a.length;
+    c.value = best;
     b.addCue(c);
+    if (up > 0) {
+      Cue t;
+      t.id = cues::kSupportTop;
+      t.points = {top};
+      t.point = top;
+      t.value = top.z();
+      b.addCue(t);
+    }
     out.push_back(b.finish());
   };
   for (const PrimitivePart& p : call.scan.parts) {

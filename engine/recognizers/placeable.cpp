@@ -1,7 +1,8 @@
 // placeable (paper 3.1, 3.2, 4.3.1, fig. 9).
 //
 // Realizations:
-//  - single_plate: every plate whose deformation is at most max_deformation.
+//  - single_plate: every plate whose deformation is at most max_deformation and at
+//    least min_deformation (a surface that must slope or curve: a canopy).
 //  - side_by_side: groups of parallel plates or sticks (`members`) that are pairwise
 //    chained by gaps ≤ max_gap, with surface height steps ≤ max_height_step (plates:
 //    along the normal), at least min_members of them; each connected group is one
@@ -59,6 +60,9 @@ ComponentSpec placeableSpec() {
                               Distribution::gaussian(0.0, 0.1745, Dimension::kAngle)),
       ParamSpec::number("max_deformation", 0.05, 0.0, 1.0,
                         "largest deformation level (rms distance to the plane / size) allowed"),
+      ParamSpec::number("min_deformation", 0.0, 0.0, 1.0,
+                        "smallest deformation level a single plate must have (0: any; a cone "
+                        "of slope s over a disc has 0.118 tan s)"),
       ParamSpec::quantity("clearance_above", Dimension::kLength, 0.0,
                           "height above the surface that must be free of scan points (0: not "
                           "tested); unseen space counts as unknown, not free"),
@@ -173,15 +177,19 @@ bool isMember(const PrimitivePart& p, const std::string& members) {
 std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
   const SegmentedScan& scan = call.scan;
   const double max_def = call.params.number("max_deformation");
+  const double min_def = call.params.number("min_deformation");
   std::vector<Hypothesis> out;
   forPatterns(call, "single_plate", [&](const DesignPattern& pat, int rank, double prior) {
     for (const PrimitivePart& p : scan.parts) {
       if (p.kind != PartKind::kPlate) continue;
-      if (p.deformation > max_def) {
+      if (p.deformation > max_def || p.deformation < min_def) {
         HypothesisBuilder b({p.id}, pat, rank, prior);
         b.record("deformation", p.deformation);
-        b.require(false, "deformation " + formatSi(p.deformation, Dimension::kNone) +
-                             " above max_deformation " + formatSi(max_def, Dimension::kNone));
+        b.require(false,
+                  "deformation " + formatSi(p.deformation, Dimension::kNone) +
+                      (p.deformation > max_def
+                           ? " above max_deformation " + formatSi(max_def, Dimension::kNone)
+                           : " below min_deformation " + formatSi(min_def, Dimension::kNone)));
         out.push_back(b.finish());
         continue;
       }

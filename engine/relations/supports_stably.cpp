@@ -1,6 +1,7 @@
 #include "engine/relations/supports_stably.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -33,12 +34,36 @@ ComponentSpec supportsStablySpec() {
 }
 
 namespace {
+
+/// The centre the support must hold: the supported parts' centroid — or, for one part
+/// fitted by a sphere or by a cone or cylinder whose axis is within 30 deg of up, the
+/// point of its fitted axis (xy) when that lies over the part's outline (within a
+/// quarter of the fitted radius). One view sees mostly the near side of a dome or a
+/// drum, so its points crowd toward the sensor; its axis stays where the surface's
+/// centre is.
+Eigen::Vector2d heldCentre(const SegmentedScan& scan, const std::vector<int>& supported,
+                           const PartSetShape& held) {
+  if (supported.size() != 1) return held.centroid.head<2>();
+  const QuadricFit& q = scan.parts.at(supported.front()).quadric;
+  const bool round = q.type == QuadricType::kSphere ||
+                     ((q.type == QuadricType::kCone || q.type == QuadricType::kCylinder) &&
+                      std::abs(q.axis.normalized().z()) >= std::cos(M_PI / 6));
+  if (!round) return held.centroid.head<2>();
+  const Eigen::Vector2d axis = q.center.head<2>();
+  // The seen outline of a dome seen from the side ends about at its apex: a quarter of
+  // the radius beyond it is still over the part.
+  return insideConvex(convexHull(groundProjection(scan, supported)), axis, 0.25 * q.radius)
+             ? axis
+             : held.centroid.head<2>();
+}
+
 /// The two stability tests of stability.h on the support's connection points and
 /// footprint (supportGeometry; the connection points are the support's hypothesis's
 /// contacts when it published them, RelationCall::role_contacts, and its footprint grows
 /// by the unseen base it published, RelationCall::role_footprints) against the supported
-/// part's centroid and ground projection; first, the support's top must come within max_gap of the
-/// supported part. Grade: 0.5 + 0.5 × the support fraction; value: the support fraction.
+/// part's centre (heldCentre) and ground projection; first, the support's top must come within
+/// max_gap of the supported part. Grade: 0.5 + 0.5 × the support fraction; value: the support
+/// fraction.
 RelationResult evaluateSupportsStably(const RelationCall& c) {
   const std::vector<int>& support = c.roles.at(0);
   const std::vector<int>& supported = c.roles.at(1);
@@ -66,9 +91,10 @@ RelationResult evaluateSupportsStably(const RelationCall& c) {
     return fails(0, buf);
   }
   const PartSetShape held = describeParts(c.scan, supported);
-  const StabilityResult r = assessStability(
-      g.connections, g.footprint, held.centroid.head<2>(), groundProjection(c.scan, supported),
-      c.params.number("max_centre_offset"), c.params.number("min_support_fraction"));
+  const StabilityResult r =
+      assessStability(g.connections, g.footprint, heldCentre(c.scan, supported, held),
+                      groundProjection(c.scan, supported), c.params.number("max_centre_offset"),
+                      c.params.number("min_support_fraction"));
   if (!r.stable) return fails(r.support_fraction, r.reason);
   const double margin = c.params.number("min_centre_margin");
   if (g.connections.size() >= 3 && r.centre_margin < margin) {

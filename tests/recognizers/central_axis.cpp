@@ -1,13 +1,18 @@
-// central_axis: proper and deformed sticks, and a long cylindrical plate.
+// central_axis: proper and deformed sticks, a long cylindrical plate, and a shaft whose
+// length the view cut short.
 #include "engine/recognizers/central_axis.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "engine/parts/space_oracle.h"
+#include "engine/recognizers/cue_ids.h"
+#include "tests/recognizers/oracle_scene.h"
 #include "tests/recognizers/scene_builder.h"
 
 using Catch::Detail::Approx;
 using namespace fclass;
+using fclass::test::OracleScene;
 using fclass::test::SceneBuilder;
 
 TEST_CASE("central_axis: straight and bent sticks under their own patterns") {
@@ -37,4 +42,51 @@ TEST_CASE("central_axis: straight and bent sticks under their own patterns") {
   CHECK(hs[2].primitives == std::vector<int>{upright});
   CHECK(hs[2].rejection == "tilt = 0.0 deg outside trapezoid[50, 70, 90, 91] deg");
   CHECK(centralAxisImpl().estimateCount(call) == Approx(3));
+}
+
+TEST_CASE("central_axis: a shaft hidden under a canopy goes on up to it, seen short it does not") {
+  const ComponentSpec spec = centralAxisSpec();
+  ParamSet params = ParamSet::defaults(spec.params);
+  test::setDistribution(params, "length",
+                        Distribution::trapezoid(0.4, 0.6, 2.4, 3.0, Dimension::kLength));
+  const DesignPattern straight = test::pattern("straight_stick", "straight_stick", 1.0, {});
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  // 0.2 m of a shaft seen below a canopy at 0.8 m
+  const int shaft = s.stick({0, 0, 0.05}, {0, 0, 0.25}, 0.02);
+  s.plate({0, 0, 0.8}, Eigen::Vector3d::UnitX(), 1.0, Eigen::Vector3d::UnitY(), 1.0);
+  CueSet none;
+  auto run = [&](const SpaceOracle* space) {
+    RecognizerCall call{s.scan, params, {&straight}, none, space};
+    const std::vector<Hypothesis> hs = centralAxisImpl().propose(call);
+    REQUIRE(hs.size() == 1);
+    CHECK(hs[0].primitives == std::vector<int>{shaft});
+    return hs[0];
+  };
+  // without an oracle, or seen through to the wall: 0.2 m, too short
+  Hypothesis h = run(nullptr);
+  CHECK(h.rejection == "length = 0.200 m outside trapezoid[0.4, 0.6, 2.4, 3] m");
+  const OracleScene wall(3.5);
+  const SpaceOracle through(wall.scan, wall.sensor_to_object);
+  h = run(&through);
+  CHECK(h.measurements.at("length_unseen") == 0.0);
+  CHECK(!h.accepted());
+  // behind a board: up in 2 cm steps to the top of the object's bounds (the canopy's
+  // height), not down: the object ends at the shaft's foot
+  const OracleScene board(1.0);
+  const SpaceOracle behind(board.scan, board.sensor_to_object);
+  h = run(&behind);
+  REQUIRE(h.accepted());
+  CHECK(h.measurements.at("length_seen") == Approx(0.2));
+  CHECK(h.measurements.at("length_unseen") == Approx(0.54));
+  // the shortest length the distribution grades fully, of 32 steps through the interval
+  const double length = h.measurements.at("length");
+  CHECK(length == Approx(0.2 + 0.54 * 24 / 32));
+  // length, thickness, tilt and the unseen share (half of it lost)
+  CHECK(h.grade == Approx(std::pow(1 - 0.5 * (length - 0.2) / length, 0.25)));
+  const Cue* top = nullptr;
+  for (const Cue& c : h.cues_out)
+    if (c.id == cues::kSupportTop) top = &c;
+  REQUIRE(top);
+  CHECK(top->point.z() == Approx(0.25 + 0.54));
 }

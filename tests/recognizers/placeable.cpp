@@ -259,3 +259,22 @@ TEST_CASE(
   REQUIRE(exact != nullptr);
   CHECK(exact->rejection.rfind("covered: scan points block 16 of 256 columns (6.2%)", 0) == 0);
 }
+
+TEST_CASE("placeable: a flat plate below min_deformation is rejected") {
+  Fixture f;
+  test::setNumber(f.params, "min_deformation", 0.015);
+  SceneBuilder s;
+  const int flat =
+      s.plate({0, 0, 0.75}, Eigen::Vector3d::UnitX(), 0.7, Eigen::Vector3d::UnitY(), 0.7);
+  s.part(flat).deformation = 0.005;
+  const int dome =
+      s.plate({2, 0, 0.75}, Eigen::Vector3d::UnitX(), 0.7, Eigen::Vector3d::UnitY(), 0.7);
+  s.part(dome).deformation = 0.04;
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  const Hypothesis* top = find(hs, {flat});
+  REQUIRE(top);
+  CHECK(top->rejection == "deformation 0.005 below min_deformation 0.015");
+  const Hypothesis* canopy = find(hs, {dome});
+  REQUIRE(canopy);
+  CHECK(canopy->accepted());
+}

@@ -7,10 +7,12 @@
 
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/leg.h"
+#include "tests/recognizers/oracle_scene.h"
 #include "tests/recognizers/scene_builder.h"
 
 using Catch::Detail::Approx;
 using namespace fclass;
+using fclass::test::OracleScene;
 using fclass::test::SceneBuilder;
 
 namespace {
@@ -318,33 +320,6 @@ TEST_CASE("support_to_ground: a leg extended unseen ends on the seen surface abo
   REQUIRE(tops.size() == 4);
   for (const Eigen::Vector3d& t : tops) CHECK(t.z() == Approx(0.45 + t.y() * slope).margin(0.003));
 }
-
-namespace {
-
-/// A 64 × 48 pinhole range image (f = 50 px) from a sensor at object (0, −1.5, 0.3)
-/// looking along +y, every pixel at `depth` (m): a wall (depth 3.5: the space under the
-/// seat is seen through) or a board just in front of the chair (depth 1: all behind it
-/// is hidden). Sensor frame: x = object x, y = object −z, z = object y.
-struct OracleScene {
-  Scan scan;
-  Eigen::Isometry3d sensor_to_object = Eigen::Isometry3d::Identity();
-  explicit OracleScene(double depth) {
-    scan.width = 64;
-    scan.height = 48;
-    for (int v = 0; v < scan.height; ++v)
-      for (int u = 0; u < scan.width; ++u)
-        scan.points.push_back(Eigen::Vector3f(float((u - 31.5) / 50.0 * depth),
-                                              float((v - 23.5) / 50.0 * depth), float(depth)));
-    Eigen::Matrix3d R;
-    R.col(0) = Eigen::Vector3d::UnitX();
-    R.col(1) = -Eigen::Vector3d::UnitZ();
-    R.col(2) = Eigen::Vector3d::UnitY();
-    sensor_to_object.linear() = R;
-    sensor_to_object.translation() = Eigen::Vector3d(0, -1.5, 0.3);
-  }
-};
-
-}  // namespace
 
 TEST_CASE("support_to_ground: legs the sensor could not see, and a leg's place seen empty") {
   Fixture f;

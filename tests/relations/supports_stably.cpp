@@ -78,3 +78,30 @@ TEST_CASE("supports_stably: a column's unseen base, published as its footprint, 
   // 12 x 12 samples of the seat; the four in its corners lie outside the 0.25 m dodecagon
   CHECK(r.value == Approx(140.0 / 144));
 }
+
+TEST_CASE("supports_stably: a dome seen from one side is held at its fitted axis") {
+  test::SceneBuilder s;
+  // the near half of a 0.5 m canopy: its points' centroid lies 0.2 m toward the sensor
+  const int canopy =
+      s.plate({0, -0.2, 0.9}, Eigen::Vector3d::UnitX(), 1.0, Eigen::Vector3d::UnitY(), 0.5);
+  const int shaft = s.stick({0, 0, 0.1}, {0, 0, 0.9}, 0.02);
+  ParamSet params = ParamSet::defaults(supportsStablySpec().params);
+  test::setNumber(params, "min_support_fraction", 0.0);
+  test::setNumber(params, "max_centre_offset", 0.1);
+  const RelationImpl impl = supportsStablyImpl();
+  RelationResult r = impl.evaluate({s.scan, params, {{shaft}, {canopy}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason == "the single connection is 0.200 m from the supported centre (at most 0.100 m)");
+  // fitted by a sphere whose centre lies under the shaft, at the seen outline's edge
+  QuadricFit& q = s.part(canopy).quadric;
+  q.type = QuadricType::kSphere;
+  q.center = Eigen::Vector3d(0, 0, 0.4);
+  q.radius = 0.5;
+  r = impl.evaluate({s.scan, params, {{shaft}, {canopy}}});
+  CHECK(r.holds);
+  // a fitted centre far beyond the outline (an almost flat plate's huge sphere) is no
+  // evidence: the centroid again
+  q.center = Eigen::Vector3d(0, 1.5, -2);
+  r = impl.evaluate({s.scan, params, {{shaft}, {canopy}}});
+  CHECK_FALSE(r.holds);
+}
