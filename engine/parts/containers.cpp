@@ -17,6 +17,16 @@ bool isCurvedPlate(const PrimitivePart& p, int convexity) {
 /// crescent, which the elongation test calls a (bent) stick, so either kind qualifies.
 bool isConcaveSurface(const PrimitivePart& p) { return p.deformed && p.convexity == -1; }
 
+/// The outer wall: a convex curved plate, or a convex bent stick fitted by a cylinder or
+/// cone — the wall of a cup whose inside is a separate part is a band round its axis,
+/// long for its width where the elongation test looks, and still a wall.
+bool isOuterWall(const PrimitivePart& p) {
+  if (isCurvedPlate(p, 1)) return true;
+  const QuadricType t = p.quadric.type;
+  return p.kind == PartKind::kStick && p.deformed && p.convexity == 1 &&
+         (t == QuadricType::kCylinder || t == QuadricType::kCone);
+}
+
 bool axial(const QuadricFit& q) {
   return q.type == QuadricType::kCylinder || q.type == QuadricType::kCone;
 }
@@ -117,7 +127,7 @@ std::vector<Container> findContainers(const std::vector<PrimitivePart>& parts,
       const int io = flip ? r.b : r.a, ii = flip ? r.a : r.b;
       const PrimitivePart& outer = parts[io];
       const PrimitivePart& inner = parts[ii];
-      if (!isCurvedPlate(outer, 1) || !isConcaveSurface(inner)) continue;
+      if (!isOuterWall(outer) || !isConcaveSurface(inner)) continue;
       if (used.count(io) || used.count(ii)) continue;
       // The inner surface must lie inside the outer one.
       const QuadricFit& q = outer.quadric;

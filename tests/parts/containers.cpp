@@ -41,21 +41,38 @@ PrimitivePart part(const Rendered& r, int label, int id) {
   return p;
 }
 
+/// A cup without a handle, its outer wall (part 0) and inside (part 1) fitted, and their
+/// occlusion across the rim.
+struct OpenCup {
+  MugScene m;
+  Rendered r;
+  PrimitivePart outer, inner;
+  std::vector<PartRelation> rel;
+  OpenCup() {
+    m.handle = false;
+    r = render(m);
+    outer = part(r, kOuter, 0);
+    inner = part(r, kInner, 1);
+    rel = {relateParts(outer, inner, r.points, Connection::kOccluded, 40)};
+  }
+  std::vector<Container> containers() const {
+    return findContainers({outer, inner}, rel, r.points, nullptr);
+  }
+};
+
 }  // namespace
 
 TEST_CASE("a convex outer and a concave inner plate in occlusion form a container") {
-  MugScene m;
-  m.handle = false;
-  const Rendered r = render(m);
-  const PrimitivePart outer = part(r, kOuter, 0), inner = part(r, kInner, 1);
+  const OpenCup cup;
+  const MugScene& m = cup.m;
+  const Rendered& r = cup.r;
+  const PrimitivePart &outer = cup.outer, &inner = cup.inner;
   REQUIRE(outer.deformed);
   REQUIRE(inner.deformed);
   CHECK(outer.convexity == 1);
   CHECK(inner.convexity == -1);
   CHECK(outer.quadric.type == QuadricType::kCylinder);
-  const std::vector<PartRelation> rel = {
-      relateParts(outer, inner, r.points, Connection::kOccluded, 40)};
-  const std::vector<Container> c = findContainers({outer, inner}, rel, r.points, nullptr);
+  const std::vector<Container> c = cup.containers();
   REQUIRE(c.size() == 1);
   CHECK(c[0].parts == std::vector<int>{0, 1});
   CHECK(c[0].aperture_found);
@@ -70,6 +87,19 @@ TEST_CASE("a convex outer and a concave inner plate in occlusion form a containe
       relateParts(outer, inner, r.points, Connection::kDisconnected, 0)};
   const std::vector<Container> none = findContainers({outer, inner}, connected, r.points, nullptr);
   for (const Container& k : none) CHECK(k.parts.size() == 1);
+}
+
+TEST_CASE("an outer wall the elongation test calls a bent stick still holds the inside") {
+  OpenCup cup;
+  // the band of wall a high view leaves round the opening: long for its width
+  cup.outer.kind = PartKind::kStick;
+  const std::vector<Container> c = cup.containers();
+  REQUIRE(c.size() == 1);
+  CHECK(c[0].parts == std::vector<int>{0, 1});
+  CHECK(c[0].aperture_found);
+  // a straight stick (no curve round an axis) is no wall
+  cup.outer.deformed = false;
+  CHECK(cup.containers().empty());
 }
 
 TEST_CASE("a single upright cylinder is open when the sensor sees into it, closed with a lid") {
