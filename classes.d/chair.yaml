@@ -60,4 +60,8 @@ cues:
   - {from: seat, give: supported_surface, to: [support_to_ground]}
   - {from: seat, give: attachment, to: [back_support]}
 whole_object_tests:
-  - {test: room_for_sitter, parts: [seat, back_support, support_to_ground]}
+  # Stray returns block about 3 % of the columns over a seat (placeable's default bound);
+  # the back's noise strip, which the seat's own clearance allows for, lies outside this
+  # box, moved away from the back.
+  - {test: room_for_sitter, parts: [seat, back_support, support_to_ground],
+     params: {max_occupied_fraction: 0.03}}

@@ -85,6 +85,10 @@ TEST_CASE("the chair file says what the paper says a chair is") {
   CHECK(chair->relations[0].p_given_not_class == Approx(0.3));
   REQUIRE(chair->whole_object_tests.size() == 1);
   CHECK(chair->whole_object_tests[0].test == "room_for_sitter");
+  // stray returns block about 3 % of the columns over a seat; the sitter's room and its
+  // dimensions (ISO 7250 / ANSUR II) fill the rest from the test's defaults
+  CHECK(chair->whole_object_tests[0].params.number("max_occupied_fraction") == Approx(0.03));
+  CHECK(chair->whole_object_tests[0].params.number("sitter_width") == Approx(0.45));
   const fclass::DesignPatternSet* stg = lib.patternsFor("support_to_ground");
   REQUIRE(stg != nullptr);
   CHECK(stg->find("four_legs")->prior == Approx(0.45));
