@@ -22,7 +22,6 @@
 
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/recognizer_common.h"
-#include "engine/relations/free_space.h"
 #include "engine/relations/part_geometry.h"
 
 namespace fclass {
@@ -68,34 +67,54 @@ struct AxisShape {
 constexpr double kMaxSeenFree = 0.3;
 /// Samples of the length interval [seen, seen + unseen] the best grade is looked for at.
 constexpr int kLengthSamples = 32;
+/// Longest unseen continuation looked for (m): the tallest objects' axes (a patio
+/// umbrella's shaft, 2.5 m) are all seen over some of their length.
+constexpr double kMaxContinuation = 3.0;
 
 /// Where the axis through `end` along the unit `dir` goes on unseen: steps of the axis's
-/// thickness (at least 1 cm) while a box of that size around the step was not seen free,
-/// at most `limit` (m), inside `object` (the bounds of the object's parts) and never
-/// below the band removed with the floor. Stops after the first step holding scan
-/// points of another part (the axis meets it there). Returns the length gone on (m); 0
-/// without a space oracle.
+/// thickness (at least 1 cm) while at most kMaxSeenFree of a 3 x 3 layer of samples
+/// across the step's middle was seen free, at most `limit` (m), inside `object` (the
+/// bounds of the object's parts) and never below the band removed with the floor. Stops
+/// after the first step whose box holds scan points of another part (the axis meets it
+/// there). Returns the length gone on (m); 0 without a space oracle.
 double unseenContinuation(const RecognizerCall& call, const PrimitivePart& p,
                           const Eigen::Vector3d& end, const Eigen::Vector3d& dir, double width,
                           double limit, const Eigen::AlignedBox3d& object) {
   if (!call.space || limit <= 0) return 0;
   const double step = std::max(0.01, width);
-  Eigen::Matrix3d axes;
-  axes.col(2) = dir;
-  axes.col(0) = dir.unitOrthogonal();
-  axes.col(1) = dir.cross(axes.col(0));
+  const Eigen::Vector3d u = dir.unitOrthogonal(), v = dir.cross(u);
+  // Whether the step starting `gone` along the axis may go on: inside the object, above
+  // the floor's band, not seen free.
+  auto unseen = [&](double at) {
+    const Eigen::Vector3d centre = end + dir * (at + 0.5 * step);
+    if (!object.contains(centre)) return false;
+    if (centre.z() - 0.5 * step < call.scan.removedHeightAt(centre) + 0.01) return false;
+    int free = 0;
+    for (int a = -1; a <= 1; ++a)
+      for (int b = -1; b <= 1; ++b)
+        free += call.space->query(centre + (a * u + b * v) * (step / 3)) == SpaceState::kFree;
+    return free <= kMaxSeenFree * 9;
+  };
+  if (step > limit || !unseen(0)) return 0;  // most ends: seen where they stop
+  // One pass over the scan: the points of other parts in the corridor the steps cover,
+  // by their distance along the axis.
+  std::vector<double> others;
+  for (size_t i = 0; i < call.scan.points.size(); ++i) {
+    const int part = i < call.scan.point_part.size() ? call.scan.point_part[i] : -1;
+    if (part < 0 || part == p.id) continue;
+    const Eigen::Vector3d d = call.scan.points[i] - end;
+    const double t = d.dot(dir);
+    if (t < 0 || t > limit) continue;
+    if (std::abs(d.dot(u)) <= 0.5 * step && std::abs(d.dot(v)) <= 0.5 * step) others.push_back(t);
+  }
+  std::sort(others.begin(), others.end());
   double gone = 0;
-  while (gone + step <= limit) {
-    const Eigen::Vector3d centre = end + dir * (gone + 0.5 * step);
-    if (!object.contains(centre)) break;
-    if (centre.z() - 0.5 * step < call.scan.removedHeightAt(centre) + 0.01) break;
-    const VolumeCensus c =
-        censusBox(call.scan, call.space, centre, axes, Eigen::Vector3d(step, step, step), step / 3);
-    if (c.samples == 0 || c.freeFraction() > kMaxSeenFree) break;
+  while (gone + step <= limit && (gone == 0 || unseen(gone))) {
+    // another part's points in this step's box: the axis meets it here
+    const auto first = std::lower_bound(others.begin(), others.end(), gone);
+    const bool meets = first != others.end() && *first <= gone + step;
     gone += step;
-    bool other = false;
-    for (const auto& [part, n] : c.points_by_part) other |= part >= 0 && part != p.id && n > 0;
-    if (other) break;
+    if (meets) break;
   }
   return gone;
 }
@@ -134,7 +153,7 @@ std::vector<Hypothesis> proposeCentralAxis(const RecognizerCall& call) {
     if (p.kind == PartKind::kStick) {
       Eigen::Vector3d dir = a.axis.normalized();
       if (dir.z() < 0) dir = -dir;
-      const double room = std::max(0.0, length.upper() - a.length);
+      const double room = std::clamp(length.upper() - a.length, 0.0, kMaxContinuation);
       up = unseenContinuation(call, p, top, dir, a.thickness, room, object);
       down = unseenContinuation(call, p, lowerEnd(p), -dir, a.thickness, room - up, object);
       top += dir * up;

@@ -616,14 +616,34 @@ constexpr double kMaxOpenColumns = 0.1;
 /// Census of the column under surface `s` at `xy` (m), a leg's width wide, from just
 /// above the band removed with the floor to 2 cm under the surface; empty (no samples)
 /// where that leaves nothing.
-VolumeCensus columnUnder(const RecognizerCall& call, const Surface& s, const Eigen::Vector2d& xy) {
+/// `candidates`: the scan points (indices) that may lie in such a column (pointsUnder).
+VolumeCensus columnUnder(const RecognizerCall& call, const Surface& s, const Eigen::Vector2d& xy,
+                         const std::vector<int>& candidates) {
   const double z0 = call.scan.removedHeightAt(Eigen::Vector3d(xy.x(), xy.y(), 0)) + 0.01;
   const double z1 = s.shape.min_z - 0.02;
   if (z1 <= z0) return {};
-  return censusBox(call.scan, call.space, Eigen::Vector3d(xy.x(), xy.y(), 0.5 * (z0 + z1)),
-                   Eigen::Matrix3d::Identity(),
-                   Eigen::Vector3d(kHiddenColumnWidth, kHiddenColumnWidth, z1 - z0),
-                   kHiddenColumnWidth / 3);
+  return censusBoxAmong(call.scan, call.space, Eigen::Vector3d(xy.x(), xy.y(), 0.5 * (z0 + z1)),
+                        Eigen::Matrix3d::Identity(),
+                        Eigen::Vector3d(kHiddenColumnWidth, kHiddenColumnWidth, z1 - z0),
+                        kHiddenColumnWidth / 3, candidates);
+}
+
+/// The scan points under surface `s` (below its lowest point) whose xy lies within a
+/// column's width of the box round `places` (m): all a columnUnder there can hold.
+std::vector<int> pointsUnder(const RecognizerCall& call, const Surface& s,
+                             const std::vector<Eigen::Vector2d>& places) {
+  Eigen::AlignedBox2d box;
+  for (const Eigen::Vector2d& q : places) box.extend(q);
+  std::vector<int> out;
+  if (box.isEmpty()) return out;
+  const Eigen::Vector2d pad = Eigen::Vector2d::Constant(kHiddenColumnWidth);
+  box.extend(box.min() - pad);
+  box.extend(box.max() + pad);
+  for (size_t i = 0; i < call.scan.points.size(); ++i) {
+    const Eigen::Vector3d& q = call.scan.points[i];
+    if (q.z() <= s.shape.min_z && box.contains(q.head<2>())) out.push_back(int(i));
+  }
+  return out;
 }
 
 void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
@@ -672,12 +692,12 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
             if (q.z() <= groundGapAt(call, q)) contacts.push_back(q.head<2>());
           }
         // Furniture stands symmetrically: where the seen contacts do not hold the surface,
-        // the unseen half mirrors them through the centre of the surface's outline (a sofa's back
-        // edge its front, a desk's far panel end its near one), as hidden legs mirror the seen
-        // ones. A mirrored place counts when it lies under the surface (or overhangs it as
-        // much as its seen counterpart) and its column
-        // down to the ground was not seen free; the grade drops by half the share of
-        // contacts so inferred (DESIGN.md, "Evidence, not absence").
+        // the unseen half mirrors them through the centre of the surface's outline (a
+        // sofa's back edge its front, a desk's far panel end its near one), as hidden legs
+        // mirror the seen ones. A mirrored place counts when it lies under the surface (or
+        // overhangs it as much as its seen counterpart) and its column down to the ground
+        // was not seen free; the grade drops by half the share of contacts so inferred
+        // (DESIGN.md, "Evidence, not absence").
         std::vector<Eigen::Vector2d> seen = convexHull(contacts);
         const std::vector<Eigen::Vector2d> projection = groundProjection(call.scan, s.parts);
         const double min_fraction = pat.params.number("min_footprint_fraction");
@@ -688,6 +708,9 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
           const std::vector<Eigen::Vector2d> under = convexHull(projection);
           // the centre of the surface's outline, not of its seen points
           const Eigen::Vector2d centre = polygonCentroid(under);
+          std::vector<Eigen::Vector2d> places;
+          for (const Eigen::Vector2d& p : seen) places.push_back(2 * centre - p);
+          const std::vector<int> candidates = pointsUnder(call, s, places);
           int mirrored = 0;
           for (const Eigen::Vector2d& p : seen) {
             const Eigen::Vector2d xy = 2 * centre - p;
@@ -695,7 +718,7 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
             // mattress), within max_top_gap
             const double overhang = std::max(0.0, signedDistanceConvex(under, p));
             if (!insideConvex(under, xy, P.number("max_top_gap") + overhang)) continue;
-            const VolumeCensus c = columnUnder(call, s, xy);
+            const VolumeCensus c = columnUnder(call, s, xy, candidates);
             if (c.samples == 0 || c.freeFraction() > pat.params.number("max_seen_free_fraction"))
               continue;
             contacts.push_back(xy);
@@ -718,10 +741,11 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
         if (call.space && !(mirrored_alone.stable &&
                             mirrored_alone.centre_margin >= P.number("min_centre_margin"))) {
           const std::vector<Eigen::Vector2d> columns = groundProjection(call.scan, s.parts, 6);
+          const std::vector<int> candidates = pointsUnder(call, s, columns);
           std::vector<Eigen::Vector2d> unseen;
           int open = 0;
           for (const Eigen::Vector2d& xy : columns) {
-            const VolumeCensus c = columnUnder(call, s, xy);
+            const VolumeCensus c = columnUnder(call, s, xy, candidates);
             if (c.samples == 0) continue;
             if (c.freeFraction() > pat.params.number("max_seen_free_fraction"))
               ++open;

@@ -7,10 +7,13 @@
 
 namespace fclass {
 
-VolumeCensus censusBox(const SegmentedScan& scan, const SpaceOracle* space,
-                       const Eigen::Vector3d& center, const Eigen::Matrix3d& axes,
-                       const Eigen::Vector3d& extents, double step,
-                       const std::function<bool(const Eigen::Vector3d&)>& keep) {
+namespace {
+
+VolumeCensus census(const SegmentedScan& scan, const SpaceOracle* space,
+                    const Eigen::Vector3d& center, const Eigen::Matrix3d& axes,
+                    const Eigen::Vector3d& extents, double step,
+                    const std::function<bool(const Eigen::Vector3d&)>& keep,
+                    const std::vector<int>* candidates) {
   VolumeCensus c;
   if (!(extents.minCoeff() > 0)) return c;
   step = std::max(step, 1e-4);
@@ -23,7 +26,9 @@ VolumeCensus censusBox(const SegmentedScan& scan, const SpaceOracle* space,
   const Eigen::Vector3d half = extents / 2;
   const size_t cells = static_cast<size_t>(n[0]) * n[1] * n[2];
   std::vector<char> hit(cells, 0);
-  for (size_t i = 0; i < scan.points.size(); ++i) {
+  const size_t count = candidates ? candidates->size() : scan.points.size();
+  for (size_t at = 0; at < count; ++at) {
+    const size_t i = candidates ? size_t((*candidates)[at]) : at;
     const Eigen::Vector3d q = axes.transpose() * (scan.points[i] - center);
     if (std::abs(q.x()) > half.x() || std::abs(q.y()) > half.y() || std::abs(q.z()) > half.z())
       continue;
@@ -62,6 +67,22 @@ VolumeCensus censusBox(const SegmentedScan& scan, const SpaceOracle* space,
       c.blocked_columns += blocked ? 1 : 0;
     }
   return c;
+}
+
+}  // namespace
+
+VolumeCensus censusBox(const SegmentedScan& scan, const SpaceOracle* space,
+                       const Eigen::Vector3d& center, const Eigen::Matrix3d& axes,
+                       const Eigen::Vector3d& extents, double step,
+                       const std::function<bool(const Eigen::Vector3d&)>& keep) {
+  return census(scan, space, center, axes, extents, step, keep, nullptr);
+}
+
+VolumeCensus censusBoxAmong(const SegmentedScan& scan, const SpaceOracle* space,
+                            const Eigen::Vector3d& center, const Eigen::Matrix3d& axes,
+                            const Eigen::Vector3d& extents, double step,
+                            const std::vector<int>& candidates) {
+  return census(scan, space, center, axes, extents, step, nullptr, &candidates);
 }
 
 double clearanceGrade(const VolumeCensus& c, double max_blocked_fraction) {

@@ -45,6 +45,14 @@ VolumeCensus censusBox(const SegmentedScan& scan, const SpaceOracle* space,
                        const Eigen::Vector3d& extents, double step,
                        const std::function<bool(const Eigen::Vector3d&)>& keep = nullptr);
 
+/// censusBox counting only the scan points `candidates` (indices into scan.points) as
+/// the ones that may lie inside: for many small boxes in one region, gather that
+/// region's points once.
+VolumeCensus censusBoxAmong(const SegmentedScan& scan, const SpaceOracle* space,
+                            const Eigen::Vector3d& center, const Eigen::Matrix3d& axes,
+                            const Eigen::Vector3d& extents, double step,
+                            const std::vector<int>& candidates);
+
 /// The grade of a volume that must be free: 0 when more than `max_blocked_fraction` of
 /// its columns are blocked by scan points, else 1 − 0.5 × unknown fraction (space that
 /// could not be seen halves the confidence at most; it never fails the test).
