@@ -1,6 +1,6 @@
 // Cutting a level face out of a region that also holds what hangs below it: a moulded
 // seat flowing into its legs, a tabletop rounding into its apron, a cushion into the
-// front of a sofa's base. The bend is smooth, so region growing cannot stop at it, and
+// front of an upholstered base. The bend is smooth, so region growing cannot stop at it, and
 // the merged part is neither the surface nor the support it holds.
 #pragma once
 

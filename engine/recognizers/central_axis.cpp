@@ -5,16 +5,15 @@
 // stick with deformation ≤ max_deformation, and every plate fitted by a cylinder or cone
 // at least three diameters long (a body of revolution seen from one side).
 // Measured and graded: length, thickness (diameter), tilt (angle between the axis and
-// up, [0, 90] deg). A stick's seen length is a lower bound where the view cut it short
-// (DESIGN.md, "Evidence, not absence": a shaft under a canopy): beyond each end the axis
-// goes on while the space oracle did not see its stretch free (at most kMaxSeenFree of
-// each step), up to the first other part it runs into, the ground, or the length
-// distribution's upper bound. The length graded is the best within [seen, seen +
-// unseen], and the share of it not seen lowers the grade by half.
-// Cues read: none. Cues written: attachment (the axis part, point = its centroid,
-// direction = its axis, value = its length) and, when the axis went on unseen above
-// its seen top, support_top (the point where it then ends: what a relation measures a
-// supported part against).
+// up, [0, 90] deg). A straight stick's seen length is a lower bound where the view cut it
+// short (DESIGN.md, "Evidence, not absence": a shaft under a canopy): beyond each end the
+// axis goes on while the space oracle did not see its stretch free (at most kMaxSeenFree
+// of each step), up to the first other part it runs into, the ground, the bounds of the
+// object's parts, or the length distribution's upper bound. The length graded is the best within
+// [seen, seen + unseen], and the share of it not seen lowers the grade by half. Cues read: none.
+// Cues written: attachment (the axis part, point = its centroid, direction = its axis, value = its
+// length) and, when the axis went on unseen above its seen top, support_top (the point where it
+// then ends: what a relation measures a supported part against).
 #include "engine/recognizers/central_axis.h"
 
 #include <algorithm>
@@ -67,8 +66,8 @@ struct AxisShape {
 constexpr double kMaxSeenFree = 0.3;
 /// Samples of the length interval [seen, seen + unseen] the best grade is looked for at.
 constexpr int kLengthSamples = 32;
-/// Longest unseen continuation looked for (m): the tallest objects' axes (a patio
-/// umbrella's shaft, 2.5 m) are all seen over some of their length.
+/// Longest unseen continuation looked for (m): the tallest axes the classes describe
+/// (a 2.5 m pole under a patio canopy) are all seen over some of their length.
 constexpr double kMaxContinuation = 3.0;
 
 /// Where the axis through `end` along the unit `dir` goes on unseen: steps of the axis's
@@ -150,12 +149,16 @@ std::vector<Hypothesis> proposeCentralAxis(const RecognizerCall& call) {
     const Distribution& length = P.distribution("length");
     double up = 0, down = 0;
     Eigen::Vector3d top = upperEnd(p);
-    if (p.kind == PartKind::kStick) {
-      Eigen::Vector3d dir = a.axis.normalized();
+    if (p.kind == PartKind::kStick && !p.deformed) {
+      // A straight stick's ends are where its box ends along its axis (not the higher
+      // and lower of its points: a level stick has no higher end).
+      Eigen::Vector3d dir = p.axes.col(0).normalized();
       if (dir.z() < 0) dir = -dir;
+      const Eigen::Vector3d half = dir * (0.5 * p.extents(0));
+      top = p.box_center + half;
       const double room = std::clamp(length.upper() - a.length, 0.0, kMaxContinuation);
       up = unseenContinuation(call, p, top, dir, a.thickness, room, object);
-      down = unseenContinuation(call, p, lowerEnd(p), -dir, a.thickness, room - up, object);
+      down = unseenContinuation(call, p, p.box_center - half, -dir, a.thickness, room - up, object);
       top += dir * up;
     }
     double best = a.length;

@@ -135,11 +135,12 @@ ComponentSpec supportToGroundSpec() {
        {ParamSpec::number("min_footprint_fraction", 0.5, 0.0, 1.0,
                           "smallest fraction of the supported part's ground projection covered "
                           "by the body's footprint"),
-        ParamSpec::number("max_seen_free_fraction", 0.3, 0.0, 1.0,
-                          "a seen contact mirrored through the supported part's centre "
-                          "(the unseen half of a symmetric body: a sofa's back edge, a far "
-                          "panel end) counts when the sensor saw at most this much of its "
-                          "column down to the ground free")}},
+        ParamSpec::number(
+            "max_seen_free_fraction", 0.3, 0.0, 1.0,
+            "a seen contact mirrored through the supported part's centre "
+            "(the unseen half of a symmetric body: an upholstered base's back edge, a far "
+            "panel end) counts when the sensor saw at most this much of its "
+            "column down to the ground free")}},
   };
   s.cues_read = {cues::kSupportedSurface};
   s.cues_written = {cues::kSupportTop, cues::kSupportFootprint};
@@ -605,12 +606,17 @@ constexpr double kMaxLevelFaceFraction = 0.5;
 /// second extent (its width: a long upright panel is not level): tan 20 deg, the
 /// seat-tilt spread of the furniture classes.
 constexpr double kLevelHeightRatio = 0.36;
+/// A grounded part of a body holds the surface only if it rises to at least this
+/// fraction of the surface's lowest height: legs, panels, an upholstered base do, and so
+/// do the lower pieces of a leg the segmentation cut; a part lying on the floor rises
+/// only its own thickness, a few cm (a quarter of a seat's height is 10 cm or more).
+constexpr double kMinRiseFraction = 0.25;
 /// Side (m) of the column tested under a mirrored contact, where the body may stand
 /// unseen: a leg's width, as for a hidden leg's column.
 constexpr double kHiddenColumnWidth = 0.04;
 /// A body seen open underneath (more than this fraction of the columns under the surface
 /// seen free: the floor seen between legs) stands only where it is seen or mirrored; a
-/// closed one (a sofa's base, a plinth) also where the sensor could not see.
+/// closed one (an upholstered base, a plinth) also where the sensor could not see.
 constexpr double kMaxOpenColumns = 0.1;
 
 /// Census of the column under surface `s` at `xy` (m), a leg's width wide, from just
@@ -661,7 +667,10 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
       std::vector<int> grounded;
       for (int id : body) {
         const PrimitivePart& p = call.scan.parts[id];
-        if (p.min_z <= groundGapAt(call, p)) grounded.push_back(id);
+        // ... and rise toward it: a part lying on the floor (a stick that touches a leg,
+        // a rug) carries nothing up, and its points along the floor are no footprint.
+        if (p.min_z <= groundGapAt(call, p) && p.max_z >= kMinRiseFraction * s.shape.min_z)
+          grounded.push_back(id);
         const bool level = p.max_z - p.min_z <= kLevelHeightRatio * p.extents(1);
         if (b.ok() && level)
           b.require(p.area < kMaxLevelFaceFraction * s.shape.area,
@@ -693,7 +702,7 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
           }
         // Furniture stands symmetrically: where the seen contacts do not hold the surface,
         // the unseen half mirrors them through the centre of the surface's outline (a
-        // sofa's back edge its front, a desk's far panel end its near one), as hidden legs
+        // upholstered base's back edge its front, a far panel end its near one), as hidden legs
         // mirror the seen ones. A mirrored place counts when it lies under the surface (or
         // overhangs it as much as its seen counterpart) and its column down to the ground
         // was not seen free; the grade drops by half the share of contacts so inferred
@@ -731,8 +740,8 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
                      "the body stands unseen on too many mirrored contacts");
         }
         // A body closed underneath (at most kMaxOpenColumns of the columns under the
-        // surface seen free: a sofa's base, a plinth, a bed's frame) may stand anywhere
-        // under it the sensor could not see down to; a body the floor was seen through
+        // surface seen free: an upholstered base, a plinth, a frame under a mattress) may stand
+        // anywhere under it the sensor could not see down to; a body the floor was seen through
         // (legs, a frame) stands only where it was seen or mirrored. The grade drops by
         // half the share of the surface so taken.
         std::vector<Eigen::Vector2d> hull = convexHull(contacts);

@@ -41,7 +41,7 @@ namespace {
 /// to body_clearance; with a back, the box is moved away from the back by 15% of the
 /// seat's depth and shortened as much. It is one sitter's room, at most sitter_width
 /// across and sitter_depth deep (without a back: sitter_width both ways), about its
-/// centre: the arms beside an armchair's seat and the other places of a sofa or bench
+/// centre: the arms beside an upholstered seat and the other places of a long seat
 /// are not where that sitter sits. Leg room (only with a back, which defines the
 /// front): a box in front of the front edge, leg_room deep, 60% of the seat's width
 /// wide, from 10 cm above the ground to 5 cm under the seat. Each fails when scan points

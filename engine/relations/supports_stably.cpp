@@ -35,10 +35,15 @@ ComponentSpec supportsStablySpec() {
 
 namespace {
 
+/// A supported part is held at its fitted axis only if the fitted radius is at most this
+/// many times its largest extent (a dome seen from the side: about 0.7-1).
+constexpr double kMaxRoundRadiusRatio = 2.0;
+
 /// The centre the support must hold: the supported parts' centroid — or, for one part
 /// fitted by a sphere or by a cone or cylinder whose axis is within 30 deg of up, the
-/// point of its fitted axis (xy) when that lies over the part's outline (within a
-/// quarter of the fitted radius). One view sees mostly the near side of a dome or a
+/// point of its fitted axis (xy, m) when the radius is at most kMaxRoundRadiusRatio of
+/// the part's size and the axis lies over the part's outline (within a quarter of the
+/// fitted radius). One view sees mostly the near side of a dome or a
 /// drum, so its points crowd toward the sensor; its axis stays where the surface's
 /// centre is.
 Eigen::Vector2d heldCentre(const SegmentedScan& scan, const std::vector<int>& supported,
@@ -48,7 +53,11 @@ Eigen::Vector2d heldCentre(const SegmentedScan& scan, const std::vector<int>& su
   const bool round = q.type == QuadricType::kSphere ||
                      ((q.type == QuadricType::kCone || q.type == QuadricType::kCylinder) &&
                       std::abs(q.axis.normalized().z()) >= std::cos(M_PI / 6));
-  if (!round) return held.centroid.head<2>();
+  // A dome or a drum is about as wide as its radius; a nearly flat plate's huge fitted
+  // sphere (up to 8 extents, quadric_fit.h) says nothing about where its centre is.
+  const PrimitivePart& part = scan.parts.at(supported.front());
+  if (!round || !(q.radius <= kMaxRoundRadiusRatio * part.extents(0)))
+    return held.centroid.head<2>();
   const Eigen::Vector2d axis = q.center.head<2>();
   // The seen outline of a dome seen from the side ends about at its apex: a quarter of
   // the radius beyond it is still over the part.

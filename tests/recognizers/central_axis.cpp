@@ -44,14 +44,29 @@ TEST_CASE("central_axis: straight and bent sticks under their own patterns") {
   CHECK(centralAxisImpl().estimateCount(call) == Approx(3));
 }
 
-TEST_CASE("central_axis: a shaft hidden under a canopy goes on up to it, seen short it does not") {
-  const ComponentSpec spec = centralAxisSpec();
+namespace {
+
+/// Straight sticks graded for a length of 0.6-2.4 m (0.4-3 m at all), in a scene seen
+/// from where OracleScene's sensor is.
+struct LongAxis {
+  ComponentSpec spec = centralAxisSpec();
   ParamSet params = ParamSet::defaults(spec.params);
-  test::setDistribution(params, "length",
-                        Distribution::trapezoid(0.4, 0.6, 2.4, 3.0, Dimension::kLength));
-  const DesignPattern straight = test::pattern("straight_stick", "straight_stick", 1.0, {});
+  DesignPattern straight = test::pattern("straight_stick", "straight_stick", 1.0, {});
   SceneBuilder s;
-  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  LongAxis() {
+    test::setDistribution(params, "length",
+                          Distribution::trapezoid(0.4, 0.6, 2.4, 3.0, Dimension::kLength));
+    s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("central_axis: a shaft hidden under a canopy goes on up to it, seen short it does not") {
+  LongAxis f;
+  const ParamSet& params = f.params;
+  const DesignPattern& straight = f.straight;
+  SceneBuilder& s = f.s;
   // 0.2 m of a shaft seen below a canopy at 0.8 m
   const int shaft = s.stick({0, 0, 0.05}, {0, 0, 0.25}, 0.02);
   s.plate({0, 0, 0.8}, Eigen::Vector3d::UnitX(), 1.0, Eigen::Vector3d::UnitY(), 1.0);
@@ -89,4 +104,21 @@ TEST_CASE("central_axis: a shaft hidden under a canopy goes on up to it, seen sh
     if (c.id == cues::kSupportTop) top = &c;
   REQUIRE(top);
   CHECK(top->point.z() == Approx(0.25 + 0.54));
+}
+
+TEST_CASE("central_axis: a level stick goes on beyond its ends, never back through itself") {
+  LongAxis f;
+  SceneBuilder& s = f.s;
+  // 0.2 m of a level rod, and a plate whose ends bound the object 0.3 m beyond each end
+  s.stick({-0.1, 0, 0.3}, {0.1, 0, 0.3}, 0.02);
+  s.plate({0, 0.3, 0.3}, Eigen::Vector3d::UnitX(), 0.8, Eigen::Vector3d::UnitZ(), 0.2);
+  const OracleScene board(1.0);
+  const SpaceOracle behind(board.scan, board.sensor_to_object);
+  CueSet none;
+  RecognizerCall call{s.scan, f.params, {&f.straight}, none, &behind};
+  const std::vector<Hypothesis> hs = centralAxisImpl().propose(call);
+  REQUIRE(hs.size() == 1);
+  // at most the 0.3 m the bounds leave on each side, in 2 cm steps
+  CHECK(hs[0].measurements.at("length_unseen") <= 0.6 + 1e-9);
+  CHECK(hs[0].measurements.at("length_unseen") >= 0.5);
 }

@@ -591,6 +591,15 @@ TEST_CASE("support_to_ground: a body stands on what reaches the ground, not on a
   CHECK(hs[0].primitives == legs);
   CHECK(!hs[0].accepted());
   CHECK(hs[0].rejection.rfind("unstable: ", 0) == 0);
+  // a stick lying on the floor against a rear leg joins the body but carries nothing up:
+  // its points along the floor are no footprint
+  const int floor_stick = s.stick({0.17, 0.2, 0.01}, {0.17, -0.4, 0.01}, 0.02);
+  s.relate(legs[1], floor_stick, Connection::kConnected);
+  hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].measurements.at("body_parts") == 5);
+  CHECK(!hs[0].accepted());
+  CHECK(hs[0].rejection.rfind("unstable: ", 0) == 0);
   // the box's top rests on the seat, which is no support of it
   hs = f.run(s.scan, surfaceCue(box_top, 0.65));
   REQUIRE(hs.size() == 1);

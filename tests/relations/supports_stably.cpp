@@ -99,9 +99,15 @@ TEST_CASE("supports_stably: a dome seen from one side is held at its fitted axis
   q.radius = 0.5;
   r = impl.evaluate({s.scan, params, {{shaft}, {canopy}}});
   CHECK(r.holds);
-  // a fitted centre far beyond the outline (an almost flat plate's huge sphere) is no
-  // evidence: the centroid again
+  // a fitted centre far beyond the outline is no evidence: the centroid again
   q.center = Eigen::Vector3d(0, 1.5, -2);
   r = impl.evaluate({s.scan, params, {{shaft}, {canopy}}});
   CHECK_FALSE(r.holds);
+  // nor is an almost flat plate's huge sphere, whatever its centre: a radius of 8 m over
+  // a 1 m plate would excuse a centre 2 m beyond it
+  q.center = Eigen::Vector3d(0, 0, -7.1);
+  q.radius = 8.0;
+  r = impl.evaluate({s.scan, params, {{shaft}, {canopy}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason == "the single connection is 0.200 m from the supported centre (at most 0.100 m)");
 }
