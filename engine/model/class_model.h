@@ -53,7 +53,11 @@ struct WholeObjectTestModel {
 };
 
 struct ClassModel {
-  std::string name;              ///< the class name from the file, e.g. "bench"
+  std::string name;  ///< the class name from the file (`class:`)
+  /// One of several functional descriptions of the same class, e.g. a seat for several
+  /// people beside the one-person seat; empty for the class's main description. Results
+  /// report `name`; the variant says which description was verified.
+  std::string variant;
   std::string primary_function;  ///< e.g. "sittability"
   std::string description;
   double prior = 0.1;            ///< P(R+)
@@ -65,6 +69,10 @@ struct ClassModel {
   SourceLocation where;  ///< the file and the position of `class:`
 
   const PartModel* part(const std::string& part_name) const;
+  /// "name" or "name/variant": unique in a library.
+  std::string id() const { return variant.empty() ? name : name + "/" + variant; }
+  /// True when `only` is empty or names this class (every variant) or this id.
+  bool selectedBy(const std::vector<std::string>& only) const;
 };
 
 }  // namespace fclass

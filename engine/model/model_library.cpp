@@ -23,6 +23,11 @@ const PartModel* ClassModel::part(const std::string& part_name) const {
   return nullptr;
 }
 
+bool ClassModel::selectedBy(const std::vector<std::string>& only) const {
+  return only.empty() || std::find(only.begin(), only.end(), name) != only.end() ||
+         (!variant.empty() && std::find(only.begin(), only.end(), id()) != only.end());
+}
+
 const DesignPattern* DesignPatternSet::find(const std::string& name) const {
   for (const DesignPattern& p : patterns)
     if (p.name == name) return &p;
@@ -35,9 +40,11 @@ std::vector<std::string> DesignPatternSet::names() const {
   return out;
 }
 
-const ClassModel* ModelLibrary::findClass(const std::string& name) const {
+const ClassModel* ModelLibrary::findClass(const std::string& id) const {
   for (const ClassModel& c : classes)
-    if (c.name == name) return &c;
+    if (c.id() == id) return &c;
+  for (const ClassModel& c : classes)
+    if (c.name == id) return &c;
   return nullptr;
 }
 
@@ -51,7 +58,7 @@ namespace {
 constexpr int kFormatVersion = 1;
 
 std::string classLabel(const ClassModel& model) {
-  return model.name.empty() ? std::string("this class") : "class '" + model.name + "'";
+  return model.name.empty() ? std::string("this class") : "class '" + model.id() + "'";
 }
 
 /// A reference from a class part to a design pattern, checked once all files are read.
@@ -115,7 +122,7 @@ class Loader {
       const ClassModel& model = library_.classes[ref.class_index];
       auto it = library_.patterns.find(ref.recognizer);
       if (it == library_.patterns.end()) {
-        if (!missing_sets_reported_.insert(ref.recognizer + "@" + model.name + ref.part).second)
+        if (!missing_sets_reported_.insert(ref.recognizer + "@" + model.id() + ref.part).second)
           continue;
         diagnostics_.push_back({ref.where, ref.path,
                                 "part '" + ref.part + "' uses recognizer '" + ref.recognizer +
@@ -145,7 +152,7 @@ class Loader {
                               std::make_tuple(rank(b), b.where.line, b.where.column);
                      });
     std::sort(library_.classes.begin(), library_.classes.end(),
-              [](const ClassModel& a, const ClassModel& b) { return a.name < b.name; });
+              [](const ClassModel& a, const ClassModel& b) { return a.id() < b.id(); });
     return std::move(library_);
   }
 
@@ -153,23 +160,31 @@ class Loader {
   void readClass(YamlReader& r, const YAML::Node& root) {
     std::optional<YamlFields> top =
         r.mapping(root, "",
-                  {"format_version", "class", "primary_function", "description", "prior",
+                  {"format_version", "class", "variant", "primary_function", "description", "prior",
                    "threshold", "parts", "relations", "cues", "whole_object_tests"},
                   {"format_version", "class", "prior", "parts"});
     if (!top) return;
     checkFormatVersion(r, *top);
     ClassModel model;
     model.where = r.at(root);
+    const YamlField* variant = top->get("variant");
+    if (variant)
+      if (std::optional<std::string> v = r.identifier(variant->value, "variant"))
+        model.variant = *v;
     if (const YamlField* f = top->get("class")) {
       if (std::optional<std::string> name = r.identifier(f->value, "class")) {
         model.name = *name;
         model.where = r.at(f->value);
-        auto seen = class_locations_.find(model.name);
+        const YamlField& at = variant ? *variant : *f;
+        const std::string what =
+            model.variant.empty() ? "class '" + model.name + "'"
+                                  : "variant '" + model.variant + "' of class '" + model.name + "'";
+        auto seen = class_locations_.find(model.id());
         if (seen != class_locations_.end()) {
-          r.error(f->value, "class",
-                  "class '" + model.name + "' is also defined at " + seen->second.str());
+          r.error(at.value, variant ? "variant" : "class",
+                  what + " is also defined at " + seen->second.str());
         } else {
-          class_locations_[model.name] = model.where;
+          class_locations_[model.id()] = model.where;
         }
       }
     }
@@ -645,7 +660,7 @@ std::vector<Diagnostic> unimplementedComponents(const ClassModel& model, const C
     if (spec && !spec->implemented)
       out.push_back({where, what,
                      std::string(componentKindName(kind)) + " '" + id +
-                         "' is declared but not implemented in this build; class '" + model.name +
+                         "' is declared but not implemented in this build; class '" + model.id() +
                          "' cannot run"});
   };
   for (const PartModel& p : model.parts)

@@ -13,10 +13,12 @@ namespace fclass {
 
 /// Everything the interpreter knows after loading: classes and pattern sets.
 struct ModelLibrary {
-  std::vector<ClassModel> classes;                   ///< sorted by name
+  std::vector<ClassModel> classes;                   ///< sorted by id ("name/variant")
   std::map<std::string, DesignPatternSet> patterns;  ///< by generic part id
 
-  const ClassModel* findClass(const std::string& name) const;
+  /// The class of this id ("name/variant"), else the first class of this name (its main
+  /// description sorts first); null when none.
+  const ClassModel* findClass(const std::string& id) const;
   const DesignPatternSet* patternsFor(const std::string& generic_part) const;
 };
 

@@ -193,6 +193,12 @@ std::string classFileSchema(const Catalog& catalog) {
   s["properties"] = {
       {"format_version", {{"const", 1}}},
       {"class", identifier()},
+      {"variant",
+       {{"type", "string"},
+        {"pattern", kIdentifierPattern},
+        {"description",
+         "one of several functional descriptions of the class (e.g. a seat for several "
+         "people beside the one-person seat); results report the class and this variant"}}},
       {"primary_function", {{"type", "string"}}},
       {"description", {{"type", "string"}}},
       {"prior", probability("P(R+): prior probability that an imaged object is of this class")},

@@ -78,12 +78,21 @@ std::string pageStart(const std::string& title) {
          htmlEscape(title) + "</title>\n<style>\n" + kStyle + "</style>\n</head>\n<body>\n";
 }
 
-/// The line's entry in "classes" for `name`, or null.
+/// The line's entry in "classes" for class `name`: of its variants (entries of the same
+/// class), the one the line's "variant" names when it is the classification, else the
+/// accepted one, else the first; null when there is none.
 const nlohmann::json* classEntry(const nlohmann::json& line, const std::string& name) {
   if (!line.contains("classes")) return nullptr;
-  for (const nlohmann::json& c : line["classes"])
-    if (c.value("class", "") == name) return &c;
-  return nullptr;
+  const bool classified = line.value("classification", "") == name;
+  const nlohmann::json* first = nullptr;
+  const nlohmann::json* accepted = nullptr;
+  for (const nlohmann::json& c : line["classes"]) {
+    if (c.value("class", "") != name) continue;
+    if (classified && c.value("variant", "") == line.value("variant", "")) return &c;
+    if (!first) first = &c;
+    if (!accepted && c.value("verdict", "") == "accepted") accepted = &c;
+  }
+  return accepted ? accepted : first;
 }
 
 std::string gradeOfClassification(const nlohmann::json& line) {

@@ -1,5 +1,6 @@
 #include "engine/report/classification_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -45,11 +46,12 @@ nlohmann::json assignedPartsToJson(const ClassResult& r, const SegmentedScan* la
 }
 
 nlohmann::json classResultToJson(const ClassResult& r) {
-  nlohmann::json j = {{"class", r.class_name},
-                      {"verdict", verdictName(r.verdict)},
-                      {"grade", roundForJson(r.grade)},
-                      {"posterior", roundForJson(r.posterior)},
-                      {"threshold", roundForJson(r.threshold)}};
+  nlohmann::json j = {{"class", r.class_name}};
+  if (!r.variant.empty()) j["variant"] = r.variant;
+  j.update({{"verdict", verdictName(r.verdict)},
+            {"grade", roundForJson(r.grade)},
+            {"posterior", roundForJson(r.posterior)},
+            {"threshold", roundForJson(r.threshold)}});
   j["parts"] = assignedPartsToJson(r);
   j["explored_order"] = r.explored_order;
   if (r.verdict != Verdict::kAccepted) j["reason"] = r.reason;
@@ -61,10 +63,11 @@ nlohmann::json classificationToJson(const Classification& c, const SegmentedScan
   nlohmann::json j;
   j["scan"] = seg.source;
   j["classification"] = c.best.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.best);
+  if (!c.best_variant.empty()) j["variant"] = c.best_variant;
   double grade = 0;
   nlohmann::json classes = nlohmann::json::array();
   for (const ClassResult& r : c.classes) {
-    if (r.class_name == c.best) grade = r.grade;
+    if (c.isBest(r)) grade = r.grade;
     classes.push_back(classResultToJson(r));
   }
   j["grade"] = roundForJson(grade);
@@ -91,7 +94,7 @@ nlohmann::json traceToJson(const Classification& c) {
                        {"posterior", roundForJson(s.posterior)},
                        {"utility", roundForJson(s.utility)},
                        {"outcome", s.outcome}});
-    j[r.class_name] = {
+    j[r.id()] = {
         {"verdict", verdictName(r.verdict)}, {"steps", steps}, {"truncated", r.trace_truncated}};
   }
   return j;
@@ -102,9 +105,11 @@ std::string traceToDot(const Classification& c) {
   int node = 0;
   for (const ClassResult& r : c.classes) {
     const std::string root = "n" + std::to_string(node++);
-    out += "  subgraph cluster_" + r.class_name + " {\n    label=\"" + r.class_name + ": " +
+    std::string cluster = r.id();
+    std::replace(cluster.begin(), cluster.end(), '/', '_');  // DOT ids: letters, digits, _
+    out += "  subgraph cluster_" + cluster + " {\n    label=\"" + r.id() + ": " +
            verdictName(r.verdict) + "\";\n";
-    out += "    " + root + " [label=\"" + r.class_name + "\", shape=ellipse];\n";
+    out += "    " + root + " [label=\"" + r.id() + "\", shape=ellipse];\n";
     std::vector<std::string> stack = {root};  // parent at each depth
     for (const TraceStep& s : r.trace) {
       const std::string id = "n" + std::to_string(node++);

@@ -18,9 +18,10 @@ std::string classificationTable(const Classification& c, const SegmentedScan& se
     out += "classification: none of the known classes\n\n";
   } else {
     for (const ClassResult& r : c.classes)
-      if (r.class_name == c.best) {
-        std::snprintf(buf, sizeof buf, "classification: %s (grade %.2f)\n\n", c.best.c_str(),
-                      r.grade);
+      if (c.isBest(r)) {
+        const std::string kind = c.best_variant.empty() ? "" : " (" + c.best_variant + ")";
+        std::snprintf(buf, sizeof buf, "classification: %s%s (grade %.2f)\n\n", c.best.c_str(),
+                      kind.c_str(), r.grade);
         out += buf;
       }
   }
@@ -49,7 +50,7 @@ std::string classificationTable(const Classification& c, const SegmentedScan& se
     } else {
       detail = r.reason;
     }
-    std::snprintf(buf, sizeof buf, "%-12s %-9s %5.2f %6.3f  ", r.class_name.c_str(),
+    std::snprintf(buf, sizeof buf, "%-12s %-9s %5.2f %6.3f  ", r.id().c_str(),
                   verdictName(r.verdict), r.grade, r.posterior);
     out += buf + detail + "\n";
   }

@@ -8,7 +8,7 @@ std::string traceToTree(const Classification& c) {
   std::string out;
   char line[512];
   for (const ClassResult& r : c.classes) {
-    std::snprintf(line, sizeof line, "%s: %s (grade %.2f)\n", r.class_name.c_str(),
+    std::snprintf(line, sizeof line, "%s: %s (grade %.2f)\n", r.id().c_str(),
                   verdictName(r.verdict), r.grade);
     out += line;
     for (const TraceStep& s : r.trace) {

@@ -14,7 +14,7 @@ std::vector<ClassIndexEntry> indexClasses(const ModelLibrary& library, const Seg
   std::vector<ClassIndexEntry> out;
   const CueSet no_cues;
   for (const ClassModel& model : library.classes) {
-    if (!only.empty() && std::find(only.begin(), only.end(), model.name) == only.end()) continue;
+    if (!model.selectedBy(only)) continue;
     ClassIndexEntry e;
     e.model = &model;
     e.max_parts = static_cast<int>(model.parts.size());

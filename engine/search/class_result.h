@@ -67,6 +67,7 @@ struct TraceStep {
 
 struct ClassResult {
   std::string class_name;
+  std::string variant;  ///< the class file's variant ("" for the main description)
   Verdict verdict = Verdict::kRejected;
   double grade = 0;                         ///< the best leaf grade found, [0, 1]
   double posterior = 0;                     ///< P+ of the accepted (or best) mapping
@@ -77,6 +78,9 @@ struct ClassResult {
   SearchStats stats;
   std::vector<TraceStep> trace;
   bool trace_truncated = false;
+
+  /// "class_name" or "class_name/variant", as ClassModel::id().
+  std::string id() const { return variant.empty() ? class_name : class_name + "/" + variant; }
 };
 
 }  // namespace fclass

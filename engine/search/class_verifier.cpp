@@ -57,6 +57,7 @@ class Verifier {
       relation_parts_.push_back(idx);
     }
     result_.class_name = model.name;
+    result_.variant = model.variant;
     result_.threshold = model.threshold;
     stack_.emplace_back();  // the root: nothing mapped
   }

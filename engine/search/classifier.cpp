@@ -36,6 +36,7 @@ bool outranks(const Rank& rank, const std::string& name, const Rank& best,
 ClassResult skippedByIndex(const ClassIndexEntry& e) {
   ClassResult r;
   r.class_name = e.model->name;
+  r.variant = e.model->variant;
   r.threshold = e.model->threshold;
   r.verdict = Verdict::kRejected;
   r.reason = e.impossible;
@@ -75,17 +76,17 @@ std::vector<ClassResult> interleave(const std::vector<const ClassIndexEntry*>& e
     results[next] = running[next].result();
     if (results[next].verdict != Verdict::kAccepted) continue;
     const Rank rank = rankOf(results[next], *entries[next]);
-    if (best && !outranks(rank, entries[next]->model->name, best_rank, best->model->name)) continue;
+    if (best && !outranks(rank, entries[next]->model->id(), best_rank, best->model->id())) continue;
     best = entries[next];
     best_rank = rank;
     for (size_t i = 0; i < entries.size(); ++i) {
-      if (done[i] || outranks(bestPossibleRank(*entries[i]), entries[i]->model->name, best_rank,
-                              best->model->name))
+      if (done[i] || outranks(bestPossibleRank(*entries[i]), entries[i]->model->id(), best_rank,
+                              best->model->id()))
         continue;
       done[i] = true;
       results[i] = running[i].stopped(
           "interleaving stopped it after " + std::to_string(running[i].expansions()) +
-          " expansions: " + best->model->name + " is accepted with " +
+          " expansions: " + best->model->id() + " is accepted with " +
           partsAndTests(std::get<0>(best_rank), std::get<1>(best_rank)) +
           ", at least as much as this class can explain with " +
           partsAndTests(entries[i]->max_parts, entries[i]->tests));
@@ -102,7 +103,7 @@ Classification classify(const ModelLibrary& library, const Catalog& catalog,
   std::string why;
   if (!options.IsValid(&why)) throw InputError("search options: " + why);
   std::vector<std::string> known;
-  for (const ClassModel& c : library.classes) known.push_back(c.name);
+  for (const ClassModel& c : library.classes) known.push_back(c.id());
   for (const std::string& name : only)
     if (!library.findClass(name))
       throw InputError("unknown class '" + name + "'; known classes: " + joinIds(known));
@@ -128,7 +129,7 @@ Classification classify(const ModelLibrary& library, const Catalog& catalog,
       results.push_back(verifyClass(*e->model, library, catalog, scan, space, options));
   }
   std::sort(results.begin(), results.end(),
-            [](const ClassResult& a, const ClassResult& b) { return a.class_name < b.class_name; });
+            [](const ClassResult& a, const ClassResult& b) { return a.id() < b.id(); });
 
   Classification out;
   out.classes = std::move(results);
@@ -137,16 +138,18 @@ Classification classify(const ModelLibrary& library, const Catalog& catalog,
   for (const ClassResult& r : out.classes) {
     out.stats += r.stats;
     if (r.verdict != Verdict::kAccepted) continue;
-    const auto e = std::find_if(index.begin(), index.end(), [&](const ClassIndexEntry& x) {
-      return x.model->name == r.class_name;
-    });
+    const auto e = std::find_if(index.begin(), index.end(),
+                                [&](const ClassIndexEntry& x) { return x.model->id() == r.id(); });
     const Rank rank = rankOf(r, *e);
-    if (!best || outranks(rank, r.class_name, best_rank, best->class_name)) {
+    if (!best || outranks(rank, r.id(), best_rank, best->id())) {
       best = &r;
       best_rank = rank;
     }
   }
-  if (best) out.best = best->class_name;
+  if (best) {
+    out.best = best->class_name;
+    out.best_variant = best->variant;
+  }
   return out;
 }
 

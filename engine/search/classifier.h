@@ -11,7 +11,7 @@
 namespace fclass {
 
 struct Classification {
-  /// One result per verified class, in class-name order.
+  /// One result per verified class (each variant its own), in id order.
   std::vector<ClassResult> classes;
   /// The accepted class that explains the object best, or empty when none is accepted:
   /// the one realizing the most functional parts (a handled container is a better
@@ -20,7 +20,13 @@ struct Classification {
   /// found room to sit), then
   /// the highest grade, then the name.
   std::string best;
-  SearchStats stats;  ///< summed over the classes
+  std::string best_variant;  ///< the variant of `best` that was accepted ("" for the main one)
+  SearchStats stats;
+
+  /// True when `r` is the result `best` names (its class and variant).
+  bool isBest(const ClassResult& r) const {
+    return !best.empty() && r.class_name == best && r.variant == best_variant;
+  }  ///< summed over the classes
 };
 
 /// Verifies each class of `library` in turn (only those named in `only`, when given:

@@ -20,8 +20,8 @@ const std::string& corpus() {
     fs::remove_all(d);
     const std::string recipes = std::string(FCLASS_SOURCE_DIR) + "/tools/recipes/";
     const auto r =
-        runFclass("synth " + recipes + "chair_four_legs.yaml " + recipes +
-                  "mug_cylindrical.yaml --out " + d.string() + " --count 1 --seed 7 --quiet");
+        runFclass("synth " + recipes + "chair_four_legs.yaml " + recipes + "mug_cylindrical.yaml " +
+                  recipes + "sofa_blob.yaml --out " + d.string() + " --count 1 --seed 7 --quiet");
     REQUIRE(r.exit_code == 0);
     return d.string();
   }();
@@ -39,18 +39,50 @@ TEST_CASE("classify --json follows the contract and is reproducible byte for byt
   const auto j = nlohmann::json::parse(a.out);
   CHECK(j["scan"] == scan);
   CHECK(j.contains("classification"));
-  REQUIRE(j["classes"].size() == 11);
+  REQUIRE(j["classes"].size() == 12);
   for (const auto& c : j["classes"]) {
     CHECK(
         (c["verdict"] == "accepted" || c["verdict"] == "rejected" || c["verdict"] == "undecided"));
     if (c["verdict"] != "accepted") CHECK(!c["reason"].get<std::string>().empty());
   }
   CHECK(j["classes"][0]["class"] == "airplane");  // class-name order
+  // a class's variant is its own entry, after the main description, and names itself
+  CHECK(j["classes"][3]["class"] == "chair");
+  CHECK_FALSE(j["classes"][3].contains("variant"));
+  CHECK(j["classes"][4]["class"] == "chair");
+  CHECK(j["classes"][4]["variant"] == "sofa");
+  CHECK(j["classes"][4]["verdict"] == "rejected");
+  CHECK(j["classification"] == "chair");
+  CHECK_FALSE(j.contains("variant"));  // the one-person seat was accepted
   CHECK(j["primitives"].size() > 0);
   CHECK(j["search"]["expansions"].get<int>() >= 11);
   CHECK_FALSE(j.contains("timing_ms"));
   const auto t = nlohmann::json::parse(runFclass("classify " + scan + " --json").out);
   CHECK(t["timing_ms"].contains("segment"));
+}
+
+TEST_CASE("a seat for several people with a back is a chair, and says which description held") {
+  const std::string scan = corpus() + "/sofa_blob_000.pcd";
+  const auto r = runFclass("classify " + scan + " --json --no-timing");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["classification"] == "chair");
+  CHECK(j["variant"] == "sofa");
+  REQUIRE(j["classes"][4]["variant"] == "sofa");
+  CHECK(j["classes"][4]["verdict"] == "accepted");
+  CHECK(j["grade"] == j["classes"][4]["grade"]);
+  // its seat is longer than one sitter's: the one-person description rejects it
+  CHECK(j["classes"][3]["verdict"] == "rejected");
+  CHECK(j["classes"][3]["reason"].get<std::string>().rfind("seat: no hypothesis", 0) == 0);
+  const auto text = runFclass("classify " + scan + " --no-timing");
+  CHECK(text.out.find("\nclassification: chair (sofa) (grade ") != std::string::npos);
+  CHECK(text.out.find("\nchair/sofa   accepted ") != std::string::npos);
+  // --only names a class (every description) or one description
+  const auto one = runFclass("classify " + scan + " --json --no-timing --only chair/sofa");
+  REQUIRE(one.exit_code == 0);
+  CHECK(nlohmann::json::parse(one.out)["classes"].size() == 1);
+  const auto both = runFclass("classify " + scan + " --json --no-timing --only chair");
+  CHECK(nlohmann::json::parse(both.out)["classes"].size() == 2);
 }
 
 TEST_CASE("classify --only verifies the named classes, and --trace writes the trees") {
@@ -85,12 +117,12 @@ TEST_CASE("classify --interleave --index: same classification, less work, byte f
   const auto js = nlohmann::json::parse(seq.out), ji = nlohmann::json::parse(a.out);
   CHECK(ji["classification"] == "mug");
   CHECK(js["classification"] == "mug");
-  CHECK(js["search"]["expansions"] == 14);
-  CHECK(ji["search"]["expansions"] == 11);
+  CHECK(js["search"]["expansions"] == 15);
+  CHECK(ji["search"]["expansions"] == 12);
   // the glass is a container without a handle: it cannot outrank an accepted mug
-  CHECK(ji["classes"][4]["class"] == "glass");
-  CHECK(ji["classes"][4]["verdict"] == "undecided");
-  CHECK(ji["classes"][4]["reason"] ==
+  CHECK(ji["classes"][5]["class"] == "glass");
+  CHECK(ji["classes"][5]["verdict"] == "undecided");
+  CHECK(ji["classes"][5]["reason"] ==
         "interleaving stopped it after 0 expansions: mug is accepted with 2 functional parts and "
         "0 whole-object tests, at least as much as this class can explain with 1 functional part "
         "and 1 whole-object test");
@@ -116,7 +148,7 @@ TEST_CASE("classify reports bad input on one line with exit 2") {
   // One expansion decides nothing that needs a search: the classes with candidates for
   // their first part run out of budget, the others are rejected without one.
   const auto verdicts = nlohmann::json::parse(budget.out);
-  REQUIRE(verdicts["classes"].size() == 11);
+  REQUIRE(verdicts["classes"].size() == 12);
   int undecided = 0;
   for (const auto& c : verdicts["classes"]) {
     INFO(c["class"].get<std::string>());

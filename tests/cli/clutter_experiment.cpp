@@ -21,10 +21,12 @@ TEST_CASE("the clutter experiment prints a row per step, the fits and the order 
                     "calls prob / arb | hypotheses prob / arb | classify ms prob / arb\n",
                     0) == 0);
   // the same two chairs at every step, with as many sticks more as the step adds; a
-  // stick leaning on a leg merges with it, and the body below the seat still holds it
-  CHECK(r.out.find("\n0 | 2/2 / 2/2 | 5.5 | 4 / 4 | 3 / 3 | 24 / 24 | ") != std::string::npos);
-  CHECK(r.out.find("\n3 | 2/2 / 2/2 | 8 | 4.5 / 4.5 | 3 / 3 | 25 / 25 | ") != std::string::npos);
-  CHECK(r.out.find("\n20 | 2/2 / 2/2 | 23 | 10 / 10 | 3 / 3 | 39 / 39 | ") != std::string::npos);
+  // stick leaning on a leg merges with it, and the body below the seat still holds it.
+  // "chair" runs both its descriptions: the seat for several sitters costs one expansion.
+  CHECK(r.out.find("\n0 | 2/2 / 2/2 | 5.5 | 5 / 5 | 4 / 4 | 27.5 / 27.5 | ") != std::string::npos);
+  CHECK(r.out.find("\n3 | 2/2 / 2/2 | 8 | 5.5 / 5.5 | 4 / 4 | 29 / 29 | ") != std::string::npos);
+  CHECK(r.out.find("\n20 | 2/2 / 2/2 | 23 | 11 / 11 | 4 / 4 | 44.5 / 44.5 | ") !=
+        std::string::npos);
   CHECK(r.out.find("\nexpansions (probabilistic) | ") != std::string::npos);
   CHECK(r.out.find("\nat 20+ sticks, arbitrary / probabilistic: expansions ") != std::string::npos);
   CHECK(fs::exists(d / "20" / "chair_four_legs_001.pcd"));

@@ -52,7 +52,8 @@ TEST_CASE("fclass hypotheses: an unknown class or a missing scan exits 2 with on
   fclass::test::RunResult r = fclass::test::runFclass("hypotheses " + kMug + " --class nosuch");
   CHECK(r.exit_code == 2);
   CHECK(r.err ==
-        "fclass: unknown class 'nosuch' (known: airplane, bag, bed, chair, glass, hanger, mug, "
+        "fclass: unknown class 'nosuch' (known: airplane, bag, bed, chair, chair/sofa, glass, "
+        "hanger, mug, "
         "plate, rolling_pin, table, umbrella)\n");
   r = fclass::test::runFclass("hypotheses /nonexistent.pcd --class mug");
   CHECK(r.exit_code == 2);

@@ -78,7 +78,7 @@ struct Case {
 const std::vector<Case> kCorpus = {
     {"01_unknown_key.yaml",
      {
-         "@:5:1: colour: unknown key 'colour'; expected one of: format_version, class, primary_function, description, prior, threshold, parts, relations, cues, whole_object_tests",
+         "@:5:1: colour: unknown key 'colour'; expected one of: format_version, class, variant, primary_function, description, prior, threshold, parts, relations, cues, whole_object_tests",
          "@:9:5: parts.seat.optinal: unknown key 'optinal'; expected one of: recognizer, params, design_patterns, optional, p_given_not_class, description",
      }},
     {"02_wrong_type.yaml",
@@ -287,6 +287,10 @@ const std::vector<Case> kCorpus = {
      {
          "@:1:1: invalid YAML: unexpected ',' here",
      }},
+    {"50_duplicate_variant",
+     {
+         "@/b_seat.yaml:4:10: variant: variant 'long' of class 'seat' is also defined at @/a_seat.yaml:4:8",
+     }},
 };
 // clang-format on
 
@@ -325,8 +329,8 @@ TEST_CASE("the problems of several broken files are all reported, file by file")
         std::vector<std::string>{
             c + ":6:1: tab character in indentation; YAML indents with spaces",
             a + ":5:1: colour: unknown key 'colour'; expected one of: format_version, class, "
-                "primary_function, description, prior, threshold, parts, relations, cues, "
-                "whole_object_tests",
+                "variant, primary_function, description, prior, threshold, parts, relations, "
+                "cues, whole_object_tests",
             a + ":9:5: parts.seat.optinal: unknown key 'optinal'; expected one of: recognizer, "
                 "params, design_patterns, optional, p_given_not_class, description",
             b + ":4:8: prior: must be within [0, 1], got 1.5",

@@ -49,10 +49,30 @@ patterns:
 TEST_CASE("every bundled class and design-pattern file loads") {
   fclass::ModelLibrary lib = fclass::loadModelLibrary(bundled(), catalog());
   std::vector<std::string> names;
-  for (const auto& c : lib.classes) names.push_back(c.name);
-  CHECK(names == std::vector<std::string>{"airplane", "bag", "bed", "chair", "glass", "hanger",
-                                          "mug", "plate", "rolling_pin", "table", "umbrella"});
+  for (const auto& c : lib.classes) names.push_back(c.id());
+  CHECK(names == std::vector<std::string>{"airplane", "bag", "bed", "chair", "chair/sofa", "glass",
+                                          "hanger", "mug", "plate", "rolling_pin", "table",
+                                          "umbrella"});
   CHECK(lib.patterns.size() == 9);
+}
+
+TEST_CASE("a class's variant is found by its id, the class name finds the main description") {
+  fclass::ModelLibrary lib = fclass::loadModelLibrary(bundled(), catalog());
+  const fclass::ClassModel* sofa = lib.findClass("chair/sofa");
+  REQUIRE(sofa != nullptr);
+  CHECK(sofa->name == "chair");
+  CHECK(sofa->variant == "sofa");
+  // the seat for several sitters needs its back: the back is what makes it a seat
+  REQUIRE(sofa->part("back_support") != nullptr);
+  CHECK_FALSE(sofa->part("back_support")->optional);
+  CHECK(sofa->part("seat")->params.distribution("length").params[1] == Approx(1.0));
+  REQUIRE(lib.findClass("chair") != nullptr);
+  CHECK(lib.findClass("chair")->variant.empty());
+  CHECK(lib.findClass("chair/nosuch") == nullptr);
+  CHECK(sofa->selectedBy({"chair"}));
+  CHECK(sofa->selectedBy({"chair/sofa"}));
+  CHECK_FALSE(sofa->selectedBy({"table"}));
+  CHECK_FALSE(lib.findClass("chair")->selectedBy({"chair/sofa"}));
 }
 
 TEST_CASE("the chair file says what the paper says a chair is") {

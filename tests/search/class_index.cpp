@@ -14,7 +14,7 @@ namespace {
 std::string summary(const std::vector<fclass::ClassIndexEntry>& index) {
   std::string out;
   for (const fclass::ClassIndexEntry& e : index)
-    out += (out.empty() ? "" : " ") + e.model->name + ":" + std::to_string(e.max_parts) + "/" +
+    out += (out.empty() ? "" : " ") + e.model->id() + ":" + std::to_string(e.max_parts) + "/" +
            std::to_string(e.tests) + (e.impossible.empty() ? "" : "!");
   return out;
 }
@@ -30,8 +30,8 @@ TEST_CASE("the class index tries the classes that can explain more parts first")
       b.relate(seat, b.stick({x, y, 0}, {x, y, 0.45}, 0.03), fclass::Connection::kConnected);
   const auto index = fclass::indexClasses(fclass::test::bundledLibrary(), b.scan, nullptr, true);
   CHECK(summary(index) ==
-        "airplane:4/1! chair:3/1 rolling_pin:3/1 bed:3/0 umbrella:2/1 bag:2/0! hanger:2/0 "
-        "mug:2/0! table:2/0 plate:1/2 glass:1/1!");
+        "airplane:4/1! chair:3/1 chair/sofa:3/1 rolling_pin:3/1 bed:3/0 umbrella:2/1 bag:2/0! "
+        "hanger:2/0 mug:2/0! table:2/0 plate:1/2 glass:1/1!");
   // the wings are a pair of plates; there is one plate
   CHECK(index[0].impossible ==
         "skipped by the class index: wings has no candidate (the off_ground_support recognizer "
@@ -41,8 +41,8 @@ TEST_CASE("the class index tries the classes that can explain more parts first")
       fclass::indexClasses(fclass::test::bundledLibrary(), b.scan, nullptr, false);
   // without whole-object tests only the part counts order them (then the name)
   CHECK(summary(no_tests) ==
-        "airplane:4/0! bed:3/0 chair:3/0 rolling_pin:3/0 bag:2/0! hanger:2/0 mug:2/0! "
-        "table:2/0 umbrella:2/0 glass:1/0! plate:1/0");
+        "airplane:4/0! bed:3/0 chair:3/0 chair/sofa:3/0 rolling_pin:3/0 bag:2/0! hanger:2/0 "
+        "mug:2/0! table:2/0 umbrella:2/0 glass:1/0! plate:1/0");
 }
 
 TEST_CASE("the class index finds the classes a scan without sticks cannot hold") {
@@ -51,14 +51,15 @@ TEST_CASE("the class index finds the classes a scan without sticks cannot hold")
   b.cylinder({0, 0, 0}, 0.04, 0.1);
   const auto index =
       fclass::indexClasses(fclass::test::bundledLibrary(), b.scan, nullptr, true, {"chair", "mug"});
-  REQUIRE(index.size() == 2);
-  CHECK(summary(index) == "chair:3/1! mug:2/0!");
+  // "chair" selects the class's every variant
+  REQUIRE(index.size() == 3);
+  CHECK(summary(index) == "chair:3/1! chair/sofa:3/1! mug:2/0!");
   CHECK(index[0].impossible ==
         "skipped by the class index: support_to_ground has no candidate (the support_to_ground "
         "recognizer counts sticks reaching the ground (for n legs: sets of them), blobs and "
         "surfaces with a connected part (the body below): none)");
   // a cylinder is not a container with a seen opening, which the mug requires
-  CHECK(index[1].impossible ==
+  CHECK(index[2].impossible ==
         "skipped by the class index: container has no candidate (the container recognizer "
         "counts containers the segmentation found (with a seen aperture where one is "
         "required), and cylindrical or conical parts: none)");

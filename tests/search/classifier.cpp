@@ -13,9 +13,10 @@ namespace {
 
 using fclass::test::bundledLibrary;
 
+/// The result of class id `name` ("chair", "chair/sofa").
 const fclass::ClassResult& resultOf(const fclass::Classification& c, const std::string& name) {
   for (const fclass::ClassResult& r : c.classes)
-    if (r.class_name == name) return r;
+    if (r.id() == name) return r;
   FAIL("no result for " << name);
   return c.classes.front();
 }
@@ -72,12 +73,16 @@ TEST_CASE("interleaved, the stool is still a chair and the classes that cannot o
   // every class that ran to the end has the verdict and grade of the sequential run
   for (const fclass::ClassResult& r : il.classes) {
     if (r.verdict == fclass::Verdict::kUndecided) continue;
-    INFO(r.class_name);
-    CHECK(verdictName(r.verdict) == std::string(verdictName(resultOf(seq, r.class_name).verdict)));
-    CHECK(r.grade == resultOf(seq, r.class_name).grade);
+    INFO(r.id());
+    CHECK(verdictName(r.verdict) == std::string(verdictName(resultOf(seq, r.id()).verdict)));
+    CHECK(r.grade == resultOf(seq, r.id()).grade);
   }
-  CHECK(seq.stats.expansions == 20);
-  CHECK(il.stats.expansions == 12);
+  // the seat for several sitters finds no seat here: one more expansion either way
+  CHECK(resultOf(seq, "chair/sofa").reason ==
+        "seat: no hypothesis (best rejected: area = 0.2025 m2 outside trapezoid[0.3, 0.45, 2, "
+        "3] m2)");
+  CHECK(seq.stats.expansions == 21);
+  CHECK(il.stats.expansions == 13);
 }
 
 TEST_CASE("with the class index, a class whose required part has no candidate is not searched") {
@@ -95,5 +100,5 @@ TEST_CASE("with the class index, a class whose required part has no candidate is
   CHECK(mug.stats.expansions == 0);
   CHECK(resultOf(seq, "mug").verdict == fclass::Verdict::kRejected);
   CHECK(indexed.best == "chair");
-  CHECK(indexed.stats.expansions == 16);
+  CHECK(indexed.stats.expansions == 17);
 }

@@ -28,7 +28,7 @@ ModelLibrary loadRunnableLibrary(const std::string& classes_dir, const std::stri
                        catalog);
   std::vector<Diagnostic> unbuilt;
   for (const ClassModel& c : library.classes) {
-    if (!only.empty() && std::find(only.begin(), only.end(), c.name) == only.end()) continue;
+    if (!c.selectedBy(only)) continue;
     for (Diagnostic& d : unimplementedComponents(c, catalog)) unbuilt.push_back(std::move(d));
   }
   if (!unbuilt.empty()) throw InputError(std::move(unbuilt));

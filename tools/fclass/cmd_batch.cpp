@@ -45,11 +45,13 @@ double round1(double v) { return std::round(v * 10) / 10; }
 void describeResult(const PipelineResult& p, bool timing, nlohmann::json& line) {
   const Classification& c = p.classification;
   line["classification"] = c.best.empty() ? "none" : c.best;
+  if (!c.best_variant.empty()) line["variant"] = c.best_variant;
   nlohmann::json classes = nlohmann::json::array();
   for (const ClassResult& r : c.classes) {
-    nlohmann::json cj = {{"class", r.class_name},
-                         {"verdict", verdictName(r.verdict)},
-                         {"grade", roundForJson(r.grade)}};
+    nlohmann::json cj = {{"class", r.class_name}};
+    if (!r.variant.empty()) cj["variant"] = r.variant;
+    cj["verdict"] = verdictName(r.verdict);
+    cj["grade"] = roundForJson(r.grade);
     if (r.verdict == Verdict::kAccepted) cj["parts"] = assignedPartsToJson(r, &p.segmented);
     if (r.verdict != Verdict::kAccepted) cj["reason"] = r.reason;
     classes.push_back(cj);

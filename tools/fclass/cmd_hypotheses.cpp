@@ -65,7 +65,7 @@ void runHypotheses(const HypothesesArgs& a) {
   const ClassModel* model = library.findClass(a.class_name);
   if (!model) {
     std::vector<std::string> names;
-    for (const ClassModel& c : library.classes) names.push_back(c.name);
+    for (const ClassModel& c : library.classes) names.push_back(c.id());
     throw InputError("unknown class '" + a.class_name + "' (known: " + joinIds(names) + ")");
   }
   std::vector<Diagnostic> unbuilt = unimplementedComponents(*model, catalog);
@@ -82,6 +82,7 @@ void runHypotheses(const HypothesesArgs& a) {
 
   nlohmann::json out;
   out["class"] = model->name;
+  if (!model->variant.empty()) out["variant"] = model->variant;
   out["scan"] = a.scan;
   out["parts"] = nlohmann::json::object();
   std::string table;
@@ -116,7 +117,7 @@ void runHypotheses(const HypothesesArgs& a) {
   if (a.json)
     std::cout << out.dump(2) << "\n";
   else
-    std::cout << "class " << model->name << " on " << a.scan << " (" << seg.parts.size()
+    std::cout << "class " << model->id() << " on " << a.scan << " (" << seg.parts.size()
               << " primitive parts)\n"
               << table;
 }
@@ -128,7 +129,9 @@ void addHypothesesCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "hypotheses", "the hypotheses each recognizer of a class proposes on one scan");
   cmd->add_option("SCAN", args->scan, "scan file (.pcd, .ply, .xyz)")->required();
-  cmd->add_option("--class", args->class_name, "class name (a file of classes.d/)")->required();
+  cmd->add_option("--class", args->class_name,
+                  "class name (a file of classes.d/), or name/variant for one of its variants")
+      ->required();
   cmd->add_flag("--json", args->json, "print {class, parts: {part: [hypotheses]}} as JSON");
   cmd->add_flag("--verbose", args->verbose,
                 "also list rejected hypotheses with their reasons, and measurements");
