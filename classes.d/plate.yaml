@@ -14,6 +14,9 @@ parts:
       height_above_ground: {trapezoid: [0.0, 0.005, 0.04, 0.06], units: m}
       tilt: {gaussian: {mean: 0, sigma: 10}, units: deg}
       max_deformation: 0.3
+      # Dinner and side plates are round, platters oval up to about 1.6:1: a strip (a
+      # toy wing, a slat) is no dish.
+      max_length_to_width: 1.6
       clearance_above: {value: 5, units: cm}
 whole_object_tests:
   - {test: clear_above, parts: [surface], params: {height: {value: 5, units: cm}}}

@@ -1,12 +1,14 @@
 // placeable (paper 3.1, 3.2, 4.3.1, fig. 9).
 //
 // Realizations:
-//  - single_plate: every plate whose deformation is at most max_deformation and at
+//  - single_plate: every plate (or flat strip, part_geometry.h: a board the segmentation
+//    calls a stick for its length) whose deformation is at most max_deformation and at
 //    least min_deformation (a surface that must slope or curve: a canopy).
 //  - side_by_side: groups of parallel plates or sticks (`members`) that are pairwise
 //    chained by gaps ≤ max_gap, with surface height steps ≤ max_height_step (plates:
 //    along the normal), at least min_members of them; each connected group is one
 //    hypothesis.
+// Hard test: length / width at most max_length_to_width (when > 0).
 // Measured and graded: area (summed), length and width (the sides of the surface's
 // rectangle: a plate's extents 0 and 1, a group's principal extents), height_above_ground
 // (centre z), tilt (angle between the surface normal and up), and, when clearance_above
@@ -72,6 +74,9 @@ ComponentSpec placeableSpec() {
       ParamSpec::quantity("max_attachment_gap", Dimension::kLength, 0.03,
                           "largest gap to the attachment part given as a cue, and to the "
                           "contact points of a support given as a cue"),
+      ParamSpec::number("max_length_to_width", 0.0, 0.0, 1e3,
+                        "largest ratio of length to width (0: any; a round or square surface "
+                        "is 1)"),
   };
   s.realizations = {
       {"single_plate", "one plate, proper or deformed within max_deformation", {}},
@@ -130,6 +135,15 @@ Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
     length = scan.parts[ids[0]].extents(0);
     width = scan.parts[ids[0]].extents(1);
   }
+  const double max_aspect = P.number("max_length_to_width");
+  if (max_aspect > 0) {
+    const double aspect = length / std::max(width, 1e-9);
+    b.record("length_to_width", aspect);
+    b.require(aspect <= max_aspect, "length " + formatSi(length, Dimension::kLength) +
+                                        " is " + formatSi(aspect, Dimension::kNone) +
+                                        " times the width (at most max_length_to_width " +
+                                        formatSi(max_aspect, Dimension::kNone) + ")");
+  }
   b.measure("area", s.area, P.distribution("area"));
   b.measure("length", length, P.distribution("length"));
   b.measure("width", width, P.distribution("width"));
@@ -181,7 +195,7 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
   std::vector<Hypothesis> out;
   forPatterns(call, "single_plate", [&](const DesignPattern& pat, int rank, double prior) {
     for (const PrimitivePart& p : scan.parts) {
-      if (p.kind != PartKind::kPlate) continue;
+      if (p.kind != PartKind::kPlate && !isFlatStrip(p)) continue;
       if (p.deformation > max_def || p.deformation < min_def) {
         HypothesisBuilder b({p.id}, pat, rank, prior);
         b.record("deformation", p.deformation);
@@ -248,7 +262,7 @@ double estimatePlaceable(const RecognizerCall& call) {
   for (const PrimitivePart& p : call.scan.parts) {
     if (!near[p.id]) continue;
     all += 1;
-    plates += p.kind == PartKind::kPlate ? 1 : 0;
+    plates += p.kind == PartKind::kPlate || isFlatStrip(p) ? 1 : 0;
   }
   double n = 0;
   if (usesRealization(call, "single_plate")) n += plates;

@@ -300,6 +300,12 @@ Connection partConnection(const SegmentedScan& scan, int a, int b) {
   return Connection::kDisconnected;
 }
 
+bool isFlatStrip(const PrimitivePart& part) {
+  return part.kind == PartKind::kStick && !part.deformed &&
+         part.extents(1) >= kFlatStripRatio * part.extents(2) &&
+         part.area >= kFlatStripMinFill * part.extents(0) * part.extents(1);
+}
+
 Eigen::Vector3d upperEnd(const PrimitivePart& part) {
   if (part.representative_points.empty()) return part.centroid;
   Eigen::Vector3d best = part.representative_points[0];

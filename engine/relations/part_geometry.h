@@ -89,6 +89,18 @@ double partGap(const SegmentedScan& scan, int a, int b);
 /// kDisconnected.
 Connection partConnection(const SegmentedScan& scan, int a, int b);
 
+/// True for a straight stick that is a flat strip, a board seen long: its cross-section
+/// (extents 1 and 2) at least kFlatStripRatio times as wide as thick, and its area at
+/// least kFlatStripMinFill of its rectangle (extents 0 × 1). The segmentation calls a
+/// part long for its width a stick, but a strip's two larger sides span a surface (a
+/// back cushion, a slat, a narrow wing), with its normal along axes column 2. A leg's or
+/// rod's cross-section is round or square (ratio 1; noise thickens it further); a cross
+/// or an L of two sticks merged fills a third of its rectangle or less, a board all of
+/// it (a disc π/4, a triangle half).
+bool isFlatStrip(const PrimitivePart& part);
+inline constexpr double kFlatStripRatio = 3.0;
+inline constexpr double kFlatStripMinFill = 0.5;
+
 /// The upper and lower end of a part (m): a stick's representative end with the
 /// larger / smaller z; for plates the highest / lowest representative point (the
 /// centroid when it has none).

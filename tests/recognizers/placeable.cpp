@@ -13,6 +13,7 @@
 #include "engine/model/model_library.h"
 #include "engine/recognizers/builtin_catalog.h"
 #include "engine/recognizers/cue_ids.h"
+#include "engine/relations/part_geometry.h"
 #include "tests/recognizers/scene_builder.h"
 
 using Catch::Detail::Approx;
@@ -277,4 +278,64 @@ TEST_CASE("placeable: a flat plate below min_deformation is rejected") {
   const Hypothesis* canopy = find(hs, {dome});
   REQUIRE(canopy);
   CHECK(canopy->accepted());
+}
+
+namespace {
+
+/// A board 1.2 x 0.4 m standing upright at the back of a seat, as the segmentation reports
+/// a long one: a stick along its length (a sofa's back cushion).
+int uprightStrip(SceneBuilder& s) {
+  const int id =
+      s.plate({0, 0.3, 0.7}, Eigen::Vector3d::UnitX(), 1.2, Eigen::Vector3d::UnitZ(), 0.4);
+  PrimitivePart& p = s.part(id);
+  p.kind = PartKind::kStick;
+  p.direction = Eigen::Vector3d::UnitX();
+  return id;
+}
+
+}  // namespace
+
+TEST_CASE("placeable: a flat strip the segmentation calls a stick is a surface, a rod is not") {
+  Fixture f;
+  SceneBuilder s;
+  const int strip = uprightStrip(s);
+  const int rod = s.stick({-0.6, -0.3, 0.45}, {0.6, -0.3, 0.45}, 0.04);
+  REQUIRE(isFlatStrip(s.scan.parts[strip]));
+  REQUIRE_FALSE(isFlatStrip(s.scan.parts[rod]));
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  const Hypothesis* h = find(hs, {strip});
+  REQUIRE(h != nullptr);
+  CHECK(h->pattern == "single_plate");
+  // its normal is the board's, not its long axis: upright, a back's tilt
+  CHECK(h->measurements.at("tilt") == Approx(M_PI / 2).margin(1e-6));
+  CHECK(h->measurements.at("length") == Approx(1.2).margin(0.01));
+  CHECK(h->measurements.at("width") == Approx(0.4).margin(0.01));
+  CHECK(find(hs, {rod}) == nullptr);
+}
+
+TEST_CASE("placeable: a strip that fills a third of its rectangle is a cross, not a board") {
+  SceneBuilder s;
+  const int strip = uprightStrip(s);
+  CHECK(isFlatStrip(s.scan.parts[strip]));
+  s.part(strip).area = 0.3 * 1.2 * 0.4;  // two sticks merged across each other
+  CHECK_FALSE(isFlatStrip(s.scan.parts[strip]));
+  s.part(strip).area = 1.2 * 0.4;
+  s.part(strip).extents(2) = 0.15;  // as thick as a third of its width: a beam
+  CHECK_FALSE(isFlatStrip(s.scan.parts[strip]));
+}
+
+TEST_CASE("placeable: max_length_to_width keeps long surfaces out of a round part") {
+  Fixture f;
+  test::setNumber(f.params, "max_length_to_width", 1.6);
+  SceneBuilder s;
+  const int round =
+      s.plate({0, 0, 0.02}, Eigen::Vector3d::UnitX(), 0.26, Eigen::Vector3d::UnitY(), 0.25, 0.005);
+  const int wing =
+      s.plate({0.5, 0, 0.05}, Eigen::Vector3d::UnitX(), 0.3, Eigen::Vector3d::UnitY(), 0.1, 0.005);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  REQUIRE(find(hs, {round}) != nullptr);
+  CHECK(find(hs, {round})->accepted());
+  REQUIRE(find(hs, {wing}) != nullptr);
+  CHECK(find(hs, {wing})->rejection ==
+        "length 0.300 m is 3 times the width (at most max_length_to_width 1.6)");
 }
