@@ -10,6 +10,7 @@ parts:
   mattress:
     recognizer: placeable
     p_given_not_class: 0.2
+    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks]
     params:
       area: {trapezoid: [1.0, 1.5, 4.5, 6.0], units: m2}
       length: {trapezoid: [1.6, 1.85, 2.3, 2.6], units: m}
@@ -21,6 +22,7 @@ parts:
   headboard:
     recognizer: placeable
     optional: true
+    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks]
     params:
       width: {trapezoid: [0.6, 0.8, 2.2, 2.5], units: m}
       tilt: {gaussian: {mean: 90, sigma: 15}, units: deg}

@@ -11,6 +11,7 @@ parts:
   seat:
     recognizer: placeable
     p_given_not_class: 0.3
+    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks]
     params:
       area: {trapezoid: [0.05, 0.09, 0.35, 0.6], units: m2}
       length: {trapezoid: [0.25, 0.33, 0.75, 1.0], units: m}
@@ -28,11 +29,13 @@ parts:
     recognizer: placeable
     optional: true
     p_given_not_class: 0.3
-    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks]
+    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks, bent_frame]
     params:
       area: {trapezoid: [0.02, 0.05, 0.4, 0.7], units: m2}
       width: {trapezoid: [0.15, 0.25, 0.7, 1.0], units: m}
-      height_above_ground: {trapezoid: [0.45, 0.6, 1.2, 1.5], units: m}
+      # The back's centre: the lowest seats (0.25 m, children's) plus 10 cm (the `above`
+      # relation below: half the lowest backrests) up to a high back's centre.
+      height_above_ground: {trapezoid: [0.35, 0.5, 1.2, 1.5], units: m}
       tilt: {gaussian: {mean: 90, sigma: 20}, units: deg}
       max_deformation: 0.2
       max_attachment_gap: {value: 5, units: cm}

@@ -8,6 +8,7 @@ parts:
   surface:
     recognizer: placeable
     p_given_not_class: 0.2
+    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks]
     params:
       area: {trapezoid: [0.01, 0.025, 0.12, 0.2], units: m2}
       length: {trapezoid: [0.12, 0.16, 0.35, 0.45], units: m}

@@ -6,13 +6,17 @@ generic_part: placeable
 patterns:
   single_plate:
     realization: single_plate
-    prior: 0.8
+    prior: 0.76
   side_by_side_plates:
     realization: side_by_side
     prior: 0.15
     params:
       members: plates
       max_gap: {value: 3, units: cm}
+  # A back bent from one piece: a bentwood loop, a moulded shell curving round the sitter.
+  bent_frame:
+    realization: bent_frame
+    prior: 0.04
   side_by_side_sticks:
     realization: side_by_side
     prior: 0.05

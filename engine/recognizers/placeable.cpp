@@ -4,6 +4,7 @@
 //  - single_plate: every plate (or flat strip, part_geometry.h: a board the segmentation
 //    calls a stick for its length) whose deformation is at most max_deformation and at
 //    least min_deformation (a surface that must slope or curve: a canopy).
+//  - bent_frame: every bent stick (its deformation not limited: bending is what it is).
 //  - side_by_side: groups of parallel plates or sticks (`members`) that are pairwise
 //    chained by gaps ≤ max_gap, with surface height steps ≤ max_height_step (plates:
 //    along the normal), at least min_members of them; each connected group is one
@@ -80,6 +81,10 @@ ComponentSpec placeableSpec() {
   };
   s.realizations = {
       {"single_plate", "one plate, proper or deformed within max_deformation", {}},
+      {"bent_frame",
+       "one bent stick spanning a surface: a frame bent into a loop or a curved shell the "
+       "segmentation calls long along its surface (a bentwood or moulded back)",
+       {}},
       {"side_by_side",
        "several parallel plates or sticks side by side forming one surface",
        {ParamSpec::string("members", "any", {"plates", "sticks", "any"},
@@ -139,8 +144,8 @@ Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
   if (max_aspect > 0) {
     const double aspect = length / std::max(width, 1e-9);
     b.record("length_to_width", aspect);
-    b.require(aspect <= max_aspect, "length " + formatSi(length, Dimension::kLength) +
-                                        " is " + formatSi(aspect, Dimension::kNone) +
+    b.require(aspect <= max_aspect, "length " + formatSi(length, Dimension::kLength) + " is " +
+                                        formatSi(aspect, Dimension::kNone) +
                                         " times the width (at most max_length_to_width " +
                                         formatSi(max_aspect, Dimension::kNone) + ")");
   }
@@ -207,6 +212,14 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
         out.push_back(b.finish());
         continue;
       }
+      Hypothesis h = gradeSurface(call, {p.id}, pat, rank, prior);
+      h.measurements["deformation"] = p.deformation;
+      out.push_back(std::move(h));
+    }
+  });
+  forPatterns(call, "bent_frame", [&](const DesignPattern& pat, int rank, double prior) {
+    for (const PrimitivePart& p : scan.parts) {
+      if (p.kind != PartKind::kStick || !p.deformed) continue;
       Hypothesis h = gradeSurface(call, {p.id}, pat, rank, prior);
       h.measurements["deformation"] = p.deformation;
       out.push_back(std::move(h));

@@ -23,11 +23,12 @@ TEST_CASE("the clutter experiment prints a row per step, the fits and the order 
   // the same two chairs at every step, with as many sticks more as the step adds; a
   // stick leaning on a leg merges with it, and the body below the seat still holds it.
   // "chair" runs both its descriptions: the seat for several sitters costs one expansion.
-  // Clutter sticks that are flat strips are surface candidates too (more hypotheses).
+  // Clutter sticks that are flat strips or bent are surface candidates too (more
+  // hypotheses).
   CHECK(r.out.find("\n0 | 2/2 / 2/2 | 5.5 | 5 / 5 | 4 / 4 | 27.5 / 27.5 | ") != std::string::npos);
-  CHECK(r.out.find("\n3 | 2/2 / 2/2 | 8 | 5.5 / 5.5 | 4 / 4 | 32 / 32 | ") != std::string::npos);
-  CHECK(r.out.find("\n20 | 2/2 / 2/2 | 23 | 11 / 11 | 4 / 4 | 53.5 / 53.5 | ") !=
+  CHECK(r.out.find("\n3 | 2/2 / 2/2 | 8 | 5.5 / 5.5 | 4 / 4 | 32.5 / 32.5 | ") !=
         std::string::npos);
+  CHECK(r.out.find("\n20 | 2/2 / 2/2 | 23 | 11 / 11 | 4 / 4 | 55 / 55 | ") != std::string::npos);
   CHECK(r.out.find("\nexpansions (probabilistic) | ") != std::string::npos);
   CHECK(r.out.find("\nat 20+ sticks, arbitrary / probabilistic: expansions ") != std::string::npos);
   CHECK(fs::exists(d / "20" / "chair_four_legs_001.pcd"));

@@ -339,3 +339,21 @@ TEST_CASE("placeable: max_length_to_width keeps long surfaces out of a round par
   CHECK(find(hs, {wing})->rejection ==
         "length 0.300 m is 3 times the width (at most max_length_to_width 1.6)");
 }
+
+TEST_CASE("placeable: bent_frame takes a bent stick as one surface, with its plane's normal") {
+  Fixture f;
+  const DesignPattern bent = test::pattern("bent_frame", "bent_frame", 0.04, {});
+  f.patterns = {&bent};
+  SceneBuilder s;
+  // A bentwood back: a loop bent in the upright plane y = 0.2, from the seat up and back.
+  const int loop =
+      s.polyline({{-0.2, 0.2, 0.45}, {-0.2, 0.2, 0.85}, {0.2, 0.2, 0.85}, {0.2, 0.2, 0.45}}, 0.02);
+  const int leg = s.stick({0, 0, 0}, {0, 0, 0.4}, 0.03);  // straight: not a frame
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].primitives == std::vector<int>{loop});
+  CHECK(hs[0].pattern == "bent_frame");
+  CHECK(hs[0].measurements.at("tilt") == Approx(M_PI / 2).margin(1e-3));
+  CHECK(hs[0].measurements.at("height_above_ground") == Approx(0.72).margin(0.02));
+  CHECK(find(hs, {leg}) == nullptr);
+}
