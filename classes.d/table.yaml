@@ -29,11 +29,14 @@ parts:
       ground_gap: {value: 5, units: cm}
       height: {trapezoid: [0.35, 0.45, 0.85, 1.1], units: m}
       leg_thickness: {uniform: [0.01, 0.6], units: m}
-      min_support_fraction: 0.5
+      # A pedestal's base spans about half the top's diameter (catalogue round tables:
+      # a 1.1-1.2 m top on a 0.55-0.7 m base), a quarter of its area; inset legs and
+      # trestles hold more. The stability test proper is the centre over the polygon.
+      min_support_fraction: 0.25
 relations:
   - {relation: connected, parts: [support_to_ground, top], p_given_class: 0.95, p_given_not_class: 0.5}
   # The bound of the support's own stability test (min_support_fraction above).
-  - {relation: supports_stably, parts: [support_to_ground, top], params: {min_support_fraction: 0.5},
+  - {relation: supports_stably, parts: [support_to_ground, top], params: {min_support_fraction: 0.25},
      p_given_class: 0.95, p_given_not_class: 0.3}
 cues:
   - {from: top, give: supported_surface, to: [support_to_ground]}
