@@ -349,6 +349,12 @@ std::vector<Eigen::Vector2d> hiddenLegPositions(const std::vector<Eigen::Vector2
   return {};
 }
 
+/// The lowest part of a hidden leg's column tested on its own (m): its foot, where a
+/// leg meets the floor. A seen part above it (a leg that stops short) fills most of the
+/// column, but the foot seen empty says nothing stands on the floor there; 5 cm is the
+/// furniture's ground gap (a foot's seen end within it of the floor band counts).
+constexpr double kHiddenFootHeight = 0.05;
+
 /// One legs hypothesis: the `chosen` seen legs plus `hidden` legs the sensor could not
 /// see (their places predicted by hiddenLegPositions must be under the surface, apart
 /// from the other legs, and not seen empty by the space oracle).
@@ -384,16 +390,23 @@ Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
   if (hidden > 0) {
     // A hidden leg mirrors the seen ones at both ends: its top completes their tops'
     // layout, its foot their feet's (splayed legs stand wider than they meet the seat).
-    const std::vector<Eigen::Vector2d> places =
-        hiddenLegPositions(g.connections, count, s.shape.centroid.head<2>());
+    // The surface's centre is known two ways, both biased by what the view misses: the
+    // centroid of its seen points and the centre of their bounding rectangle. The places
+    // follow from either; the leg may stand anywhere between the two predictions.
+    const Eigen::Vector2d centre_a = s.shape.centroid.head<2>();
+    const Eigen::Vector2d centre_b = s.shape.box_center.head<2>();
+    const std::vector<Eigen::Vector2d> places = hiddenLegPositions(g.connections, count, centre_a);
+    const std::vector<Eigen::Vector2d> places_b =
+        hiddenLegPositions(g.connections, count, centre_b);
     // Legs splay symmetrically: their feet's layout has the same centre as their tops'.
     const std::vector<Eigen::Vector2d> seen_feet(feet.begin(), feet.end());
-    const std::vector<Eigen::Vector2d> foot_places =
-        hiddenLegPositions(seen_feet, count, s.shape.centroid.head<2>());
+    const std::vector<Eigen::Vector2d> foot_places = hiddenLegPositions(seen_feet, count, centre_a);
+    const std::vector<Eigen::Vector2d> foot_places_b =
+        hiddenLegPositions(seen_feet, count, centre_b);
     const std::vector<Eigen::Vector2d> under = convexHull(groundProjection(call.scan, s.parts));
     const double max_seen_free = pat.params.number("max_seen_free_fraction");
     for (size_t k = 0; k < places.size() && b.ok(); ++k) {
-      const Eigen::Vector2d& xy = places[k];
+      Eigen::Vector2d xy = places[k];
       char where[64];
       std::snprintf(where, sizeof where, "(%.2f, %.2f) m", xy.x(), xy.y());
       if (!b.require(insideConvex(under, xy, P.number("max_top_gap")),
@@ -404,30 +417,67 @@ Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
                      "a hidden leg needs a space oracle to check that its place was not seen"))
         break;
       // The column the leg would fill, from its foot above the removed ground band to
-      // its top just under the surface: seen through, there is no leg.
-      const Eigen::Vector2d& fxy = k < foot_places.size() ? foot_places[k] : xy;
-      const Eigen::Vector3d foot(fxy.x(), fxy.y(), 0);
-      const double z0 = call.scan.removedHeightAt(foot) + 0.01;
-      const double z1 = s.shape.min_z - 0.02;
+      // its top just under the surface: seen through, there is no leg. Of the columns
+      // from the first prediction to the second (three along the way), the least seen
+      // free decides: a leg in any of them is what the evidence allows.
+      const Eigen::Vector2d fxy_a = k < foot_places.size() ? foot_places[k] : xy;
+      const Eigen::Vector2d fxy_b = k < foot_places_b.size() ? foot_places_b[k] : fxy_a;
+      const Eigen::Vector2d xy_a = xy, xy_b = k < places_b.size() ? places_b[k] : xy;
       const double width = std::max(0.02, mean_thickness);
       VolumeCensus c;
-      if (z1 > z0) {
-        // the leg's axis from (foot, z = 0) to (top, z = min_z), cut to [z0, z1]
-        const Eigen::Vector3d a(fxy.x(), fxy.y(), 0), t(xy.x(), xy.y(), s.shape.min_z);
-        const Eigen::Vector3d lo = a + (t - a) * (z0 / t.z()), hi = a + (t - a) * (z1 / t.z());
-        Eigen::Matrix3d axes;
-        axes.col(2) = (hi - lo).normalized();
-        axes.col(0) = axes.col(2).unitOrthogonal();
-        axes.col(1) = axes.col(2).cross(axes.col(0));
-        c = censusBox(call.scan, call.space, 0.5 * (lo + hi), axes,
-                      Eigen::Vector3d(width, width, (hi - lo).norm()), width / 3);
+      double foot_free = 0;
+      Eigen::Vector2d fxy = fxy_a;
+      for (double t : {0.0, 0.5, 1.0}) {
+        const Eigen::Vector2d top_at = xy_a + t * (xy_b - xy_a);
+        const Eigen::Vector2d foot_at = fxy_a + t * (fxy_b - fxy_a);
+        if (t > 0 && (top_at - xy_a).norm() < 1e-3) break;  // one prediction: one column
+        const Eigen::Vector3d foot(foot_at.x(), foot_at.y(), 0);
+        const double z0 = call.scan.removedHeightAt(foot) + 0.01;
+        const double z1 = s.shape.min_z - 0.02;
+        VolumeCensus here, foot_census;
+        if (z1 > z0) {
+          // the leg's axis from (foot, z = 0) to (top, z = min_z), cut to [z0, z1]
+          const Eigen::Vector3d a(foot_at.x(), foot_at.y(), 0),
+              e(top_at.x(), top_at.y(), s.shape.min_z);
+          const auto box = [&](double from, double to) {
+            const Eigen::Vector3d lo = a + (e - a) * (from / e.z()),
+                                  hi = a + (e - a) * (to / e.z());
+            Eigen::Matrix3d axes;
+            axes.col(2) = (hi - lo).normalized();
+            axes.col(0) = axes.col(2).unitOrthogonal();
+            axes.col(1) = axes.col(2).cross(axes.col(0));
+            return censusBox(call.scan, call.space, 0.5 * (lo + hi), axes,
+                             Eigen::Vector3d(width, width, (hi - lo).norm()), width / 3);
+          };
+          here = box(z0, z1);
+          // A leg stands on the floor: the foot of the column (its lowest quarter, at
+          // least kHiddenFootHeight) seen empty is a leg ending above the floor, however
+          // much of the column above it a seen part fills.
+          foot_census = box(z0, std::min(z1, z0 + std::max(kHiddenFootHeight, (z1 - z0) / 4)));
+        }
+        const double free = std::max(here.freeFraction(), foot_census.freeFraction());
+        if (t == 0 || free < std::max(c.freeFraction(), foot_free)) {
+          c = here;
+          foot_free = foot_census.freeFraction();
+          xy = top_at;
+          fxy = foot_at;
+        }
       }
+      std::snprintf(where, sizeof where, "(%.2f, %.2f) m", xy.x(), xy.y());
       b.record("hidden_leg_seen_free_fraction", c.freeFraction());
       char seen[160];
       std::snprintf(seen, sizeof seen,
                     " was seen empty: %.0f%% of its column is free space (at most %.0f%%)",
                     100 * c.freeFraction(), 100 * max_seen_free);
       if (!b.require(c.freeFraction() <= max_seen_free,
+                     std::string("the place of a hidden leg ") + where + seen))
+        break;
+      b.record("hidden_leg_foot_seen_free_fraction", foot_free);
+      std::snprintf(seen, sizeof seen,
+                    " was seen empty at the floor: %.0f%% of the column's foot is free space (at "
+                    "most %.0f%%)",
+                    100 * foot_free, 100 * max_seen_free);
+      if (!b.require(foot_free <= max_seen_free,
                      std::string("the place of a hidden leg ") + where + seen))
         break;
       feet.push_back(fxy);

@@ -26,9 +26,9 @@ TEST_CASE("the clutter experiment prints a row per step, the fits and the order 
   // Clutter sticks that are flat strips or bent are surface candidates too (more
   // hypotheses).
   CHECK(r.out.find("\n0 | 2/2 / 2/2 | 5.5 | 5 / 5 | 4 / 4 | 27.5 / 27.5 | ") != std::string::npos);
-  CHECK(r.out.find("\n3 | 2/2 / 2/2 | 8 | 5.5 / 5.5 | 4 / 4 | 32.5 / 32.5 | ") !=
+  CHECK(r.out.find("\n3 | 2/2 / 2/2 | 8 | 5 / 5 | 4 / 4 | 32.5 / 32.5 | ") != std::string::npos);
+  CHECK(r.out.find("\n20 | 2/2 / 2/2 | 23 | 12.5 / 12.5 | 4 / 4 | 55 / 55 | ") !=
         std::string::npos);
-  CHECK(r.out.find("\n20 | 2/2 / 2/2 | 23 | 11 / 11 | 4 / 4 | 55 / 55 | ") != std::string::npos);
   CHECK(r.out.find("\nexpansions (probabilistic) | ") != std::string::npos);
   CHECK(r.out.find("\nat 20+ sticks, arbitrary / probabilistic: expansions ") != std::string::npos);
   CHECK(fs::exists(d / "20" / "chair_four_legs_001.pcd"));

@@ -363,6 +363,33 @@ TEST_CASE("support_to_ground: legs the sensor could not see, and a leg's place s
         "space (at most 30%)");
 }
 
+TEST_CASE("support_to_ground: a hidden leg's place seen empty only at the floor has no leg") {
+  Fixture f;
+  f.allowTwoHiddenOfFour();
+  int seat = -1;
+  SceneBuilder s = seatSeenFromFront(&seat);
+  s.stick({-0.17, -0.17, 0}, {-0.17, -0.17, 0.44}, 0.03);
+  s.stick({0.17, -0.17, 0}, {0.17, -0.17, 0.44}, 0.03);
+  // The rear legs' places (1.67 m from the sensor) are hidden above 6.6 cm by a board
+  // 1 m away (image rows up to 30); below it the wall far behind is seen through (rows
+  // 31 and down): the columns are mostly unseen, their feet seen empty.
+  OracleScene view(3.5);
+  for (int v = 0; v <= 30; ++v)
+    for (int u = 0; u < view.scan.width; ++u)
+      view.scan.points[v * view.scan.width + u] =
+          Eigen::Vector3f(float((u - 31.5) / 50.0), float((v - 23.5) / 50.0), 1.0f);
+  const SpaceOracle space(view.scan, view.sensor_to_object);
+  const std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45), &space);
+  REQUIRE(!hs.empty());
+  const Hypothesis& h = hs.front();
+  CHECK_FALSE(h.accepted());
+  // the column as a whole is free for less than the bound: its foot decides
+  CHECK(h.measurements.at("hidden_leg_seen_free_fraction") == Approx(0.13).margin(0.02));
+  CHECK(h.rejection ==
+        "the place of a hidden leg (0.17, 0.17) m was seen empty at the floor: 55% of the "
+        "column's foot is free space (at most 30%)");
+}
+
 TEST_CASE("support_to_ground: a hidden splayed leg is looked for along its slant") {
   Fixture f;
   f.allowTwoHiddenOfFour();
