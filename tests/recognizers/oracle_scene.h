@@ -29,6 +29,12 @@ struct OracleScene {
     sensor_to_object.linear() = R;
     sensor_to_object.translation() = Eigen::Vector3d(0, -1.5, 0.3);
   }
+
+  /// Puts a board 1 m away in front of pixel (u, v): what lies behind it is unseen.
+  void boardAt(int u, int v) {
+    scan.points[v * scan.width + u] =
+        Eigen::Vector3f(float((u - 31.5) / 50.0), float((v - 23.5) / 50.0), 1.0f);
+  }
 };
 
 }  // namespace fclass::test

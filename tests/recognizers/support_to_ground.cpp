@@ -375,9 +375,7 @@ TEST_CASE("support_to_ground: a hidden leg's place seen empty only at the floor 
   // 31 and down): the columns are mostly unseen, their feet seen empty.
   OracleScene view(3.5);
   for (int v = 0; v <= 30; ++v)
-    for (int u = 0; u < view.scan.width; ++u)
-      view.scan.points[v * view.scan.width + u] =
-          Eigen::Vector3f(float((u - 31.5) / 50.0), float((v - 23.5) / 50.0), 1.0f);
+    for (int u = 0; u < view.scan.width; ++u) view.boardAt(u, v);
   const SpaceOracle space(view.scan, view.sensor_to_object);
   const std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45), &space);
   REQUIRE(!hs.empty());
@@ -406,9 +404,7 @@ TEST_CASE("support_to_ground: a hidden splayed leg is looked for along its slant
   OracleScene view(3.5);
   for (int v = 0; v < view.scan.height; ++v)
     for (int u = 0; u < view.scan.width; ++u)
-      if (std::abs(u - 31.5) >= 5.8)
-        view.scan.points[v * view.scan.width + u] =
-            Eigen::Vector3f(float((u - 31.5) / 50.0), float((v - 23.5) / 50.0), 1.0f);
+      if (std::abs(u - 31.5) >= 5.8) view.boardAt(u, v);
   const SpaceOracle space(view.scan, view.sensor_to_object);
   const CueSet cues = surfaceCue(seat, 0.45);
   RecognizerCall call{s.scan, f.params, f.patterns, cues, &space};
