@@ -341,17 +341,20 @@ constexpr double kMaxPieceAreaFraction = 0.25;
 /// The chains of 2..kMaxHandlePieces parts that start at `first`, each next part
 /// connected (or occluded) with the one before, none of them in `att`, larger than
 /// kMaxPieceAreaFraction of it, or longer than `max_piece` (m), and whose two end parts
-/// both touch the attachment
-/// (a loop from the body back to it); sorted part ids, each chain once.
+/// both touch the attachment — adjacent to it, or within `gap` (m) of it, as a grip on
+/// a roller's end disc the view does not show — (a loop from the body back to it, or a
+/// grip the segmentation split along its length); sorted part ids, each chain once.
 std::vector<std::vector<int>> pieceChains(const SegmentedScan& scan, int first,
-                                          const Attachment& att, double max_piece) {
+                                          const Attachment& att, double max_piece, double gap) {
   std::vector<std::vector<int>> out;
   if (scan.parts[first].extents(0) > max_piece ||
       scan.parts[first].area > kMaxPieceAreaFraction * att.area)
     return out;
   auto touches = [&](int id) {
-    for (int a : att.parts)
+    for (int a : att.parts) {
       if (partConnection(scan, id, a) != Connection::kDisconnected) return true;
+      if (const PartRelation* r = scan.relation(id, a); r && r->min_distance <= gap) return true;
+    }
     return false;
   };
   if (!touches(first)) return out;
@@ -424,7 +427,7 @@ std::vector<Hypothesis> proposeHandle(const RecognizerCall& call) {
       att = makeAttachment(scan, {a});
     }
     grade(h, {h.id}, att);
-    for (const std::vector<int>& ids : pieceChains(scan, h.id, att, max_piece)) {
+    for (const std::vector<int>& ids : pieceChains(scan, h.id, att, max_piece, gap)) {
       if (std::find(joined.begin(), joined.end(), ids) != joined.end()) continue;
       joined.push_back(ids);
       grade(joinedPieces(scan, ids), ids, att);

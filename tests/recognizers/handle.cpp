@@ -244,3 +244,29 @@ TEST_CASE("handle: a bar continuing the body's axis past its end needs attach_at
   // past the end the distance is to the end disc: the bar's far end is 0.07 m off
   CHECK(one->measurements.at("offset") == Approx(0.07).margin(0.003));
 }
+
+TEST_CASE("handle: a grip split along its length, a cm off the body's end, is one handle") {
+  Fixture f;
+  test::setDistribution(f.params, "offset", Distribution::uniform(0.0, 0.2, Dimension::kLength));
+  test::setDistribution(f.params, "grasp_thickness",
+                        Distribution::uniform(0.0, 0.1, Dimension::kLength));
+  test::setNumber(f.params, "attach_at_ends", 1);
+  SceneBuilder s;
+  const int body = s.cylinder({0, 0, 0}, 0.04, 0.1);
+  // a roller's grip on its axis, 1 cm past its end (the joint not seen), that the
+  // segmentation cut into two halves side by side: no relation reads them as touching it
+  const int left = s.stick({-0.006, 0, 0.11}, {-0.006, 0, 0.17}, 0.012);
+  const int right = s.stick({0.006, 0, 0.11}, {0.006, 0, 0.17}, 0.012);
+  s.relate(left, right, Connection::kConnected);
+  s.relate(body, left, Connection::kDisconnected, 0.01);
+  s.relate(body, right, Connection::kDisconnected, 0.01);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  const Hypothesis* whole = nullptr;
+  for (const Hypothesis& h : hs)
+    if (h.primitives == std::vector<int>{left, right} && h.pattern == "one_sided") whole = &h;
+  REQUIRE(whole != nullptr);
+  INFO(whole->rejection);
+  CHECK(whole->accepted());
+  // one-sided: the grip's length is the joined part's
+  CHECK(whole->measurements.at("grasp_length") == Approx(0.06).margin(0.004));
+}
