@@ -14,7 +14,9 @@ parts:
     design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks]
     params:
       area: {trapezoid: [0.05, 0.09, 0.35, 0.6], units: m2}
-      length: {trapezoid: [0.25, 0.33, 0.75, 1.0], units: m}
+      # One sitter's seat: 0.33-0.75 m along its longer side (wide armchairs); a longer
+      # seat is for several (chair_sofa.yaml, from 0.8 m).
+      length: {trapezoid: [0.25, 0.33, 0.75, 0.9], units: m}
       width: {trapezoid: [0.2, 0.28, 0.65, 0.9], units: m}
       height_above_ground: {trapezoid: [0.25, 0.35, 0.62, 0.85], units: m}
       tilt: {gaussian: {mean: 0, sigma: 12}, units: deg}

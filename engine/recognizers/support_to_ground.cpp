@@ -354,6 +354,10 @@ std::vector<Eigen::Vector2d> hiddenLegPositions(const std::vector<Eigen::Vector2
 /// column, but the foot seen empty says nothing stands on the floor there; 5 cm is the
 /// furniture's ground gap (a foot's seen end within it of the floor band counts).
 constexpr double kHiddenFootHeight = 0.05;
+/// The foot is seen empty when more than half of it is seen free: a leg that stops
+/// short leaves all of its foot seen free where the view reaches it; a predicted place
+/// a leg's width off the real leg sees the floor beside it through a third of the foot.
+constexpr double kHiddenFootMaxFree = 0.5;
 
 /// One legs hypothesis: the `chosen` seen legs plus `hidden` legs the sensor could not
 /// see (their places predicted by hiddenLegPositions must be under the surface, apart
@@ -476,8 +480,8 @@ Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
       std::snprintf(seen, sizeof seen,
                     " was seen empty at the floor: %.0f%% of the column's foot is free space (at "
                     "most %.0f%%)",
-                    100 * foot_free, 100 * max_seen_free);
-      if (!b.require(foot_free <= max_seen_free,
+                    100 * foot_free, 100 * kHiddenFootMaxFree);
+      if (!b.require(foot_free <= kHiddenFootMaxFree,
                      std::string("the place of a hidden leg ") + where + seen))
         break;
       feet.push_back(fxy);

@@ -385,7 +385,7 @@ TEST_CASE("support_to_ground: a hidden leg's place seen empty only at the floor 
   CHECK(h.measurements.at("hidden_leg_seen_free_fraction") == Approx(0.13).margin(0.02));
   CHECK(h.rejection ==
         "the place of a hidden leg (0.17, 0.17) m was seen empty at the floor: 55% of the "
-        "column's foot is free space (at most 30%)");
+        "column's foot is free space (at most 50%)");
 }
 
 TEST_CASE("support_to_ground: a hidden splayed leg is looked for along its slant") {
