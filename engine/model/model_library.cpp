@@ -168,23 +168,27 @@ class Loader {
     ClassModel model;
     model.where = r.at(root);
     const YamlField* variant = top->get("variant");
-    if (variant)
-      if (std::optional<std::string> v = r.identifier(variant->value, "variant"))
-        model.variant = *v;
+    bool variant_read = true;  // an invalid variant is reported already: no duplicate check
+    if (variant) {
+      std::optional<std::string> v = r.identifier(variant->value, "variant");
+      if (v) model.variant = *v;
+      variant_read = v.has_value();
+    }
     if (const YamlField* f = top->get("class")) {
       if (std::optional<std::string> name = r.identifier(f->value, "class")) {
         model.name = *name;
         model.where = r.at(f->value);
+        // A variant is placed by its `variant:` line, the main description by `class:`.
         const YamlField& at = variant ? *variant : *f;
         const std::string what =
             model.variant.empty() ? "class '" + model.name + "'"
                                   : "variant '" + model.variant + "' of class '" + model.name + "'";
         auto seen = class_locations_.find(model.id());
-        if (seen != class_locations_.end()) {
+        if (variant_read && seen != class_locations_.end()) {
           r.error(at.value, variant ? "variant" : "class",
                   what + " is also defined at " + seen->second.str());
-        } else {
-          class_locations_[model.id()] = model.where;
+        } else if (variant_read) {
+          class_locations_[model.id()] = r.at(at.value);
         }
       }
     }

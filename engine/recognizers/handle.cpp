@@ -341,9 +341,10 @@ constexpr double kMaxPieceAreaFraction = 0.25;
 /// The chains of 2..kMaxHandlePieces parts that start at `first`, each next part
 /// connected (or occluded) with the one before, none of them in `att`, larger than
 /// kMaxPieceAreaFraction of it, or longer than `max_piece` (m), and whose two end parts
-/// both touch the attachment — adjacent to it, or within `gap` (m) of it, as a grip on
-/// a roller's end disc the view does not show — (a loop from the body back to it, or a
-/// grip the segmentation split along its length); sorted part ids, each chain once.
+/// both touch the attachment — adjacent to it, or within `gap` (m, max_attachment_gap,
+/// the distance a handle's contacts may have from it anyway), as a grip on a roller's end
+/// disc where no boundary between them was recorded — (a loop from the body back to it,
+/// or a grip the segmentation split along its length); sorted part ids, each chain once.
 std::vector<std::vector<int>> pieceChains(const SegmentedScan& scan, int first,
                                           const Attachment& att, double max_piece, double gap) {
   std::vector<std::vector<int>> out;

@@ -20,8 +20,11 @@
 //    the sensor could not see standing where the seen ones predict (hiddenLegPositions):
 //    each such place must lie under the surface, and the column a leg there would fill
 //    must not have been seen free by the space oracle (at most max_seen_free_fraction of
-//    it) — a seat whose missing leg's place is seen empty has no hidden leg. Each
-//    hidden leg multiplies in hidden_leg_grade.
+//    it, and at most kHiddenFootMaxFree of its foot) — a seat whose missing leg's place
+//    is seen empty has no hidden leg. The places follow from the surface's centre, known
+//    two ways (its seen points' centroid, their rectangle's centre): the column is tested
+//    at both predictions and half-way, the one least seen free for the bounds deciding.
+//    Each hidden leg multiplies in hidden_leg_grade.
 //  - leg_with_base: one candidate leg (its lower end may be higher than ground_gap when a
 //    base carries it) plus the base: every other part lying below 30% of the surface's
 //    height, reaching the ground and within max_top_gap of the leg's lower end. With no
@@ -422,19 +425,21 @@ Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
         break;
       // The column the leg would fill, from its foot above the removed ground band to
       // its top just under the surface: seen through, there is no leg. Of the columns
-      // from the first prediction to the second (three along the way), the least seen
-      // free decides: a leg in any of them is what the evidence allows.
+      // from the first prediction to the second (three along the way) that lie under the
+      // surface, the one least seen free for its bounds decides (each fraction over its
+      // bound, the larger of the two): a leg in any of them is what the evidence allows.
       const Eigen::Vector2d fxy_a = k < foot_places.size() ? foot_places[k] : xy;
       const Eigen::Vector2d fxy_b = k < foot_places_b.size() ? foot_places_b[k] : fxy_a;
       const Eigen::Vector2d xy_a = xy, xy_b = k < places_b.size() ? places_b[k] : xy;
       const double width = std::max(0.02, mean_thickness);
       VolumeCensus c;
-      double foot_free = 0;
+      double foot_free = 0, best_score = INFINITY;
       Eigen::Vector2d fxy = fxy_a;
       for (double t : {0.0, 0.5, 1.0}) {
         const Eigen::Vector2d top_at = xy_a + t * (xy_b - xy_a);
         const Eigen::Vector2d foot_at = fxy_a + t * (fxy_b - fxy_a);
         if (t > 0 && (top_at - xy_a).norm() < 1e-3) break;  // one prediction: one column
+        if (t > 0 && !insideConvex(under, top_at, P.number("max_top_gap"))) continue;
         const Eigen::Vector3d foot(foot_at.x(), foot_at.y(), 0);
         const double z0 = call.scan.removedHeightAt(foot) + 0.01;
         const double z1 = s.shape.min_z - 0.02;
@@ -459,8 +464,10 @@ Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
           // much of the column above it a seen part fills.
           foot_census = box(z0, std::min(z1, z0 + std::max(kHiddenFootHeight, (z1 - z0) / 4)));
         }
-        const double free = std::max(here.freeFraction(), foot_census.freeFraction());
-        if (t == 0 || free < std::max(c.freeFraction(), foot_free)) {
+        const double score = std::max(here.freeFraction() / std::max(max_seen_free, 1e-9),
+                                      foot_census.freeFraction() / kHiddenFootMaxFree);
+        if (score < best_score) {
+          best_score = score;
           c = here;
           foot_free = foot_census.freeFraction();
           xy = top_at;

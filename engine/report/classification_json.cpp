@@ -105,8 +105,10 @@ std::string traceToDot(const Classification& c) {
   int node = 0;
   for (const ClassResult& r : c.classes) {
     const std::string root = "n" + std::to_string(node++);
+    // DOT ids: letters, digits, _ — the node counter keeps "a/b" and "a_b" apart
     std::string cluster = r.id();
-    std::replace(cluster.begin(), cluster.end(), '/', '_');  // DOT ids: letters, digits, _
+    std::replace(cluster.begin(), cluster.end(), '/', '_');
+    cluster += "_" + std::to_string(node);
     out += "  subgraph cluster_" + cluster + " {\n    label=\"" + r.id() + ": " +
            verdictName(r.verdict) + "\";\n";
     out += "    " + root + " [label=\"" + r.id() + "\", shape=ellipse];\n";

@@ -19,17 +19,21 @@ double roundForJson(double v);
 nlohmann::json assignedPartsToJson(const ClassResult& r,
                                    const SegmentedScan* labels_from = nullptr);
 
-/// One class's result: {"class", "verdict", "grade", "posterior", "threshold",
+/// One class's result: {"class", "variant" (only for a class's variant description),
+/// "verdict", "grade", "posterior", "threshold",
 /// "parts": {name: {"primitives", "pattern", "grade"} | null for an optional part left
 /// out}, "explored_order", "reason" (when not accepted), "search": {counts}}.
 nlohmann::json classResultToJson(const ClassResult& r);
 
-/// {"scan", "classification" (null when none), "grade", "classes", "primitives",
-/// "search"}; the caller adds "timing_ms". Deterministic: grades rounded to 1e-6.
+/// {"scan", "classification" (null when none), "variant" (when the accepted description
+/// is a variant), "grade", "classes" (one entry per description: a class with a variant
+/// has two entries of the same "class"), "primitives", "search"}; the caller adds
+/// "timing_ms". Deterministic: grades rounded to 1e-6.
 nlohmann::json classificationToJson(const Classification& c, const SegmentedScan& seg);
 
-/// {"class": {"steps": [{depth, part, pattern, primitives, grade, posterior, utility,
-/// outcome}], "truncated"}} for every class.
+/// {"id": {"steps": [{depth, part, pattern, primitives, grade, posterior, utility,
+/// outcome}], "truncated"}} for every class description, keyed by its id ("name" or
+/// "name/variant").
 nlohmann::json traceToJson(const Classification& c);
 
 /// The verification trees as Graphviz DOT, one cluster per class.

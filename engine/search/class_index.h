@@ -28,7 +28,7 @@ struct ClassIndexEntry {
 /// One entry per class of `library` (only those named in `only`, when given), in the
 /// order to try them: classes that could explain the object with more parts first (once
 /// one of them is accepted, a class with fewer cannot win), then more whole-object
-/// tests, then class-name order. A class is impossible when, for one of its required
+/// tests, then class-id order. A class is impossible when, for one of its required
 /// parts, the recognizer's estimateCount without cues is 0: the count is one linear
 /// pass over the primitive parts (sticks reaching the ground, plates, ...), and without
 /// a candidate of that kind the recognizer accepts nothing, so the search would reject

@@ -15,7 +15,7 @@ namespace {
 /// whole-object tests (all passed when accepted), then the grade. A handled container
 /// explains more than a container; a backless seat that is also a small top to place
 /// things on: both classes found the surface and the support, the one that also found
-/// room to sit established more. Equal ranks go to the class first in name order.
+/// room to sit established more. Equal ranks go to the class first in id order.
 using Rank = std::tuple<int, int, double>;
 
 Rank rankOf(const ClassResult& r, const ClassIndexEntry& e) {
@@ -27,7 +27,7 @@ Rank rankOf(const ClassResult& r, const ClassIndexEntry& e) {
 /// The best rank any mapping of the class could reach.
 Rank bestPossibleRank(const ClassIndexEntry& e) { return {e.max_parts, e.tests, 1.0}; }
 
-/// True when `rank` of class `name` beats the current best (name order breaks ties).
+/// True when `rank` of class id `name` beats the current best (id order breaks ties).
 bool outranks(const Rank& rank, const std::string& name, const Rank& best,
               const std::string& best_name) {
   return rank > best || (rank == best && name < best_name);
@@ -108,7 +108,7 @@ Classification classify(const ModelLibrary& library, const Catalog& catalog,
     if (!library.findClass(name))
       throw InputError("unknown class '" + name + "'; known classes: " + joinIds(known));
 
-  // The index's order is the order to try; results are reported in class-name order.
+  // The index's order is the order to try; results are reported in class-id order.
   // Its counts run only when impossible classes are to be skipped.
   const std::vector<ClassIndexEntry> index =
       indexClasses(library, scan, space, options.whole_object_tests, only, options.class_index);

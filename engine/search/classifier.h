@@ -17,16 +17,15 @@ struct Classification {
   /// the one realizing the most functional parts (a handled container is a better
   /// explanation than a container alone), then the one with the most whole-object tests
   /// (a backless seat that is also a small top to place things on: the class that also
-  /// found room to sit), then
-  /// the highest grade, then the name.
+  /// found room to sit), then the highest grade, then the id ("name/variant") order.
   std::string best;
   std::string best_variant;  ///< the variant of `best` that was accepted ("" for the main one)
-  SearchStats stats;
+  SearchStats stats;         ///< summed over the classes
 
   /// True when `r` is the result `best` names (its class and variant).
   bool isBest(const ClassResult& r) const {
     return !best.empty() && r.class_name == best && r.variant == best_variant;
-  }  ///< summed over the classes
+  }
 };
 
 /// Verifies each class of `library` in turn (only those named in `only`, when given:

@@ -76,3 +76,24 @@ TEST_CASE("fclass hypotheses --stride: the handle of a Kinect mug at stride 2, n
   CHECK(j3["parts"]["handle"].empty());
   CHECK(j3["parts"]["container"].size() == 1);
 }
+
+TEST_CASE("fclass hypotheses: --class name/variant inspects that description, name the main one") {
+  const std::string sofa =
+      std::string(FCLASS_SOURCE_DIR) + "/../shared/data/cad2/sofa_sc_leather_sofa.pcd";
+  fclass::test::RunResult r =
+      fclass::test::runFclass("hypotheses " + sofa + " --class chair/sofa --json");
+  REQUIRE(r.exit_code == 0);
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  CHECK(j["class"] == "chair");
+  CHECK(j["variant"] == "sofa");
+  // the seat for several sitters: the 1.47 m cushion part, nearly at full grade
+  REQUIRE(!j["parts"]["seat"].empty());
+  CHECK(j["parts"]["seat"][0]["primitives"] == nlohmann::json::array({3}));
+  CHECK(j["parts"]["seat"][0]["grade"].get<double>() > 0.99);
+  r = fclass::test::runFclass("hypotheses " + sofa + " --class chair --json");
+  REQUIRE(r.exit_code == 0);
+  j = nlohmann::json::parse(r.out);
+  CHECK_FALSE(j.contains("variant"));
+  // one sitter's seat: that cushion is too long for it
+  for (const auto& h : j["parts"]["seat"]) CHECK(h["primitives"] != nlohmann::json::array({3}));
+}

@@ -289,7 +289,7 @@ const std::vector<Case> kCorpus = {
      }},
     {"50_duplicate_variant",
      {
-         "@/b_seat.yaml:4:10: variant: variant 'long' of class 'seat' is also defined at @/a_seat.yaml:4:8",
+         "@/b_seat.yaml:4:10: variant: variant 'long' of class 'seat' is also defined at @/a_seat.yaml:5:10",
      }},
 };
 // clang-format on

@@ -269,4 +269,13 @@ TEST_CASE("handle: a grip split along its length, a cm off the body's end, is on
   CHECK(whole->accepted());
   // one-sided: the grip's length is the joined part's
   CHECK(whole->measurements.at("grasp_length") == Approx(0.06).margin(0.004));
+  // farther off than max_attachment_gap the halves touch nothing: no chain of them
+  SceneBuilder far;
+  far.cylinder({0, 0, 0}, 0.04, 0.1);
+  const int l2 = far.stick({-0.006, 0, 0.15}, {-0.006, 0, 0.21}, 0.012);
+  const int r2 = far.stick({0.006, 0, 0.15}, {0.006, 0, 0.21}, 0.012);
+  far.relate(l2, r2, Connection::kConnected);
+  far.relate(0, l2, Connection::kDisconnected, 0.05);
+  far.relate(0, r2, Connection::kDisconnected, 0.05);
+  for (const Hypothesis& h : f.run(far.scan)) CHECK(h.primitives != std::vector<int>{l2, r2});
 }
