@@ -18,7 +18,11 @@ parts:
       # square tables for eight about 1.2-1.5 m (catalogue ranges). A surface wider
       # than that is a double bed's (1.4-2.0 m).
       width: {trapezoid: [0.3, 0.4, 1.25, 1.6], units: m}
-      height_above_ground: {trapezoid: [0.35, 0.45, 0.85, 1.1], units: m}
+      # Dining tables and desks 0.72-0.76 m (EN 527-1 fixed desks 0.74 m +- 2 cm; dining
+      # 0.72-0.78 m), counter 0.9 m and bar tables 1.05 m; the ramp below 0.68 m is the
+      # seen top's noise at 3.5 m (2 sigma, 4 cm) and low work tables. A top lower than
+      # that is table_low.yaml's: coffee and children's tables, which are small.
+      height_above_ground: {trapezoid: [0.58, 0.66, 0.85, 1.1], units: m}
       tilt: {gaussian: {mean: 0, sigma: 6}, units: deg}
       max_deformation: 0.04
       clearance_above: {value: 0.1, units: m}
@@ -27,7 +31,7 @@ parts:
     p_given_not_class: 0.25
     params:
       ground_gap: {value: 5, units: cm}
-      height: {trapezoid: [0.35, 0.45, 0.85, 1.1], units: m}
+      height: {trapezoid: [0.58, 0.66, 0.85, 1.1], units: m}
       leg_thickness: {uniform: [0.01, 0.6], units: m}
       # A pedestal's base spans about half the top's diameter (catalogue round tables:
       # a 1.1-1.2 m top on a 0.55-0.7 m base), a quarter of its area; inset legs and

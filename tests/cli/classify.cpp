@@ -39,7 +39,7 @@ TEST_CASE("classify --json follows the contract and is reproducible byte for byt
   const auto j = nlohmann::json::parse(a.out);
   CHECK(j["scan"] == scan);
   CHECK(j.contains("classification"));
-  REQUIRE(j["classes"].size() == 12);
+  REQUIRE(j["classes"].size() == 13);
   for (const auto& c : j["classes"]) {
     CHECK(
         (c["verdict"] == "accepted" || c["verdict"] == "rejected" || c["verdict"] == "undecided"));
@@ -117,8 +117,8 @@ TEST_CASE("classify --interleave --index: same classification, less work, byte f
   const auto js = nlohmann::json::parse(seq.out), ji = nlohmann::json::parse(a.out);
   CHECK(ji["classification"] == "mug");
   CHECK(js["classification"] == "mug");
-  CHECK(js["search"]["expansions"] == 15);
-  CHECK(ji["search"]["expansions"] == 12);
+  CHECK(js["search"]["expansions"] == 16);
+  CHECK(ji["search"]["expansions"] == 13);
   // the glass is a container without a handle: it cannot outrank an accepted mug
   CHECK(ji["classes"][5]["class"] == "glass");
   CHECK(ji["classes"][5]["verdict"] == "undecided");
@@ -148,7 +148,7 @@ TEST_CASE("classify reports bad input on one line with exit 2") {
   // One expansion decides nothing that needs a search: the classes with candidates for
   // their first part run out of budget, the others are rejected without one.
   const auto verdicts = nlohmann::json::parse(budget.out);
-  REQUIRE(verdicts["classes"].size() == 12);
+  REQUIRE(verdicts["classes"].size() == 13);
   int undecided = 0;
   for (const auto& c : verdicts["classes"]) {
     INFO(c["class"].get<std::string>());

@@ -54,7 +54,7 @@ TEST_CASE("fclass hypotheses: an unknown class or a missing scan exits 2 with on
   CHECK(r.err ==
         "fclass: unknown class 'nosuch' (known: airplane, bag, bed, chair, chair/sofa, glass, "
         "hanger, mug, "
-        "plate, rolling_pin, table, umbrella)\n");
+        "plate, rolling_pin, table, table/low, umbrella)\n");
   r = fclass::test::runFclass("hypotheses /nonexistent.pcd --class mug");
   CHECK(r.exit_code == 2);
   CHECK(r.err == "fclass: /nonexistent.pcd: no such file\n");

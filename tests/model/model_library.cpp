@@ -52,7 +52,7 @@ TEST_CASE("every bundled class and design-pattern file loads") {
   for (const auto& c : lib.classes) names.push_back(c.id());
   CHECK(names == std::vector<std::string>{"airplane", "bag", "bed", "chair", "chair/sofa", "glass",
                                           "hanger", "mug", "plate", "rolling_pin", "table",
-                                          "umbrella"});
+                                          "table/low", "umbrella"});
   CHECK(lib.patterns.size() == 9);
 }
 

@@ -34,6 +34,18 @@ fclass::SegmentedScan stool() {
   return b.scan;
 }
 
+/// A surface of `length` x `width` m at height `h` on four legs 5 cm in from its corners.
+fclass::SegmentedScan legged(double length, double width, double h) {
+  fclass::test::SceneBuilder b;
+  const int top = b.plate({0, 0, h}, Vector3d::UnitX(), length, Vector3d::UnitY(), width);
+  for (double x : {-length / 2 + 0.05, length / 2 - 0.05})
+    for (double y : {-width / 2 + 0.05, width / 2 - 0.05}) {
+      const int leg = b.stick({x, y, 0}, {x, y, h - 0.01}, 0.04);
+      b.relate(top, leg, fclass::Connection::kConnected);
+    }
+  return b.scan;
+}
+
 fclass::Classification classifyWith(const fclass::SegmentedScan& scan,
                                     const fclass::SearchOptions& options = {}) {
   return fclass::classify(bundledLibrary(), fclass::builtinCatalog(), scan, nullptr, options);
@@ -45,14 +57,19 @@ TEST_CASE("a backless seat that is also a small table top is a chair: it found r
   const fclass::SegmentedScan scan = stool();
   const fclass::Classification r = classifyWith(scan);
   const fclass::ClassResult& chair = resultOf(r, "chair");
-  const fclass::ClassResult& table = resultOf(r, "table");
+  // a top at 0.46 m is a low table's (a coffee table's): the main description wants
+  // working height
+  const fclass::ClassResult& table = resultOf(r, "table/low");
+  CHECK(resultOf(r, "table").reason ==
+        "top: no hypothesis (best rejected: height_above_ground = 0.460 m outside "
+        "trapezoid[0.58, 0.66, 0.85, 1.1] m)");
   INFO(chair.reason << " / " << table.reason);
   REQUIRE(chair.verdict == fclass::Verdict::kAccepted);
   REQUIRE(table.verdict == fclass::Verdict::kAccepted);
   // the room-for-sitter test, its space unknown here, lowers the chair's grade below the
   // table's: the grade alone would call the stool a table
   CHECK(chair.grade == Approx(0.823).margin(0.001));
-  CHECK(table.grade == Approx(0.867).margin(0.001));
+  CHECK(table.grade == Approx(0.932).margin(0.001));
   CHECK(r.best == "chair");
 }
 
@@ -64,7 +81,7 @@ TEST_CASE("interleaved, the stool is still a chair and the classes that cannot o
   const fclass::Classification il = classifyWith(scan, o);
   CHECK(il.best == "chair");
   CHECK(il.best == seq.best);
-  const fclass::ClassResult& table = resultOf(il, "table");
+  const fclass::ClassResult& table = resultOf(il, "table/low");
   CHECK(table.verdict == fclass::Verdict::kUndecided);
   CHECK(table.reason ==
         "interleaving stopped it after 0 expansions: chair is accepted with 2 functional parts "
@@ -81,7 +98,8 @@ TEST_CASE("interleaved, the stool is still a chair and the classes that cannot o
   CHECK(resultOf(seq, "chair/sofa").reason ==
         "seat: no hypothesis (best rejected: area = 0.2025 m2 outside trapezoid[0.3, 0.45, 2, "
         "3] m2)");
-  CHECK(seq.stats.expansions == 21);
+  // the low table's description runs to the end sequentially: one more expansion
+  CHECK(seq.stats.expansions == 22);
   CHECK(il.stats.expansions == 13);
 }
 
@@ -100,5 +118,28 @@ TEST_CASE("with the class index, a class whose required part has no candidate is
   CHECK(mug.stats.expansions == 0);
   CHECK(resultOf(seq, "mug").verdict == fclass::Verdict::kRejected);
   CHECK(indexed.best == "chair");
-  CHECK(indexed.stats.expansions == 17);
+  CHECK(indexed.stats.expansions == 18);
+}
+
+TEST_CASE("a body-long surface at bed height is a bed: no table is that low and that long") {
+  const fclass::Classification r = classifyWith(legged(1.95, 1.0, 0.5));
+  CHECK(resultOf(r, "table").reason ==
+        "top: no hypothesis (best rejected: height_above_ground = 0.500 m outside "
+        "trapezoid[0.58, 0.66, 0.85, 1.1] m)");
+  CHECK(resultOf(r, "table/low").reason ==
+        "top: no hypothesis (best rejected: area = 1.9500 m2 outside trapezoid[0.1, 0.15, 1.3, "
+        "1.8] m2)");
+  CHECK(resultOf(r, "bed").verdict == fclass::Verdict::kAccepted);
+  CHECK(r.best == "bed");
+}
+
+TEST_CASE("the same surface at dining height, and a coffee table's, are tables") {
+  const fclass::Classification dining = classifyWith(legged(1.95, 1.0, 0.75));
+  CHECK(dining.best == "table");
+  CHECK(dining.best_variant == "");
+  CHECK(resultOf(dining, "table").verdict == fclass::Verdict::kAccepted);
+  const fclass::Classification coffee = classifyWith(legged(1.2, 0.6, 0.45));
+  CHECK(coffee.best == "table");
+  CHECK(coffee.best_variant == "low");
+  CHECK(resultOf(coffee, "table/low").verdict == fclass::Verdict::kAccepted);
 }
