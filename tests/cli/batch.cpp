@@ -45,7 +45,7 @@ TEST_CASE("fclass batch prints accuracy and a confusion matrix, writes JSON line
   while (std::getline(lines, line)) {
     const auto j = nlohmann::json::parse(line);
     CHECK(j.contains("expected"));
-    CHECK(j["classes"].size() == 13);  // 11 classes, two with a second description
+    CHECK(j["classes"].size() == 14);  // 11 classes, chair with three descriptions, table two
     CHECK(j["correct"] == (j["classification"] == j["expected"]));
     ++n;
   }

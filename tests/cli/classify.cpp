@@ -39,7 +39,7 @@ TEST_CASE("classify --json follows the contract and is reproducible byte for byt
   const auto j = nlohmann::json::parse(a.out);
   CHECK(j["scan"] == scan);
   CHECK(j.contains("classification"));
-  REQUIRE(j["classes"].size() == 13);
+  REQUIRE(j["classes"].size() == 14);
   for (const auto& c : j["classes"]) {
     CHECK(
         (c["verdict"] == "accepted" || c["verdict"] == "rejected" || c["verdict"] == "undecided"));
@@ -50,8 +50,10 @@ TEST_CASE("classify --json follows the contract and is reproducible byte for byt
   CHECK(j["classes"][3]["class"] == "chair");
   CHECK_FALSE(j["classes"][3].contains("variant"));
   CHECK(j["classes"][4]["class"] == "chair");
-  CHECK(j["classes"][4]["variant"] == "sofa");
-  CHECK(j["classes"][4]["verdict"] == "rejected");
+  CHECK(j["classes"][4]["variant"] == "bench");
+  CHECK(j["classes"][5]["class"] == "chair");
+  CHECK(j["classes"][5]["variant"] == "sofa");
+  CHECK(j["classes"][5]["verdict"] == "rejected");
   CHECK(j["classification"] == "chair");
   CHECK_FALSE(j.contains("variant"));  // the one-person seat was accepted
   CHECK(j["primitives"].size() > 0);
@@ -68,9 +70,9 @@ TEST_CASE("a seat for several people with a back is a chair, and says which desc
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["classification"] == "chair");
   CHECK(j["variant"] == "sofa");
-  REQUIRE(j["classes"][4]["variant"] == "sofa");
-  CHECK(j["classes"][4]["verdict"] == "accepted");
-  CHECK(j["grade"] == j["classes"][4]["grade"]);
+  REQUIRE(j["classes"][5]["variant"] == "sofa");
+  CHECK(j["classes"][5]["verdict"] == "accepted");
+  CHECK(j["grade"] == j["classes"][5]["grade"]);
   // its seat is longer than one sitter's: the one-person description rejects it
   CHECK(j["classes"][3]["verdict"] == "rejected");
   CHECK(j["classes"][3]["reason"].get<std::string>().rfind("seat: no hypothesis", 0) == 0);
@@ -81,8 +83,8 @@ TEST_CASE("a seat for several people with a back is a chair, and says which desc
   const auto one = runFclass("classify " + scan + " --json --no-timing --only chair/sofa");
   REQUIRE(one.exit_code == 0);
   CHECK(nlohmann::json::parse(one.out)["classes"].size() == 1);
-  const auto both = runFclass("classify " + scan + " --json --no-timing --only chair");
-  CHECK(nlohmann::json::parse(both.out)["classes"].size() == 2);
+  const auto all = runFclass("classify " + scan + " --json --no-timing --only chair");
+  CHECK(nlohmann::json::parse(all.out)["classes"].size() == 3);
 }
 
 TEST_CASE("classify --only verifies the named classes, and --trace writes the trees") {
@@ -117,12 +119,12 @@ TEST_CASE("classify --interleave --index: same classification, less work, byte f
   const auto js = nlohmann::json::parse(seq.out), ji = nlohmann::json::parse(a.out);
   CHECK(ji["classification"] == "mug");
   CHECK(js["classification"] == "mug");
-  CHECK(js["search"]["expansions"] == 16);
-  CHECK(ji["search"]["expansions"] == 13);
+  CHECK(js["search"]["expansions"] == 17);
+  CHECK(ji["search"]["expansions"] == 14);
   // the glass is a container without a handle: it cannot outrank an accepted mug
-  CHECK(ji["classes"][5]["class"] == "glass");
-  CHECK(ji["classes"][5]["verdict"] == "undecided");
-  CHECK(ji["classes"][5]["reason"] ==
+  CHECK(ji["classes"][6]["class"] == "glass");
+  CHECK(ji["classes"][6]["verdict"] == "undecided");
+  CHECK(ji["classes"][6]["reason"] ==
         "interleaving stopped it after 0 expansions: mug is accepted with 2 functional parts and "
         "0 whole-object tests, at least as much as this class can explain with 1 functional part "
         "and 1 whole-object test");
@@ -148,7 +150,7 @@ TEST_CASE("classify reports bad input on one line with exit 2") {
   // One expansion decides nothing that needs a search: the classes with candidates for
   // their first part run out of budget, the others are rejected without one.
   const auto verdicts = nlohmann::json::parse(budget.out);
-  REQUIRE(verdicts["classes"].size() == 13);
+  REQUIRE(verdicts["classes"].size() == 14);
   int undecided = 0;
   for (const auto& c : verdicts["classes"]) {
     INFO(c["class"].get<std::string>());

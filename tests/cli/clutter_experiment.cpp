@@ -22,12 +22,13 @@ TEST_CASE("the clutter experiment prints a row per step, the fits and the order 
                     0) == 0);
   // the same two chairs at every step, with as many sticks more as the step adds; a
   // stick leaning on a leg merges with it, and the body below the seat still holds it.
-  // "chair" runs both its descriptions: the seat for several sitters costs one expansion.
+  // "chair" runs its three descriptions: the seats for several sitters (sofa and bench)
+  // cost one expansion and one recognizer call each.
   // Clutter sticks that are flat strips or bent are surface candidates too (more
   // hypotheses).
-  CHECK(r.out.find("\n0 | 2/2 / 2/2 | 5.5 | 5 / 5 | 4 / 4 | 27.5 / 27.5 | ") != std::string::npos);
-  CHECK(r.out.find("\n3 | 2/2 / 2/2 | 8 | 5 / 5 | 4 / 4 | 32.5 / 32.5 | ") != std::string::npos);
-  CHECK(r.out.find("\n20 | 2/2 / 2/2 | 23 | 12.5 / 12.5 | 4 / 4 | 55 / 55 | ") !=
+  CHECK(r.out.find("\n0 | 2/2 / 2/2 | 5.5 | 6 / 6 | 5 / 5 | 31 / 31 | ") != std::string::npos);
+  CHECK(r.out.find("\n3 | 2/2 / 2/2 | 8 | 6 / 6 | 5 / 5 | 37.5 / 37.5 | ") != std::string::npos);
+  CHECK(r.out.find("\n20 | 2/2 / 2/2 | 23 | 13.5 / 13.5 | 5 / 5 | 63.5 / 63.5 | ") !=
         std::string::npos);
   CHECK(r.out.find("\nexpansions (probabilistic) | ") != std::string::npos);
   CHECK(r.out.find("\nat 20+ sticks, arbitrary / probabilistic: expansions ") != std::string::npos);

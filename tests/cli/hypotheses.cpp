@@ -51,10 +51,12 @@ TEST_CASE("fclass hypotheses: --verbose lists rejected hypotheses with their rea
 TEST_CASE("fclass hypotheses: an unknown class or a missing scan exits 2 with one line") {
   fclass::test::RunResult r = fclass::test::runFclass("hypotheses " + kMug + " --class nosuch");
   CHECK(r.exit_code == 2);
-  CHECK(r.err ==
-        "fclass: unknown class 'nosuch' (known: airplane, bag, bed, chair, chair/sofa, glass, "
-        "hanger, mug, "
-        "plate, rolling_pin, table, table/low, umbrella)\n");
+  CHECK(
+      r.err ==
+      "fclass: unknown class 'nosuch' (known: airplane, bag, bed, chair, chair/bench, chair/sofa, "
+      "glass, "
+      "hanger, mug, "
+      "plate, rolling_pin, table, table/low, umbrella)\n");
   r = fclass::test::runFclass("hypotheses /nonexistent.pcd --class mug");
   CHECK(r.exit_code == 2);
   CHECK(r.err == "fclass: /nonexistent.pcd: no such file\n");

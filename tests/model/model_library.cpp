@@ -50,9 +50,9 @@ TEST_CASE("every bundled class and design-pattern file loads") {
   fclass::ModelLibrary lib = fclass::loadModelLibrary(bundled(), catalog());
   std::vector<std::string> names;
   for (const auto& c : lib.classes) names.push_back(c.id());
-  CHECK(names == std::vector<std::string>{"airplane", "bag", "bed", "chair", "chair/sofa", "glass",
-                                          "hanger", "mug", "plate", "rolling_pin", "table",
-                                          "table/low", "umbrella"});
+  CHECK(names == std::vector<std::string>{"airplane", "bag", "bed", "chair", "chair/bench",
+                                          "chair/sofa", "glass", "hanger", "mug", "plate",
+                                          "rolling_pin", "table", "table/low", "umbrella"});
   CHECK(lib.patterns.size() == 9);
 }
 

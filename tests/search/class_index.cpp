@@ -30,7 +30,8 @@ TEST_CASE("the class index tries the classes that can explain more parts first")
       b.relate(seat, b.stick({x, y, 0}, {x, y, 0.45}, 0.03), fclass::Connection::kConnected);
   const auto index = fclass::indexClasses(fclass::test::bundledLibrary(), b.scan, nullptr, true);
   CHECK(summary(index) ==
-        "airplane:4/1! chair:3/1 chair/sofa:3/1 rolling_pin:3/1 bed:3/0 umbrella:2/1 bag:2/0! "
+        "airplane:4/1! chair:3/1 chair/bench:3/1 chair/sofa:3/1 rolling_pin:3/1 bed:3/0 "
+        "umbrella:2/1 bag:2/0! "
         "hanger:2/0 mug:2/0! table:2/0 table/low:2/0 plate:1/2 glass:1/1!");
   // the wings are a pair of plates; there is one plate
   CHECK(index[0].impossible ==
@@ -41,7 +42,8 @@ TEST_CASE("the class index tries the classes that can explain more parts first")
       fclass::indexClasses(fclass::test::bundledLibrary(), b.scan, nullptr, false);
   // without whole-object tests only the part counts order them (then the name)
   CHECK(summary(no_tests) ==
-        "airplane:4/0! bed:3/0 chair:3/0 chair/sofa:3/0 rolling_pin:3/0 bag:2/0! hanger:2/0 "
+        "airplane:4/0! bed:3/0 chair:3/0 chair/bench:3/0 chair/sofa:3/0 rolling_pin:3/0 bag:2/0! "
+        "hanger:2/0 "
         "mug:2/0! table:2/0 table/low:2/0 umbrella:2/0 glass:1/0! plate:1/0");
 }
 
@@ -52,14 +54,14 @@ TEST_CASE("the class index finds the classes a scan without sticks cannot hold")
   const auto index =
       fclass::indexClasses(fclass::test::bundledLibrary(), b.scan, nullptr, true, {"chair", "mug"});
   // "chair" selects the class's every variant
-  REQUIRE(index.size() == 3);
-  CHECK(summary(index) == "chair:3/1! chair/sofa:3/1! mug:2/0!");
+  REQUIRE(index.size() == 4);
+  CHECK(summary(index) == "chair:3/1! chair/bench:3/1! chair/sofa:3/1! mug:2/0!");
   CHECK(index[0].impossible ==
         "skipped by the class index: support_to_ground has no candidate (the support_to_ground "
         "recognizer counts sticks reaching the ground (for n legs: sets of them), blobs and "
         "surfaces with a connected part (the body below): none)");
   // a cylinder is not a container with a seen opening, which the mug requires
-  CHECK(index[2].impossible ==
+  CHECK(index[3].impossible ==
         "skipped by the class index: container has no candidate (the container recognizer "
         "counts containers the segmentation found (with a seen aperture where one is "
         "required), and cylindrical or conical parts: none)");

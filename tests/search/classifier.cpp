@@ -98,9 +98,10 @@ TEST_CASE("interleaved, the stool is still a chair and the classes that cannot o
   CHECK(resultOf(seq, "chair/sofa").reason ==
         "seat: no hypothesis (best rejected: area = 0.2025 m2 outside trapezoid[0.3, 0.45, 2, "
         "3] m2)");
-  // the low table's description runs to the end sequentially: one more expansion
-  CHECK(seq.stats.expansions == 22);
-  CHECK(il.stats.expansions == 13);
+  // the low table's and the bench's descriptions run to the end sequentially, and the
+  // bench's (as able as the chair to explain the stool) interleaved too
+  CHECK(seq.stats.expansions == 23);
+  CHECK(il.stats.expansions == 14);
 }
 
 TEST_CASE("with the class index, a class whose required part has no candidate is not searched") {
@@ -118,7 +119,7 @@ TEST_CASE("with the class index, a class whose required part has no candidate is
   CHECK(mug.stats.expansions == 0);
   CHECK(resultOf(seq, "mug").verdict == fclass::Verdict::kRejected);
   CHECK(indexed.best == "chair");
-  CHECK(indexed.stats.expansions == 18);
+  CHECK(indexed.stats.expansions == 19);
 }
 
 TEST_CASE("a body-long surface at bed height is a bed: no table is that low and that long") {
@@ -142,4 +143,18 @@ TEST_CASE("the same surface at dining height, and a coffee table's, are tables")
   CHECK(coffee.best == "table");
   CHECK(coffee.best_variant == "low");
   CHECK(resultOf(coffee, "table/low").verdict == fclass::Verdict::kAccepted);
+}
+
+TEST_CASE("a long surface as shallow as a seat at sitting height is a bench") {
+  // 1.2 x 0.4 m at 0.45 m: a coffee table's height, a bench's depth (coffee tables are
+  // 0.5 m deep or more: the 1.2 x 0.6 m surface above stays a low table)
+  const fclass::Classification r = classifyWith(legged(1.2, 0.4, 0.45));
+  CHECK(resultOf(r, "chair").reason ==
+        "seat: no hypothesis (best rejected: length = 1.200 m outside trapezoid[0.25, 0.33, "
+        "0.75, 0.9] m)");
+  CHECK(resultOf(r, "chair/bench").verdict == fclass::Verdict::kAccepted);
+  CHECK(resultOf(r, "table/low").verdict == fclass::Verdict::kAccepted);
+  // both found a surface and its support; the bench also found room to sit
+  CHECK(r.best == "chair");
+  CHECK(r.best_variant == "bench");
 }
