@@ -50,6 +50,12 @@ parts:
       height: {trapezoid: [0.25, 0.35, 0.62, 0.85], units: m}
       leg_thickness: {uniform: [0.008, 0.12], units: m}
       min_support_fraction: 0.2
+      # A chair's apron or seat rail hangs 5-12 cm below the seat (catalogue), 2 sigma of
+      # depth noise at 3.5 m more is 16 cm; an upholstered front goes down to its legs
+      # (at most 25 cm above the floor). A wide upright face hanging deeper and ending
+      # higher is the side of a box on the seat, its top taken for the seat.
+      max_hanging_drop: {value: 20, units: cm}
+      hanging_end_height: {value: 30, units: cm}
 relations:
   - {relation: perpendicular, parts: [seat, back_support], params: {tolerance: {value: 25, units: deg}},
      p_given_class: 0.95, p_given_not_class: 0.3}

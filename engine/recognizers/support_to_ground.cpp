@@ -46,6 +46,10 @@
 //    under the surface seen free), also the places under the surface the sensor could
 //    not see down to (lowering the grade too). A level part in it of half the surface's
 //    area or more is what the surface rests on (an object on a seat).
+//  - blob and body, with max_hanging_drop > 0: an upright plate among their parts at
+//    least half as wide as the surface's shorter side, hanging from the surface more
+//    than max_hanging_drop and ending more than hanging_end_height above the ground, is
+//    a box's side: the surface is the top of a box standing on something (hangingFace).
 // Stability (stability.h) is a hard test for every realization: the connection points
 // (leg tops; a blob's top band) must enclose the surface's centre (one leg: within
 // max_centre_offset of it), and at least min_support_fraction (blob:
@@ -98,6 +102,14 @@ ComponentSpec supportToGroundSpec() {
       ParamSpec::number("min_support_fraction", 0.6, 0.0, 1.0,
                         "smallest fraction of the supported part's ground projection that "
                         "must lie inside the support polygon (second stability test)"),
+      ParamSpec::quantity("max_hanging_drop", Dimension::kLength, 0.0,
+                          "deepest an upright face as wide as half the surface may hang from "
+                          "it and end in mid-air (blob and body; 0: any): deeper, and ending "
+                          "more than hanging_end_height above the ground, it is the side of a "
+                          "box standing on something under the surface"),
+      ParamSpec::quantity("hanging_end_height", Dimension::kLength, 0.3,
+                          "height above the ground above which the lower end of a hanging "
+                          "face is in mid-air (max_hanging_drop)"),
   };
   s.realizations = {
       {"legs",
@@ -605,6 +617,42 @@ void proposeLegWithBase(const RecognizerCall& call, const std::vector<Surface>& 
   });
 }
 
+/// An upright face is at least this steep (deg from level): a box's side, a panel; two sides
+/// the segmentation merged across their crease tilt half-way, 45 deg.
+constexpr double kHangingFaceMinTilt = 45;
+/// ... and at least this fraction of the surface's shorter side wide: a box's side spans
+/// the box; a leg's upper piece the segmentation cut off is narrow.
+constexpr double kHangingFaceMinWidth = 0.5;
+
+/// Why `s` is the top of a box standing on something rather than a surface its support
+/// carries (empty: it is not): a plate among `support` hanging from the surface (its top
+/// within max_top_gap of it), upright and wide (kHangingFaceMin*), ending more than
+/// max_hanging_drop below the surface and more than hanging_end_height above the ground.
+std::string hangingFace(const RecognizerCall& call, const Surface& s,
+                        const std::vector<int>& support) {
+  const ParamSet& P = call.params;
+  const double max_drop = P.number("max_hanging_drop");
+  if (max_drop <= 0) return {};
+  const double width = std::min(s.shape.extents(0), s.shape.extents(1));
+  for (int id : support) {
+    const PrimitivePart& p = call.scan.parts[id];
+    // a plate's direction is its normal: upright when the normal is near level
+    const double tilt = std::acos(std::min(1.0, std::abs(p.direction.z()))) * 180 / M_PI;
+    if (p.kind != PartKind::kPlate || tilt < kHangingFaceMinTilt) continue;
+    if (p.extents(0) < kHangingFaceMinWidth * width) continue;
+    if (p.max_z < s.shape.min_z - P.number("max_top_gap")) continue;
+    const double drop = s.shape.min_z - p.min_z;
+    if (drop <= max_drop || p.min_z <= P.number("hanging_end_height")) continue;
+    return "upright face " + std::to_string(id) + " hangs " + formatSi(drop, Dimension::kLength) +
+           " from the surface and ends " + formatSi(p.min_z, Dimension::kLength) +
+           " above the ground (deeper than max_hanging_drop " +
+           formatSi(max_drop, Dimension::kLength) + ", higher than hanging_end_height " +
+           formatSi(P.number("hanging_end_height"), Dimension::kLength) +
+           "): the surface is the top of a box standing on something";
+  }
+  return {};
+}
+
 void proposeBlob(const RecognizerCall& call, const std::vector<Surface>& surfs,
                  std::vector<Hypothesis>& out) {
   const ParamSet& P = call.params;
@@ -625,7 +673,10 @@ void proposeBlob(const RecognizerCall& call, const std::vector<Surface>& surfs,
         for (int id : support)
           if (call.scan.parts[id].min_z < lowest->min_z) lowest = &call.scan.parts[id];
         const Eigen::Vector3d bottom(lowest->centroid.x(), lowest->centroid.y(), lowest->min_z);
-        if (b.require(lowest->min_z <= groundGapAt(call, bottom),
+        const std::string box_side = hangingFace(call, s, support);
+        b.require(box_side.empty(), box_side);
+        if (b.ok() &&
+            b.require(lowest->min_z <= groundGapAt(call, bottom),
                       "the blob's lowest point is " + formatSi(lowest->min_z, Dimension::kLength) +
                           " above the ground (" + groundGapText(call, bottom) + ")"))
           gradeSupport(b, call, s, supportGeometry(call.scan, support), 0.0,
@@ -723,6 +774,8 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
       HypothesisBuilder b(body, pat, rank, prior);
       b.record("supported_part", s.parts.front());
       b.record("body_parts", double(body.size()));
+      const std::string box_side = hangingFace(call, s, body);
+      b.require(box_side.empty(), box_side);
       // Only the parts that reach the ground hold the surface up (a leg ending above
       // the floor hangs from it): they give the connections and the footprint.
       std::vector<int> grounded;

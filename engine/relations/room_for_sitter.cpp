@@ -27,7 +27,15 @@ ComponentSpec roomForSitterSpec() {
                           "front edge the thighs leave"),
       ParamSpec::number("max_occupied_fraction", 0.02, 0.0, 1.0,
                         "largest fraction of each tested volume's cross-section (columns along "
-                        "up) that scan points may block"),
+                        "up) that scan points may block; for the room above the seat, of its "
+                        "core (core_fraction of it across and deep)"),
+      ParamSpec::number("core_fraction", 0.6, 0.1, 1.0,
+                        "side of the core of the room above the seat, as a fraction of the "
+                        "room's: where the sitter's hips and thighs are"),
+      ParamSpec::number("max_edge_occupied_fraction", 0.15, 0.0, 1.0,
+                        "largest fraction of the whole room above the seat that scan points "
+                        "may block: arms beside it, a back's lower rail behind it, the seat's "
+                        "noise at its borders (an arm 5 cm inside a 0.45 m room blocks 11%)"),
   };
   s.roles = {{"seat", "the sitting surface", false},
              {"back", "the back support", true},
@@ -44,9 +52,12 @@ namespace {
 /// centre: the arms beside an upholstered seat and the other places of a long seat
 /// are not where that sitter sits. Leg room (only with a back, which defines the
 /// front): a box in front of the front edge, leg_room deep, 60% of the seat's width
-/// wide, from 10 cm above the ground to 5 cm under the seat. Each fails when scan points
-/// block more than max_occupied_fraction of its columns (along up); grade: the product
-/// of their clearanceGrades; value: the larger blocked fraction.
+/// wide, from 10 cm above the ground to 5 cm under the seat. The body volume's core
+/// (core_fraction of it across and deep) and the leg room fail when scan points block
+/// more than max_occupied_fraction of their columns (along up), the whole body volume
+/// when they block more than max_edge_occupied_fraction; grade: the product of the whole
+/// body volume's and the leg room's clearanceGrades; value: the larger blocked fraction
+/// of the core and the leg room.
 RelationResult evaluateRoomForSitter(const RelationCall& c) {
   const PartSetShape seat = describeParts(c.scan, c.roles.at(0));
   const bool has_back = c.roles.size() > 1 && !c.roles[1].empty();
@@ -78,11 +89,23 @@ RelationResult evaluateRoomForSitter(const RelationCall& c) {
       box.extents(k) = std::min(box.extents(k),
                                 c.params.number(k == depth_axis ? "sitter_depth" : "sitter_width"));
   }
-  const VolumeCensus above = censusBox(c.scan, c.space, box, std::max(0.01, body / 15));
-  const double g_body = clearanceGrade(above, max_occ);
+  // The sitter's hips and thighs fill the core of that room; its edge strips hold what
+  // stands beside and behind a sitter (arms, a back's lower rail) and the seat's own
+  // noise at its borders, and only a looser bound applies there.
+  Box core = box;
+  for (int k = 0; k < 2; ++k) core.extents(k) *= c.params.number("core_fraction");
+  const double step = std::max(0.01, body / 15);
+  const VolumeCensus centre = censusBox(c.scan, c.space, core, step);
+  const double g_core = clearanceGrade(centre, max_occ);
+  if (g_core <= 0)
+    return fails(centre.blockedFraction(), "no room above the seat: " + describeCensus(centre));
+  const VolumeCensus above = censusBox(c.scan, c.space, box, step);
+  const double g_body = clearanceGrade(above, c.params.number("max_edge_occupied_fraction"));
   if (g_body <= 0)
-    return fails(above.blockedFraction(), "no room above the seat: " + describeCensus(above));
-  double grade = g_body, worst = above.blockedFraction();
+    return fails(above.blockedFraction(),
+                 "no room beside the sitter above the seat: " + describeCensus(above));
+  // the whole room's unseen share grades it (the core's is a part of it)
+  double grade = g_body, worst = centre.blockedFraction();
   if (front.norm() > 0) {
     const double seat_bottom = seat.min_z;
     const double lo = 0.10, hi = seat_bottom - 0.05;

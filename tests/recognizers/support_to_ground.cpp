@@ -587,10 +587,14 @@ TEST_CASE("support_to_ground: a plinth closed underneath stands where the sensor
   CHECK(h.measurements.at("open_column_fraction") == 1.0);
 }
 
+/// The fixture with the body pattern alone.
+struct BodyFixture : Fixture {
+  DesignPattern body = test::pattern("body", "body", 1.0, spec.realization("body")->params);
+  BodyFixture() { patterns = {&body}; }
+};
+
 TEST_CASE("support_to_ground: a body stands on what reaches the ground, not on a seat below") {
-  Fixture f;
-  DesignPattern body = test::pattern("body", "body", 1.0, f.spec.realization("body")->params);
-  f.patterns = {&body};
+  BodyFixture f;
   SceneBuilder s;
   s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
   const int seat = seatPlate(s);
@@ -630,4 +634,43 @@ TEST_CASE("support_to_ground: a body stands on what reaches the ground, not on a
   CHECK(hs[0].rejection ==
         "the surface rests on level part 0 (0.1600 m2, the surface 0.0400 m2): an object on a "
         "surface");
+}
+
+TEST_CASE("support_to_ground: a box's side hanging from the surface makes it a box's top") {
+  BodyFixture f;
+  // A chair whose seat a 0.35 m box hides: the box's top at 0.8 m, its front face down to
+  // the hidden seat at 0.45 m, joined to the chair's four legs below it; seen from the
+  // front as the other body scenes.
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  const int top =
+      s.plate({0, 0, 0.8}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int face =
+      s.plate({0, -0.2, 0.625}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.35);
+  s.relate(top, face, Connection::kConnected);
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) {
+      const int leg = s.stick({x, y, 0.0}, {x, y, 0.44}, 0.03);
+      s.relate(face, leg, Connection::kConnected);
+    }
+  // without the bound the legs hold the box's top as they would a seat
+  std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(top, 0.8));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].accepted());
+  // chair.yaml's bound: an apron hangs at most 0.2 m; this face 0.35 m, ending at 0.45 m
+  test::setNumber(f.params, "max_hanging_drop", 0.2);
+  hs = f.run(s.scan, surfaceCue(top, 0.8));
+  REQUIRE(hs.size() == 1);
+  CHECK(!hs[0].accepted());
+  CHECK(hs[0].rejection ==
+        "upright face 1 hangs 0.350 m from the surface and ends 0.450 m above the ground (deeper "
+        "than max_hanging_drop 0.200 m, higher than hanging_end_height 0.300 m): the surface is "
+        "the top of a box standing on something");
+  // an upholstered front going down to short legs (its end below hanging_end_height) and
+  // a narrow face (a leg's upper piece) are no box's sides
+  test::setNumber(f.params, "hanging_end_height", 0.5);
+  CHECK(f.run(s.scan, surfaceCue(top, 0.8))[0].accepted());
+  test::setNumber(f.params, "hanging_end_height", 0.3);
+  s.scan.parts[face].extents(0) = 0.15;
+  CHECK(f.run(s.scan, surfaceCue(top, 0.8))[0].accepted());
 }

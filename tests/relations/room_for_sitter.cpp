@@ -62,3 +62,33 @@ TEST_CASE("room_for_sitter: one sitter's room, not the whole of a long seat") {
   CHECK_FALSE(r.holds);
   CHECK(r.reason.rfind("no room above the seat: ", 0) == 0);
 }
+
+TEST_CASE("room_for_sitter: arms beside the sitter leave room, a box on the seat does not") {
+  const ParamSet params = ParamSet::defaults(roomForSitterSpec().params);
+  const RelationImpl impl = roomForSitterImpl();
+  // arms 0.2 m above the seat, 3 cm inside its sides: in the room's edge strips
+  Seat a;
+  for (double x : {-0.165, 0.165}) a.s.stick({x, -0.2, 0.65}, {x, 0.15, 0.65}, 0.03);
+  RelationResult r = impl.evaluate({a.s.scan, params, {{a.seat}, {a.back}, {}}});
+  CHECK(r.holds);
+  CHECK(r.value == 0.0);  // the core is free
+  // the same arms with the whole room held to the core's bound (as before the core)
+  ParamSet strict = params;
+  test::setNumber(strict, "core_fraction", 1.0);
+  r = impl.evaluate({a.s.scan, strict, {{a.seat}, {a.back}, {}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason.rfind("no room above the seat: scan points block ", 0) == 0);
+  // a 0.15 m box in the middle of the seat fills the core
+  Seat b;
+  b.s.plate({0, -0.03, 0.6}, Eigen::Vector3d::UnitX(), 0.15, Eigen::Vector3d::UnitY(), 0.15);
+  r = impl.evaluate({b.s.scan, params, {{b.seat}, {b.back}, {}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason.rfind("no room above the seat: scan points block ", 0) == 0);
+  // boards along both sides, 6 cm into the room: more than an arm, beside the core
+  Seat c;
+  for (double x : {-0.14, 0.14})
+    c.s.plate({x, -0.03, 0.6}, Eigen::Vector3d::UnitX(), 0.06, Eigen::Vector3d::UnitY(), 0.3);
+  r = impl.evaluate({c.s.scan, params, {{c.seat}, {c.back}, {}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason.rfind("no room beside the sitter above the seat: scan points block ", 0) == 0);
+}
