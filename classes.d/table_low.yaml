@@ -8,7 +8,7 @@ format_version: 1
 class: table
 variant: low
 description: a coffee table, side table or children's table
-primary_function: placing things at working height
+primary_function: placing things within reach of a seat
 prior: 0.1
 parts:
   top:
