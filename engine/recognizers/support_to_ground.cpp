@@ -617,9 +617,9 @@ void proposeLegWithBase(const RecognizerCall& call, const std::vector<Surface>& 
   });
 }
 
-/// An upright face is at least this steep (deg from level): a box's side, a panel; two sides
-/// the segmentation merged across their crease tilt half-way, 45 deg.
-constexpr double kHangingFaceMinTilt = 45;
+/// An upright face is at least this steep (rad from level): a box's side, a panel; two
+/// sides the segmentation merged across their crease tilt half-way, 45 deg.
+constexpr double kHangingFaceMinTilt = 0.7854;
 /// ... and at least this fraction of the surface's shorter side wide: a box's side spans
 /// the box; a leg's upper piece the segmentation cut off is narrow.
 constexpr double kHangingFaceMinWidth = 0.5;
@@ -636,9 +636,8 @@ std::string hangingFace(const RecognizerCall& call, const Surface& s,
   const double width = std::min(s.shape.extents(0), s.shape.extents(1));
   for (int id : support) {
     const PrimitivePart& p = call.scan.parts[id];
-    // a plate's direction is its normal: upright when the normal is near level
-    const double tilt = std::acos(std::min(1.0, std::abs(p.direction.z()))) * 180 / M_PI;
-    if (p.kind != PartKind::kPlate || tilt < kHangingFaceMinTilt) continue;
+    // a plate's direction is its normal: the plate's tilt is the normal's from up
+    if (p.kind != PartKind::kPlate || tiltFromUp(p.direction) < kHangingFaceMinTilt) continue;
     if (p.extents(0) < kHangingFaceMinWidth * width) continue;
     if (p.max_z < s.shape.min_z - P.number("max_top_gap")) continue;
     const double drop = s.shape.min_z - p.min_z;
