@@ -21,30 +21,22 @@ const fclass::ClassResult& resultOf(const fclass::Classification& c, const std::
   return c.classes.front();
 }
 
-/// A stool: 0.45 x 0.45 m seat at 0.46 m on four legs.
-fclass::SegmentedScan stool() {
+/// A surface of `length` x `width` m at height `h` on four legs of `leg` m diameter,
+/// `inset` m in from its corners.
+fclass::SegmentedScan legged(double length, double width, double h, double inset = 0.05,
+                             double leg = 0.04) {
   fclass::test::SceneBuilder b;
-  const double h = 0.46, c = 0.2;
-  const int seat = b.plate({0, 0, h}, Vector3d::UnitX(), 0.45, Vector3d::UnitY(), 0.45);
-  for (double x : {-c, c})
-    for (double y : {-c, c}) {
-      const int leg = b.stick({x, y, 0}, {x, y, h - 0.01}, 0.03);
-      b.relate(seat, leg, fclass::Connection::kConnected);
+  const int top = b.plate({0, 0, h}, Vector3d::UnitX(), length, Vector3d::UnitY(), width);
+  for (double x : {-length / 2 + inset, length / 2 - inset})
+    for (double y : {-width / 2 + inset, width / 2 - inset}) {
+      const int stick = b.stick({x, y, 0}, {x, y, h - 0.01}, leg);
+      b.relate(top, stick, fclass::Connection::kConnected);
     }
   return b.scan;
 }
 
-/// A surface of `length` x `width` m at height `h` on four legs 5 cm in from its corners.
-fclass::SegmentedScan legged(double length, double width, double h) {
-  fclass::test::SceneBuilder b;
-  const int top = b.plate({0, 0, h}, Vector3d::UnitX(), length, Vector3d::UnitY(), width);
-  for (double x : {-length / 2 + 0.05, length / 2 - 0.05})
-    for (double y : {-width / 2 + 0.05, width / 2 - 0.05}) {
-      const int leg = b.stick({x, y, 0}, {x, y, h - 0.01}, 0.04);
-      b.relate(top, leg, fclass::Connection::kConnected);
-    }
-  return b.scan;
-}
+/// A stool: 0.45 x 0.45 m seat at 0.46 m on four 3 cm legs 0.2 m from its centre.
+fclass::SegmentedScan stool() { return legged(0.45, 0.45, 0.46, 0.025, 0.03); }
 
 fclass::Classification classifyWith(const fclass::SegmentedScan& scan,
                                     const fclass::SearchOptions& options = {}) {
