@@ -8,6 +8,8 @@ prior: 0.1
 parts:
   container:
     recognizer: container
+    # one drinks from an open vessel: a closed body is no container of a drink
+    design_patterns: [cylinder, convex_concave_pair]
     p_given_not_class: 0.3
     params:
       height: {trapezoid: [0.05, 0.07, 0.15, 0.2], units: m}

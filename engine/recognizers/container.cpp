@@ -19,6 +19,7 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/parts/blobs.h"
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/recognizer_common.h"
 
@@ -51,6 +52,9 @@ ComponentSpec containerSpec() {
       {"cylindrical_part", "one part fitted by a cylinder (or cone) with an open end", {}},
       {"convex_concave_pair",
        "a convex outer and a concave inner deformed plate in occlusion (paper 4.2)",
+       {}},
+      {"closed_body",
+       "a closed volume (a blob, or one convex deformed face of it) with no opening seen",
        {}},
   };
   s.cues_written = {cues::kAttachment};
@@ -103,6 +107,47 @@ Container fromCylinder(const SegmentedScan& scan, const PrimitivePart& p) {
   return c;
 }
 
+/// A closed body made of `parts` (see the header comment): the aperture fields hold the
+/// centre of its top (cue point) and up (cue direction).
+Container fromClosedBody(const SegmentedScan& scan, const std::vector<int>& parts) {
+  Container c;
+  c.parts = parts;
+  std::vector<int> idx;
+  for (int id : parts)
+    idx.insert(idx.end(), scan.parts[id].point_indices.begin(), scan.parts[id].point_indices.end());
+  const Eigen::Vector3d e = uprightExtents(scan.points, idx);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double top = 0;
+  for (int i : idx) {
+    mean += scan.points[i];
+    top = std::max(top, scan.points[i].z());
+  }
+  if (!idx.empty()) mean /= static_cast<double>(idx.size());
+  c.height = top;
+  c.outer_radius = 0.5 * e.x();
+  c.capacity = e.x() * e.y() * top;
+  c.aperture_found = false;
+  c.aperture_center = Eigen::Vector3d(mean.x(), mean.y(), top);
+  c.aperture_normal = Eigen::Vector3d::UnitZ();
+  return c;
+}
+
+/// The closed bodies of `scan` (see the header comment), by their parts.
+std::vector<std::vector<int>> closedBodies(const SegmentedScan& scan) {
+  std::vector<std::vector<int>> out;
+  std::vector<char> grouped(scan.parts.size(), 0);
+  for (const Container& c : scan.containers)
+    for (int id : c.parts) grouped.at(id) = 1;
+  for (const Blob& blob : scan.blobs) {
+    out.push_back(blob.parts);
+    for (int id : blob.parts) grouped.at(id) = 1;
+  }
+  for (const PrimitivePart& p : scan.parts)
+    if (!grouped[p.id] && p.kind == PartKind::kPlate && p.deformed && p.convexity > 0)
+      out.push_back({p.id});
+  return out;
+}
+
 std::vector<Hypothesis> proposeContainer(const RecognizerCall& call) {
   const SegmentedScan& scan = call.scan;
   std::vector<Hypothesis> out;
@@ -123,6 +168,13 @@ std::vector<Hypothesis> proposeContainer(const RecognizerCall& call) {
       out.push_back(gradeContainer(call, c, pat, rank, prior));
     });
   }
+  if (!call.params.boolean("require_aperture") && usesRealization(call, "closed_body"))
+    for (const std::vector<int>& parts : closedBodies(scan)) {
+      const Container c = fromClosedBody(scan, parts);
+      forPatterns(call, "closed_body", [&](const DesignPattern& pat, int rank, double prior) {
+        out.push_back(gradeContainer(call, c, pat, rank, prior));
+      });
+    }
   return finishHypotheses(std::move(out));
 }
 
@@ -141,6 +193,7 @@ double estimateContainer(const RecognizerCall& call) {
       if (!used[p.id] &&
           (p.quadric.type == QuadricType::kCylinder || p.quadric.type == QuadricType::kCone))
         n += 1;
+  if (!need && usesRealization(call, "closed_body")) n += double(closedBodies(call.scan).size());
   return n;
 }
 

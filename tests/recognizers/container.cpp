@@ -106,3 +106,40 @@ TEST_CASE("container: an opening facing sideways and a wrong size grade low") {
   hs = f.run(s.scan);
   CHECK(hs[0].rejection == "diameter = 0.400 m outside trapezoid[0.05, 0.065, 0.12, 0.15] m");
 }
+
+TEST_CASE("container: a closed body is proposed only where no aperture is required") {
+  Fixture f;
+  test::setDistribution(f.params, "height",
+                        Distribution::trapezoid(0.1, 0.15, 0.5, 0.7, Dimension::kLength));
+  test::setDistribution(f.params, "diameter",
+                        Distribution::trapezoid(0.15, 0.2, 0.6, 0.8, Dimension::kLength));
+  test::setDistribution(f.params, "capacity",
+                        Distribution::trapezoid(2e-3, 5e-3, 30e-3, 60e-3, Dimension::kVolume));
+  const DesignPattern closed = test::pattern("closed_body", "closed_body", 0.15, {});
+  f.patterns.push_back(&closed);
+  SceneBuilder s;
+  // A case 0.4 m wide, 0.12 m deep, 0.3 m high: its front face and its top, one blob.
+  const int front = s.plate({0, -0.06, 0.15}, {1, 0, 0}, 0.4, {0, 0, 1}, 0.3);
+  const int top = s.plate({0, 0, 0.3}, {1, 0, 0}, 0.4, {0, 1, 0}, 0.12);
+  Blob blob;
+  blob.id = 0;
+  blob.parts = {front, top};
+  s.scan.blobs.push_back(blob);
+  CHECK(f.run(s.scan).empty());
+  test::setNumber(f.params, "require_aperture", 0);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].pattern == "closed_body");
+  CHECK(hs[0].primitives == std::vector<int>{front, top});
+  CHECK(hs[0].accepted());
+  CHECK(hs[0].measurements.at("height") == Approx(0.3));
+  CHECK(hs[0].measurements.at("diameter") == Approx(0.4).margin(0.005));
+  CHECK(hs[0].measurements.at("capacity") == Approx(0.4 * 0.12 * 0.3).margin(0.5e-3));
+  REQUIRE(hs[0].cues_out.size() == 1);
+  CHECK(hs[0].cues_out[0].point.z() == Approx(0.3));
+  CHECK(hs[0].cues_out[0].direction == Eigen::Vector3d::UnitZ());
+  // Without the blob, the flat front alone is no closed body: only a convex deformed
+  // face (a bulging side) stands for one.
+  s.scan.blobs.clear();
+  CHECK(f.run(s.scan).empty());
+}
