@@ -10,6 +10,7 @@ fclass_add_module(parts
     blobs.cpp
     containers.cpp
     space_oracle.cpp
+    cross_splitting.cpp
     segment_scan.cpp
     segmentation_score.cpp
   PUBLIC_DEPS fclass::lowlevel fclass::io fclass::core Eigen3::Eigen)

@@ -199,28 +199,50 @@ SegmentedScan segmentScan(const Scan& scan, const SegmentOptions& options) {
                               }),
                groups.end());
 
-  // Fit the parts.
+  // Fit the parts; a flat part shaped like a cross becomes its spine and its lobes
+  // (cross_splitting.h), each region then belonging to the piece holding most of it.
   s.point_part.assign(np, -1);
-  std::vector<int> group_of_region(nr, -1);
+  std::vector<int> part_of_region(nr, -1);
+  std::map<std::pair<int, int>, std::pair<int, int>> link_stats;  // (a,b) -> (flags, length)
   for (size_t g = 0; g < groups.size(); ++g) {
     std::vector<int> idx;
-    for (int r : groups[g]) {
-      idx.insert(idx.end(), kept[r].begin(), kept[r].end());
-      group_of_region[r] = static_cast<int>(g);
-    }
+    for (int r : groups[g]) idx.insert(idx.end(), kept[r].begin(), kept[r].end());
     std::sort(idx.begin(), idx.end());
-    PrimitivePart p = fitPart(s.points, idx, s.sensor_origin, o.fit, normals, point_area);
-    p.id = static_cast<int>(s.parts.size());
-    for (int i : idx) s.point_part[i] = p.id;
-    s.part_cluster.push_back(region_cluster[groups[g][0]]);
-    s.parts.push_back(std::move(p));
+    const int cluster = region_cluster[groups[g][0]];
+    PrimitivePart whole = fitPart(s.points, idx, s.sensor_origin, o.fit, normals, point_area);
+    const CrossSplit split = splitCross(s.points, idx, whole, o.cross);
+    if (split.pieces.empty()) {
+      whole.id = static_cast<int>(s.parts.size());
+      for (int i : idx) s.point_part[i] = whole.id;
+      for (int r : groups[g]) part_of_region[r] = whole.id;
+      s.part_cluster.push_back(cluster);
+      s.parts.push_back(std::move(whole));
+      continue;
+    }
+    const int first = static_cast<int>(s.parts.size());
+    for (const std::vector<int>& piece : split.pieces) {
+      PrimitivePart p = fitPart(s.points, piece, s.sensor_origin, o.fit, normals, point_area);
+      p.id = static_cast<int>(s.parts.size());
+      for (int i : piece) s.point_part[i] = p.id;
+      s.part_cluster.push_back(cluster);
+      s.parts.push_back(std::move(p));
+    }
+    for (const PieceBoundary& pb : split.boundaries)
+      link_stats[{first + pb.a, first + pb.b}] = {1, pb.length};
+    for (int r : groups[g]) {
+      std::map<int, int> votes;
+      for (int i : kept[r]) ++votes[s.point_part[i]];
+      int best = first, most = -1;
+      for (const auto& kv : votes)
+        if (kv.second > most) best = kv.first, most = kv.second;
+      part_of_region[r] = best;
+    }
   }
 
   // Relations: part-level connection from the region graph.
   const int n_parts = static_cast<int>(s.parts.size());
-  std::map<std::pair<int, int>, std::pair<int, int>> link_stats;  // (a,b) -> (flags, length)
   for (const RegionLink& l : links) {
-    const int ga = group_of_region[l.a], gb = group_of_region[l.b];
+    const int ga = part_of_region[l.a], gb = part_of_region[l.b];
     if (ga < 0 || gb < 0 || ga == gb) continue;
     auto& st = link_stats[{std::min(ga, gb), std::max(ga, gb)}];
     st.first |= l.connection == Connection::kConnected  ? 1

@@ -11,6 +11,7 @@
 #include "engine/lowlevel/low_level_options.h"
 #include "engine/parts/blobs.h"
 #include "engine/parts/containers.h"
+#include "engine/parts/cross_splitting.h"
 #include "engine/parts/part_fitting.h"
 #include "engine/parts/part_relations.h"
 #include "engine/parts/region_merging.h"
@@ -23,6 +24,7 @@ struct SegmentOptions {
   LowLevelOptions lowlevel;
   MergeOptions merge;
   PartFitOptions fit;
+  CrossSplitOptions cross;
   RelationOptions relations;
   BlobOptions blobs;
   ContainerOptions containers;
