@@ -8,6 +8,8 @@ prior: 0.03
 parts:
   bar:
     recognizer: central_axis
+    # one piece: a bar or shaft the segmentation cut is not looked for yet
+    design_patterns: [deformed_stick, straight_stick]
     p_given_not_class: 0.4
     params:
       length: {trapezoid: [0.25, 0.32, 0.5, 0.6], units: m}

@@ -10,6 +10,8 @@ prior: 0.03
 parts:
   shaft:
     recognizer: central_axis
+    # one piece: a bar or shaft the segmentation cut is not looked for yet
+    design_patterns: [deformed_stick, straight_stick]
     p_given_not_class: 0.4
     params:
       length: {trapezoid: [0.4, 0.6, 2.4, 3.0], units: m}

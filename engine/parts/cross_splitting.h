@@ -14,8 +14,8 @@ namespace fclass {
 struct CrossSplitOptions {
   bool enabled = true;
   /// A part is examined when its thickness (extents 2) is at most this fraction of its
-  /// width (extents 1): a planform, flat for its size (a fuselage lying among its wings
-  /// rises a third of the wings' chord-wise extent at most) ...
+  /// width (extents 1): a planform, flat for its size (the fuselage of a model lying
+  /// among its wings rises 2-5 cm over a planform 12-40 cm wide: 0.1-0.33 measured) ...
   double max_flatness = 0.35;
   /// ... and its visible area fills at most this fraction of its principal rectangle:
   /// two crossing bands fill half of it or less (a wing pair and a fuselage 0.25-0.45),

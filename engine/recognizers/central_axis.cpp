@@ -3,7 +3,12 @@
 //
 // Realizations: straight_stick: every proper stick; deformed_stick: every deformed
 // stick with deformation ≤ max_deformation, and every plate fitted by a cylinder or cone
-// at least three diameters long (a body of revolution seen from one side).
+// at least three diameters long (a body of revolution seen from one side);
+// collinear_chain: every chain of three connected parts in a line — a middle part with
+// one part on either side of it along the axis the three fit as one stick, both ends
+// lying along it (their long axes within kMaxChainAngle of it, their centres within the
+// stick's thickness of its line) — fitted as one stick: an axis the segmentation cut
+// where other parts cross it (a fuselage at its wings' roots).
 // Measured and graded: length, thickness (diameter), tilt (angle between the axis and
 // up, [0, 90] deg). A straight stick's seen length is a lower bound where the view cut it
 // short (DESIGN.md, "Evidence, not absence": a shaft under a canopy): beyond each end the
@@ -19,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/parts/part_fitting.h"
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/recognizer_common.h"
 #include "engine/relations/part_geometry.h"
@@ -44,6 +50,10 @@ ComponentSpec centralAxisSpec() {
   s.realizations = {
       {"straight_stick", "one proper stick", {}},
       {"deformed_stick", "one bent stick (a fuselage, a curved shaft)", {}},
+      {"collinear_chain",
+       "three connected parts in a line, fitted as one stick (an axis cut where other parts "
+       "cross it)",
+       {}},
   };
   s.cues_written = {cues::kAttachment, cues::kSupportTop};
   s.implemented = true;
@@ -118,6 +128,56 @@ double unseenContinuation(const RecognizerCall& call, const PrimitivePart& p,
   return gone;
 }
 
+/// Largest angle (rad) between a chain's end part's long axis and the chain's axis: 30
+/// deg, the end pieces of a cut axis lie along it (a wing crossing it is at 60-90 deg).
+constexpr double kMaxChainAngle = M_PI / 6;
+
+/// A chain of parts fitted as one (collinear_chain): its parts (sorted) and the fit.
+struct Chain {
+  std::vector<int> ids;
+  PrimitivePart joined;
+};
+
+/// The collinear chains of `scan` (see the header comment), each once.
+std::vector<Chain> collinearChains(const SegmentedScan& scan) {
+  std::vector<Chain> out;
+  const int n = static_cast<int>(scan.parts.size());
+  for (int mid = 0; mid < n; ++mid) {
+    std::vector<int> nb;
+    for (int j = 0; j < n; ++j)
+      if (j != mid && partConnection(scan, mid, j) == Connection::kConnected) nb.push_back(j);
+    for (size_t x = 0; x < nb.size(); ++x)
+      for (size_t y = x + 1; y < nb.size(); ++y) {
+        const PrimitivePart &a = scan.parts[nb[x]], &c = scan.parts[nb[y]];
+        std::vector<int> idx;
+        for (int id : {nb[x], mid, nb[y]})
+          idx.insert(idx.end(), scan.parts[id].point_indices.begin(),
+                     scan.parts[id].point_indices.end());
+        std::sort(idx.begin(), idx.end());
+        PartFitOptions options;
+        options.fit_quadric = false;  // the axis reads the frame, size and kind only
+        PrimitivePart joined = fitPart(scan.points, idx, scan.sensor_origin, options);
+        if (joined.kind != PartKind::kStick) continue;
+        const Eigen::Vector3d u = joined.axes.col(0).normalized();
+        const Eigen::Vector3d centre = scan.parts[mid].centroid;
+        const double sa = (a.centroid - centre).dot(u), sc = (c.centroid - centre).dot(u);
+        if (sa * sc >= 0) continue;  // both ends on one side: no line through the middle
+        bool aligned = true;
+        for (const PrimitivePart* end : {&a, &c}) {
+          const Eigen::Vector3d off =
+              (end->centroid - joined.centroid) - (end->centroid - joined.centroid).dot(u) * u;
+          aligned = aligned && undirectedAngle(end->axes.col(0), u) <= kMaxChainAngle &&
+                    off.norm() <= std::max(joined.thickness, joined.extents(1));
+        }
+        if (!aligned) continue;
+        std::vector<int> ids = {nb[x], mid, nb[y]};
+        std::sort(ids.begin(), ids.end());
+        out.push_back({ids, std::move(joined)});
+      }
+  }
+  return out;
+}
+
 AxisShape axisShape(const PrimitivePart& p) {
   AxisShape a;
   if (p.kind == PartKind::kStick) {
@@ -136,9 +196,9 @@ std::vector<Hypothesis> proposeCentralAxis(const RecognizerCall& call) {
   std::vector<int> all;
   for (const PrimitivePart& p : call.scan.parts) all.push_back(p.id);
   const Eigen::AlignedBox3d object = partsBounds(call.scan, all);
-  auto grade = [&](const PrimitivePart& p, const AxisShape& a, const DesignPattern& pat, int rank,
-                   double prior) {
-    HypothesisBuilder b({p.id}, pat, rank, prior);
+  auto grade = [&](const PrimitivePart& p, const std::vector<int>& ids, const AxisShape& a,
+                   const DesignPattern& pat, int rank, double prior) {
+    HypothesisBuilder b(ids, pat, rank, prior);
     b.record("deformation", p.deformation);
     if (pat.realization == "deformed_stick")
       b.require(p.deformation <= P.number("max_deformation"),
@@ -149,7 +209,7 @@ std::vector<Hypothesis> proposeCentralAxis(const RecognizerCall& call) {
     const Distribution& length = P.distribution("length");
     double up = 0, down = 0;
     Eigen::Vector3d top = upperEnd(p);
-    if (p.kind == PartKind::kStick && !p.deformed) {
+    if (p.kind == PartKind::kStick && !p.deformed && ids.size() == 1) {
       // A straight stick's ends are where its box ends along its axis (not the higher
       // and lower of its points: a level stick has no higher end).
       Eigen::Vector3d dir = p.axes.col(0).normalized();
@@ -194,24 +254,44 @@ std::vector<Hypothesis> proposeCentralAxis(const RecognizerCall& call) {
   for (const PrimitivePart& p : call.scan.parts) {
     const AxisShape a = axisShape(p);
     if (!a.ok) continue;
-    forPatterns(
-        call, a.deformed ? "deformed_stick" : "straight_stick",
-        [&](const DesignPattern& pat, int rank, double prior) { grade(p, a, pat, rank, prior); });
+    forPatterns(call, a.deformed ? "deformed_stick" : "straight_stick",
+                [&](const DesignPattern& pat, int rank, double prior) {
+                  grade(p, {p.id}, a, pat, rank, prior);
+                });
   }
+  if (usesRealization(call, "collinear_chain"))
+    for (const Chain& chain : collinearChains(call.scan)) {
+      const PrimitivePart& j = chain.joined;
+      const AxisShape a{true, j.deformed, j.length, j.thickness, j.direction};
+      forPatterns(call, "collinear_chain", [&](const DesignPattern& pat, int rank, double prior) {
+        grade(j, chain.ids, a, pat, rank, prior);
+      });
+    }
   return finishHypotheses(std::move(out));
 }
 
-/// The number of sticks (each is one axis hypothesis).
+/// The number of sticks (each is one axis hypothesis), plus, for collinear_chain, the
+/// pairs of parts connected to a common middle part (the chains tried).
 double estimateCentralAxis(const RecognizerCall& call) {
   double n = 0;
   for (const PrimitivePart& p : call.scan.parts) n += p.kind == PartKind::kStick ? 1 : 0;
+  if (usesRealization(call, "collinear_chain")) {
+    const int parts = static_cast<int>(call.scan.parts.size());
+    for (int mid = 0; mid < parts; ++mid) {
+      int connected = 0;
+      for (int j = 0; j < parts; ++j)
+        connected += j != mid && partConnection(call.scan, mid, j) == Connection::kConnected;
+      n += choose(connected, 2);
+    }
+  }
   return n;
 }
 
 }  // namespace
 
 RecognizerImpl centralAxisImpl() {
-  return {"central_axis", proposeCentralAxis, estimateCentralAxis, "sticks"};
+  return {"central_axis", proposeCentralAxis, estimateCentralAxis,
+          "sticks, and chains of three connected parts in a line"};
 }
 
 }  // namespace fclass

@@ -122,3 +122,38 @@ TEST_CASE("central_axis: a level stick goes on beyond its ends, never back throu
   CHECK(hs[0].measurements.at("length_unseen") <= 0.6 + 1e-9);
   CHECK(hs[0].measurements.at("length_unseen") >= 0.5);
 }
+
+TEST_CASE("central_axis: an axis cut into three pieces in a line is one collinear chain") {
+  const ComponentSpec spec = centralAxisSpec();
+  ParamSet params = ParamSet::defaults(spec.params);
+  const DesignPattern chain = test::pattern("collinear_chain", "collinear_chain", 1.0, {});
+  // A fuselage along x cut where two wings cross it: fore-body, hub, aft-body, and the
+  // wings off the hub along y.
+  SceneBuilder s;
+  const int fore = s.stick({-0.16, 0, 0.05}, {-0.03, 0, 0.05}, 0.04);
+  const int hub = s.stick({-0.03, 0, 0.05}, {0.03, 0, 0.05}, 0.04);
+  const int aft = s.stick({0.03, 0, 0.05}, {0.16, 0, 0.05}, 0.04);
+  const int left =
+      s.plate({0, 0.11, 0.05}, Eigen::Vector3d::UnitY(), 0.18, Eigen::Vector3d::UnitX(), 0.06);
+  const int right =
+      s.plate({0, -0.11, 0.05}, Eigen::Vector3d::UnitY(), 0.18, Eigen::Vector3d::UnitX(), 0.06);
+  for (int p : {fore, aft, left, right}) s.relate(hub, p, Connection::kConnected);
+  CueSet none;
+  RecognizerCall call{s.scan, params, {&chain}, none};
+  const std::vector<Hypothesis> hs = centralAxisImpl().propose(call);
+  // Fore-body, hub and aft-body; the wings and the hub make the other line. A wing and
+  // a body half meet at a right angle: no chain.
+  REQUIRE(hs.size() == 2);
+  std::vector<std::vector<int>> found = {hs[0].primitives, hs[1].primitives};
+  std::sort(found.begin(), found.end());
+  CHECK(found[0] == std::vector<int>{fore, hub, aft});
+  CHECK(found[1] == std::vector<int>{hub, left, right});
+  for (const Hypothesis& h : hs) {
+    CHECK(h.pattern == "collinear_chain");
+    CHECK(h.accepted());
+  }
+  const Hypothesis& body = hs[0].primitives == found[0] ? hs[0] : hs[1];
+  CHECK(body.measurements.at("length") == Approx(0.32).margin(0.01));
+  // Each middle part's connected pairs are the chains tried: C(4, 2) at the hub.
+  CHECK(centralAxisImpl().estimateCount(call) == Approx(3 + 6));
+}
