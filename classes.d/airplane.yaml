@@ -22,6 +22,9 @@ parts:
     params:
       max_size_ratio: 1.6
       max_normal_angle: {value: 20, units: deg}
+      # Wings are level: a dihedral of 0-10 deg on each side keeps their mean normal up;
+      # a model resting on a wingtip or on one wheel of its gear tilts 25 deg at most.
+      wing_tilt: {trapezoid: [-1, 0, 30, 50], units: deg}
   vertical_stabilizer:
     recognizer: stabilizer
     design_patterns: [vertical_fin]
@@ -39,5 +42,9 @@ relations:
 cues:
   - {from: fuselage, give: attachment, to: [wings, vertical_stabilizer, horizontal_stabilizer]}
   - {from: wings, give: wing_normal, to: [vertical_stabilizer, horizontal_stabilizer]}
+# An airplane is its fuselage, wings and tail: what else the segmentation leaves beside
+# them (engines, landing gear, a propeller's disc, specks of the wing roots) holds well
+# under half of its points.
 whole_object_tests:
   - {test: all_connected_to, parts: [fuselage]}
+  - {test: explains_object, parts: [fuselage], params: {min_fraction: 0.5}}

@@ -1,12 +1,18 @@
 // off_ground_support (paper 4.3.1: the in-the-air support, "realized by two wings having
 // the same surface and size ... the two wings share the same normal").
 //
-// Realization wing_pair: every pair of plates passing wingObstacle (wing.h) with
-// deformation ≤ 0.1. Hard tests: the larger area is at most max_size_ratio times the
-// smaller; the normals are within max_normal_angle; with an attachment cue, both touch
-// it (gap ≤ max_attachment_gap or occlusion) and lie on opposite sides of its axis (the
-// cue's point and direction).
-// Measured and graded: wing_area and wing_span of each wing (both enter the mean);
+// Realization wing_pair: every pair of wing surfaces (plates or flat strips, wing.h)
+// passing wingObstacle with deformation ≤ 0.1. Hard tests: the wings' sizes differ at
+// most by max_size_ratio, as a length: the larger of their spans' ratio and the square
+// root of their areas' ratio (one view foreshortens or half hides the far wing: its seen
+// area shrinks with both its span and its chord, its span alone with its length); the
+// normals (wingNormal) are within max_normal_angle; with an attachment cue, both touch it
+// (gap ≤ max_attachment_gap or occlusion) and lie on opposite sides of its axis (the cue's
+// point and direction).
+// With an attachment cue, each wing also reaches out from its axis at least half its own
+// length (kMinWingReach).
+// Measured and graded: wing_area and wing_span of each wing (both enter the mean),
+// wing_tilt (the mean normal's angle from up);
 // recorded: size_ratio, normal_angle.
 // Cue read: attachment. Cues written: wing_normal (the wings, their mean normal),
 // attachment (the wings).
@@ -34,13 +40,18 @@ ComponentSpec offGroundSupportSpec() {
       ParamSpec::distribution("wing_span", Dimension::kLength, "span of each wing",
                               Distribution::uniform(0.0, 1e3, Dimension::kLength)),
       ParamSpec::number("max_size_ratio", 1.6, 1.0, 100.0,
-                        "largest ratio of the larger to the smaller wing area"),
+                        "largest ratio of the wings' sizes as lengths: the larger of their "
+                        "spans' ratio and the square root of their areas' ratio"),
       ParamSpec::quantity("max_normal_angle", Dimension::kAngle, 0.2618,
                           "largest angle between the two wings' normals"),
       ParamSpec::quantity("max_attachment_gap", Dimension::kLength, 0.03,
                           "largest gap between each wing and the attachment"),
+      ParamSpec::distribution("wing_tilt", Dimension::kAngle,
+                              "angle between the wings' mean normal and up (0 = level)",
+                              Distribution::uniform(0.0, 1.5708, Dimension::kAngle)),
   };
-  s.realizations = {{"wing_pair", "two plates on opposite sides of the attachment", {}}};
+  s.realizations = {
+      {"wing_pair", "two plates or flat strips on opposite sides of the attachment", {}}};
   s.cues_read = {cues::kAttachment};
   s.cues_written = {cues::kWingNormal, cues::kAttachment};
   s.implemented = true;
@@ -51,6 +62,20 @@ namespace {
 
 /// Largest deformation of a wing plate.
 constexpr double kWingMaxDeformation = 0.1;
+/// Largest distance between the two wings' centres along their normal, as a fraction of
+/// their mean span: their planes meet at the fuselage and a symmetric dihedral raises
+/// both centres alike. A tenth allows one wing cut short at its root or tip (its centre
+/// moves 30 % of the span along a 10-degree dihedral: 5 %); the wing pairs of the models
+/// measured lie within 5 %, two faces of a box a box's depth apart.
+constexpr double kMaxWingPlaneOffset = 0.1;
+/// Largest angle (rad) between the attachment's axis and the wings' plane: 30 deg.
+constexpr double kMaxAxisToWingPlane = 0.5236;
+/// Each wing reaches out from the attachment's axis at least this fraction of its own
+/// length (its farthest point's distance from the axis over its extent 0): a straight
+/// wing reaches its span, a wing swept 45 deg 0.7 of it, a half delta whose root chord
+/// is its longest side about 0.55 of that; a strip lying along the axis reaches out
+/// only its own width.
+constexpr double kMinWingReach = 0.5;
 
 std::vector<Hypothesis> proposeOffGroundSupport(const RecognizerCall& call) {
   const SegmentedScan& scan = call.scan;
@@ -69,31 +94,68 @@ std::vector<Hypothesis> proposeOffGroundSupport(const RecognizerCall& call) {
         const PrimitivePart& a = scan.parts[wings[i]];
         const PrimitivePart& c = scan.parts[wings[j]];
         HypothesisBuilder b({a.id, c.id}, pat, rank, prior);
-        const double ratio = std::max(a.area, c.area) / std::max(std::min(a.area, c.area), 1e-12);
-        const double angle = undirectedAngle(a.direction, c.direction);
+        const double area_ratio =
+            std::max(a.area, c.area) / std::max(std::min(a.area, c.area), 1e-12);
+        const double span_ratio = std::max(a.extents(0), c.extents(0)) /
+                                  std::max(std::min(a.extents(0), c.extents(0)), 1e-12);
+        const double ratio = std::max(span_ratio, std::sqrt(area_ratio));
+        const Eigen::Vector3d na = wingNormal(a), nc = wingNormal(c);
+        const double angle = undirectedAngle(na, nc);
         b.record("size_ratio", ratio);
         b.record("normal_angle", angle);
         b.require(ratio <= P.number("max_size_ratio"),
-                  "wing areas differ by a factor " + formatSi(ratio, Dimension::kNone) +
-                      " (at most max_size_ratio " +
+                  "wing sizes differ by a factor " + formatSi(ratio, Dimension::kNone) +
+                      " (spans " + formatSi(span_ratio, Dimension::kNone) + ", areas " +
+                      formatSi(area_ratio, Dimension::kNone) + "; at most max_size_ratio " +
                       formatSi(P.number("max_size_ratio"), Dimension::kNone) + ")");
         b.require(angle <= P.number("max_normal_angle"),
                   "wing normals " + formatSi(angle, Dimension::kAngle) + " apart (at most " +
                       formatSi(P.number("max_normal_angle"), Dimension::kAngle) + ")");
+        // One plane through the fuselage holds both wings: their centres lie on it,
+        // dihedral raising both alike; two parallel faces of a box lie a box apart.
+        const Eigen::Vector3d mean_normal = (na + (na.dot(nc) >= 0 ? 1.0 : -1.0) * nc).normalized();
+        const double offset = std::abs((c.centroid - a.centroid).dot(mean_normal));
+        const double span = 0.5 * (a.extents(0) + c.extents(0));
+        b.record("plane_offset", offset);
+        b.require(offset <= kMaxWingPlaneOffset * span,
+                  "the wings lie in planes " + formatSi(offset, Dimension::kLength) +
+                      " apart (at most " + formatSi(kMaxWingPlaneOffset, Dimension::kNone) +
+                      " of their mean span " + formatSi(span, Dimension::kLength) + ")");
         if (att) {
           const Eigen::Vector3d axis = att->direction.normalized();
           Eigen::Vector3d ra = a.centroid - att->point, rc = c.centroid - att->point;
           ra -= ra.dot(axis) * axis;
           rc -= rc.dot(axis) * axis;
           b.require(ra.dot(rc) < 0, "both wings lie on the same side of the attachment");
+          for (const PrimitivePart* w : {&a, &c}) {
+            double reach = 0;
+            for (int k : w->point_indices) {
+              Eigen::Vector3d r = scan.points[k] - att->point;
+              reach = std::max(reach, (r - r.dot(axis) * axis).norm());
+            }
+            b.record(w == &a ? "reach" : "reach_2", reach);
+            b.require(reach >= kMinWingReach * w->extents(0),
+                      "wing " + std::to_string(w->id) + " reaches only " +
+                          formatSi(reach, Dimension::kLength) + " out from the attachment's " +
+                          "axis (at least " + formatSi(kMinWingReach, Dimension::kNone) +
+                          " of its length " + formatSi(w->extents(0), Dimension::kLength) + ")");
+          }
+          // The wings' plane holds the attachment's axis (a fuselage: the wings' incidence
+          // is a few degrees; the rest allows a merged or curved fuselage's axis).
+          const double across = std::asin(std::min(1.0, std::abs(axis.dot(mean_normal))));
+          b.record("axis_to_plane", across);
+          b.require(across <= kMaxAxisToWingPlane,
+                    "the attachment's axis leaves the wings' plane at " +
+                        formatSi(across, Dimension::kAngle) + " (at most " +
+                        formatSi(kMaxAxisToWingPlane, Dimension::kAngle) + ")");
         }
         b.measure("wing_area", a.area, P.distribution("wing_area"));
         b.measure("wing_area_2", c.area, P.distribution("wing_area"));
         b.measure("wing_span", a.extents(0), P.distribution("wing_span"));
         b.measure("wing_span_2", c.extents(0), P.distribution("wing_span"));
-        Eigen::Vector3d n =
-            a.direction + (a.direction.dot(c.direction) >= 0 ? 1.0 : -1.0) * c.direction;
+        Eigen::Vector3d n = na + (na.dot(nc) >= 0 ? 1.0 : -1.0) * nc;
         if (n.z() < 0) n = -n;
+        b.measure("wing_tilt", tiltFromUp(n), P.distribution("wing_tilt"));
         Cue wn;
         wn.id = cues::kWingNormal;
         wn.direction = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
@@ -110,10 +172,10 @@ std::vector<Hypothesis> proposeOffGroundSupport(const RecognizerCall& call) {
   return finishHypotheses(std::move(out));
 }
 
-/// P·(P − 1)/2 for P plates.
+/// P·(P − 1)/2 for P wing surfaces (plates and flat strips).
 double estimateOffGroundSupport(const RecognizerCall& call) {
   int plates = 0;
-  for (const PrimitivePart& p : call.scan.parts) plates += p.kind == PartKind::kPlate ? 1 : 0;
+  for (const PrimitivePart& p : call.scan.parts) plates += isWingSurface(p) ? 1 : 0;
   return choose(plates, 2);
 }
 
@@ -121,7 +183,7 @@ double estimateOffGroundSupport(const RecognizerCall& call) {
 
 RecognizerImpl offGroundSupportImpl() {
   return {"off_ground_support", proposeOffGroundSupport, estimateOffGroundSupport,
-          "pairs of plates"};
+          "pairs of plates and flat strips"};
 }
 
 }  // namespace fclass

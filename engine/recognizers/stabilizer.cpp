@@ -1,7 +1,8 @@
 // stabilizer (paper 4.3.1: "for vertical stability, one small wing suffices. For
 // horizontal stability, however, two small wings of similar size are required").
 //
-// Realizations: single_fin: every plate passing wingObstacle (wing.h, deformation ≤ 0.1);
+// Realizations: single_fin: every plate or flat strip passing wingObstacle (wing.h,
+// deformation ≤ 0.1);
 // fin_pair: every pair of them whose areas differ at most by max_size_ratio and whose
 // normals are within max_normal_angle. Plates of the wing_normal cue (the wings) are
 // never stabilizers.
@@ -81,7 +82,7 @@ std::vector<Hypothesis> proposeStabilizer(const RecognizerCall& call) {
         const PrimitivePart& c = scan.parts[fins[j]];
         HypothesisBuilder b({a.id, c.id}, pat, rank, prior);
         const double ratio = std::max(a.area, c.area) / std::max(std::min(a.area, c.area), 1e-12);
-        const double angle = undirectedAngle(a.direction, c.direction);
+        const double angle = undirectedAngle(wingNormal(a), wingNormal(c));
         b.record("size_ratio", ratio);
         b.record("normal_angle", angle);
         b.require(ratio <= pat.params.number("max_size_ratio"),
@@ -98,12 +99,12 @@ std::vector<Hypothesis> proposeStabilizer(const RecognizerCall& call) {
   return finishHypotheses(std::move(out));
 }
 
-/// Plates not among the wings: P for single_fin, P·(P − 1)/2 for fin_pair.
+/// Wing surfaces not among the wings: P for single_fin, P·(P − 1)/2 for fin_pair.
 double estimateStabilizer(const RecognizerCall& call) {
   const Cue* wing = call.cues.find(cues::kWingNormal);
   int plates = 0;
   for (const PrimitivePart& p : call.scan.parts)
-    if (p.kind == PartKind::kPlate && !(wing && contains(wing->parts, p.id))) ++plates;
+    if (isWingSurface(p) && !(wing && contains(wing->parts, p.id))) ++plates;
   double n = 0;
   if (usesRealization(call, "single_fin")) n += plates;
   if (usesRealization(call, "fin_pair")) n += choose(plates, 2);
@@ -113,7 +114,8 @@ double estimateStabilizer(const RecognizerCall& call) {
 }  // namespace
 
 RecognizerImpl stabilizerImpl() {
-  return {"stabilizer", proposeStabilizer, estimateStabilizer, "plates and pairs of plates"};
+  return {"stabilizer", proposeStabilizer, estimateStabilizer,
+          "plates and flat strips, and pairs of them"};
 }
 
 }  // namespace fclass

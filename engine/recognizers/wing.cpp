@@ -1,6 +1,7 @@
 // wing (paper 4.3.1: "wings are realized by plates").
 //
-// Realization single_plate: every plate passing wingObstacle (deformation, attachment).
+// Realization single_plate: every plate or flat strip passing wingObstacle (deformation,
+// attachment).
 // Measured and graded: span (the plate's longer side), chord (shorter side), area.
 // Cue read: attachment (the wing must touch it). Cues written: none.
 #include "engine/recognizers/wing.h"
@@ -34,10 +35,28 @@ ComponentSpec wingSpec() {
   return s;
 }
 
+namespace {
+/// Flat strips (isWingSurface): width at least this many times the thickness...
+constexpr double kWingStripFlatness = 2.0;
+/// ... and at least this fraction of the strip's rectangle filled.
+constexpr double kWingStripMinFill = 0.3;
+}  // namespace
+
+bool isWingSurface(const PrimitivePart& p) {
+  if (p.kind == PartKind::kPlate) return true;
+  return p.kind == PartKind::kStick && !p.deformed &&
+         p.extents(1) >= kWingStripFlatness * p.extents(2) &&
+         p.area >= kWingStripMinFill * p.extents(0) * p.extents(1);
+}
+
+Eigen::Vector3d wingNormal(const PrimitivePart& p) {
+  return p.kind == PartKind::kPlate ? p.direction : Eigen::Vector3d(p.axes.col(2));
+}
+
 std::string wingObstacle(const SegmentedScan& scan, const PrimitivePart& p,
                          const std::vector<int>& attachment, double max_deformation,
                          double max_gap) {
-  if (p.kind != PartKind::kPlate) return "not a plate";
+  if (!isWingSurface(p)) return "not a plate or a flat strip";
   if (p.deformation > max_deformation)
     return "deformation " + formatSi(p.deformation, Dimension::kNone) + " above max_deformation " +
            formatSi(max_deformation, Dimension::kNone);
@@ -58,7 +77,7 @@ std::vector<Hypothesis> proposeWing(const RecognizerCall& call) {
   std::vector<Hypothesis> out;
   forPatterns(call, "single_plate", [&](const DesignPattern& pat, int rank, double prior) {
     for (const PrimitivePart& p : call.scan.parts) {
-      if (p.kind != PartKind::kPlate || contains(attachment, p.id)) continue;
+      if (!isWingSurface(p) || contains(attachment, p.id)) continue;
       HypothesisBuilder b({p.id}, pat, rank, prior);
       const std::string why = wingObstacle(call.scan, p, attachment, P.number("max_deformation"),
                                            P.number("max_attachment_gap"));
@@ -72,12 +91,12 @@ std::vector<Hypothesis> proposeWing(const RecognizerCall& call) {
   return finishHypotheses(std::move(out));
 }
 
-/// Plates (with an attachment cue: plates recorded as adjacent to it).
+/// Wing surfaces (with an attachment cue: those recorded as adjacent to it).
 double estimateWing(const RecognizerCall& call) {
   const Cue* att = call.cues.find(cues::kAttachment);
   double n = 0;
   for (const PrimitivePart& p : call.scan.parts) {
-    if (p.kind != PartKind::kPlate) continue;
+    if (!isWingSurface(p)) continue;
     if (att) {
       bool near = false;
       for (int a : att->parts)

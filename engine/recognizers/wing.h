@@ -12,9 +12,22 @@ ComponentSpec wingSpec();
 /// The geometry (see the .cpp for the tests and measurements), registered by id.
 RecognizerImpl wingImpl();
 
-/// Why plate `p` cannot be a wing attached to `attachment` (empty: it can): it must be a
-/// plate, deformed at most `max_deformation`, not one of the attachment's parts, and
-/// (when `attachment` is not empty) connected to it within `max_gap` or by occlusion.
+/// True when `p` can be a wing's surface: a plate, or a flat strip the segmentation calls
+/// a stick (a wing is long for its chord: its span is 2-5 times the chord on aircraft and
+/// their models). A strip is straight (not deformed), at least twice as wide as thick
+/// (a wing's section is 8-15 % of its chord, the noise adds a few mm) and fills at least
+/// 30 % of its rectangle (a tapered, swept or delta planform fills 40-70 %, less where
+/// the fuselage hides its root).
+bool isWingSurface(const PrimitivePart& p);
+
+/// The surface normal of a wing surface (isWingSurface): a plate's `direction`, a strip's
+/// thinnest principal axis (axes column 2). Unit, object frame.
+Eigen::Vector3d wingNormal(const PrimitivePart& p);
+
+/// Why part `p` cannot be a wing attached to `attachment` (empty: it can): it must be a
+/// wing surface (isWingSurface), deformed at most `max_deformation`, not one of the
+/// attachment's parts, and (when `attachment` is not empty) connected to it within
+/// `max_gap` or by occlusion.
 std::string wingObstacle(const SegmentedScan& scan, const PrimitivePart& p,
                          const std::vector<int>& attachment, double max_deformation,
                          double max_gap);

@@ -24,8 +24,8 @@ namespace {
 /// Normals: a single plate's normal, or the smallest principal axis of a set of parts.
 /// Holds when (π/2 − angle)/(π/2) ≤ relative_tolerance; value: the angle (rad).
 RelationResult evaluateNormalsPerpendicular(const RelationCall& c) {
-  const double angle = undirectedAngle(describeParts(c.scan, c.roles.at(0)).direction,
-                                       describeParts(c.scan, c.roles.at(1)).direction);
+  const double angle = undirectedAngle(describeParts(c.scan, c.roles.at(0)).normal,
+                                       describeParts(c.scan, c.roles.at(1)).normal);
   const double rel = (M_PI / 2 - angle) / (M_PI / 2), tol = c.params.number("relative_tolerance");
   char buf[120];
   std::snprintf(buf, sizeof buf, "normals at %.1f deg (%.1f%% off 90 deg, at most %.1f%%)",

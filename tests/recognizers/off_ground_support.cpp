@@ -23,6 +23,18 @@ struct Fixture {
   }
 };
 
+/// The attachment cue of an axis part along x through (0, 0, 0.1) m.
+CueSet alongX(int part) {
+  CueSet cues;
+  Cue c;
+  c.id = cues::kAttachment;
+  c.parts = {part};
+  c.point = {0, 0, 0.1};
+  c.direction = Eigen::Vector3d::UnitX();
+  cues.add(c);
+  return cues;
+}
+
 /// A fuselage along x at height 0.1 m, and two wings along ±y.
 struct Plane {
   SceneBuilder s;
@@ -34,16 +46,7 @@ struct Plane {
     right = s.plate({0, -0.02 - right_span / 2, 0.1}, Eigen::Vector3d::UnitY(), right_span,
                     Eigen::Vector3d::UnitX(), 0.08);
   }
-  CueSet axis() const {
-    CueSet cues;
-    Cue c;
-    c.id = cues::kAttachment;
-    c.parts = {body};
-    c.point = {0, 0, 0.1};
-    c.direction = Eigen::Vector3d::UnitX();
-    cues.add(c);
-    return cues;
-  }
+  CueSet axis() const { return alongX(body); }
 };
 
 }  // namespace
@@ -68,7 +71,72 @@ TEST_CASE("off_ground_support: two wings of very different sizes are rejected") 
   const std::vector<Hypothesis> hs = f.run(p.s.scan, p.axis());
   REQUIRE(hs.size() == 1);
   CHECK_FALSE(hs[0].accepted());
-  CHECK(hs[0].rejection == "wing areas differ by a factor 3 (at most max_size_ratio 1.6)");
+  CHECK(hs[0].rejection ==
+        "wing sizes differ by a factor 3 (spans 3, areas 3; at most max_size_ratio 1.6)");
+}
+
+TEST_CASE("off_ground_support: one wing foreshortened by the view is compared by its span") {
+  // The far wing's chord seen at 0.55 of the near one's (areas 1.8 apart: more than
+  // max_size_ratio), its span whole: the same wing.
+  Fixture f;
+  SceneBuilder s;
+  const int body = s.stick({-0.2, 0, 0.1}, {0.2, 0, 0.1}, 0.04);
+  const int near =
+      s.plate({0, 0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.09);
+  const int far =
+      s.plate({0, -0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.05);
+  CueSet cues = alongX(body);
+  const std::vector<Hypothesis> hs = f.run(s.scan, cues);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].primitives == std::vector<int>{near, far});
+  CHECK(hs[0].accepted());
+  CHECK(hs[0].measurements.at("size_ratio") == Approx(std::sqrt(0.09 / 0.05)));
+}
+
+TEST_CASE("off_ground_support: flat strips are wings, strips lying along the axis are not") {
+  Fixture f;
+  Distribution tilt = Distribution::trapezoid(-1 * M_PI / 180, 0, 30 * M_PI / 180, 50 * M_PI / 180,
+                                              Dimension::kAngle);
+  tilt.unit = "deg";
+  test::setDistribution(f.params, "wing_tilt", tilt);
+  // Wings of 4 cm chord spanning 0.25 m each: the segmentation calls them sticks.
+  SceneBuilder s;
+  const int body = s.stick({-0.2, 0, 0.1}, {0.2, 0, 0.1}, 0.04);
+  const int left =
+      s.plate({0, 0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.04);
+  const int right =
+      s.plate({0, -0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.04);
+  s.part(left).kind = s.part(right).kind = PartKind::kStick;
+  s.part(left).direction = s.part(right).direction = Eigen::Vector3d::UnitY();
+  CueSet cues = alongX(body);
+  std::vector<Hypothesis> hs = f.run(s.scan, cues);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].accepted());
+  CHECK(hs[0].measurements.at("normal_angle") == Approx(0.0).margin(1e-6));
+  CHECK(hs[0].measurements.at("wing_tilt") == Approx(0.0).margin(1e-6));
+  CHECK(hs[0].measurements.at("reach") == Approx(0.27).margin(0.005));
+  // The same strips lying along the axis beside it (the folded ribs of a closed
+  // umbrella, two rails of a frame): they reach out only their width.
+  SceneBuilder t;
+  const int shaft = t.stick({-0.2, 0, 0.1}, {0.2, 0, 0.1}, 0.04);
+  const int a =
+      t.plate({0, 0.04, 0.1}, Eigen::Vector3d::UnitX(), 0.25, Eigen::Vector3d::UnitY(), 0.04);
+  t.plate({0, -0.04, 0.1}, Eigen::Vector3d::UnitX(), 0.25, Eigen::Vector3d::UnitY(), 0.04);
+  cues = alongX(shaft);
+  hs = f.run(t.scan, cues);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].rejection == "wing " + std::to_string(a) +
+                               " reaches only 0.060 m out from the attachment's axis (at "
+                               "least 0.5 of its length 0.250 m)");
+  // Standing on edge, the wings' plane upright: no airplane lies on a wing's edge.
+  SceneBuilder u;
+  const int axis = u.stick({-0.2, 0, 0.1}, {0.2, 0, 0.1}, 0.04);
+  u.plate({0, 0, 0.245}, Eigen::Vector3d::UnitZ(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
+  u.plate({0, 0, -0.045}, Eigen::Vector3d::UnitZ(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
+  cues = alongX(axis);
+  hs = f.run(u.scan, cues);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].rejection == "wing_tilt = 90.0 deg outside trapezoid[-1, 0, 30, 50] deg");
 }
 
 TEST_CASE("off_ground_support: wings must share a normal and lie on opposite sides") {
@@ -77,13 +145,7 @@ TEST_CASE("off_ground_support: wings must share a normal and lie on opposite sid
   const int body = s.stick({-0.2, 0, 0.1}, {0.2, 0, 0.1}, 0.04);
   s.plate({0, 0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
   s.plate({0, -0.02, 0.245}, Eigen::Vector3d::UnitZ(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
-  CueSet cues;
-  Cue c;
-  c.id = cues::kAttachment;
-  c.parts = {body};
-  c.point = {0, 0, 0.1};
-  c.direction = Eigen::Vector3d::UnitX();
-  cues.add(c);
+  CueSet cues = alongX(body);
   std::vector<Hypothesis> hs = f.run(s.scan, cues);
   REQUIRE(hs.size() == 1);
   CHECK(hs[0].rejection == "wing normals 90.0 deg apart (at most 15.0 deg)");
@@ -92,9 +154,7 @@ TEST_CASE("off_ground_support: wings must share a normal and lie on opposite sid
   const int b2 = t.stick({-0.2, 0, 0.1}, {0.2, 0, 0.1}, 0.04);
   t.plate({-0.1, 0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
   t.plate({0.1, 0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
-  cues = CueSet{};
-  c.parts = {b2};
-  cues.add(c);
+  cues = alongX(b2);
   hs = f.run(t.scan, cues);
   REQUIRE(hs.size() == 1);
   CHECK(hs[0].rejection == "both wings lie on the same side of the attachment");

@@ -30,13 +30,13 @@ TEST_CASE("the class index tries the classes that can explain more parts first")
       b.relate(seat, b.stick({x, y, 0}, {x, y, 0.45}, 0.03), fclass::Connection::kConnected);
   const auto index = fclass::indexClasses(fclass::test::bundledLibrary(), b.scan, nullptr, true);
   CHECK(summary(index) ==
-        "airplane:4/1! chair:3/1 chair/bench:3/1 chair/sofa:3/1 rolling_pin:3/1 bed:3/0 "
+        "airplane:4/2! chair:3/1 chair/bench:3/1 chair/sofa:3/1 rolling_pin:3/1 bed:3/0 "
         "umbrella:2/1 bag:2/0! "
         "hanger:2/0 mug:2/0! table:2/0 table/low:2/0 plate:1/2 glass:1/1!");
-  // the wings are a pair of plates; there is one plate
+  // the wings are a pair of plates or flat strips; there is one plate, the sticks are round
   CHECK(index[0].impossible ==
         "skipped by the class index: wings has no candidate (the off_ground_support recognizer "
-        "counts pairs of plates: none)");
+        "counts pairs of plates and flat strips: none)");
   CHECK(index[1].impossible.empty());
   const auto no_tests =
       fclass::indexClasses(fclass::test::bundledLibrary(), b.scan, nullptr, false);
