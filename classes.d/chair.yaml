@@ -22,11 +22,14 @@ parts:
       tilt: {gaussian: {mean: 0, sigma: 12}, units: deg}
       max_deformation: 0.12
       clearance_above: {value: 0.25, units: m}
-      # 3 % for stray returns, plus the back's edge: the clearance box keeps 2 sigma of
-      # depth noise in from the seat's sides, and the back's points past that (its
-      # gaussian tail, a strip about 1 sigma deep: 1.8 cm at 3.5 m for a Kinect) block
-      # another 3-4 % of a 0.5 m deep seat's columns. An object on the seat covers more.
-      max_occupied_fraction: 0.06
+      # The seat's own test stops a surface that something lies on; what leans over its
+      # rear edge is the chair's: a reclined back or back cushions reach 0.1-0.15 m over
+      # the seat the segmentation joins up to their foot (up to 25 % of a 0.45-0.6 m
+      # deep seat's columns), the back's noise strip past the clearance box's two-sigma
+      # margin (its gaussian tail, about 1 sigma deep: 1.8 cm at 3.5 m for a Kinect)
+      # 3-4 % more, stray returns 3 %. An object on the seat is for room_for_sitter,
+      # which knows the back: it must leave the sitter's core free.
+      max_occupied_fraction: 0.3
   back_support:
     recognizer: placeable
     optional: true

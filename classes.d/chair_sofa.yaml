@@ -32,8 +32,9 @@ parts:
       tilt: {gaussian: {mean: 0, sigma: 12}, units: deg}
       max_deformation: 0.12
       clearance_above: {value: 0.25, units: m}
-      # As chair.yaml: stray returns and the back's noise strip.
-      max_occupied_fraction: 0.06
+      # As chair.yaml: a back leaning over the rear edge, its noise strip, stray returns;
+      # an object on the seat is room_for_sitter's to find.
+      max_occupied_fraction: 0.3
   back_support:
     recognizer: placeable
     p_given_not_class: 0.3
