@@ -18,7 +18,10 @@ parts:
       # seat is for several (chair_sofa.yaml, from 0.8 m).
       length: {trapezoid: [0.25, 0.33, 0.75, 0.9], units: m}
       width: {trapezoid: [0.2, 0.28, 0.65, 0.9], units: m}
-      height_above_ground: {trapezoid: [0.25, 0.35, 0.62, 0.85], units: m}
+      # Chairs 0.40-0.48 m (15-19 in), low lounge and children's chairs from 0.3 m;
+      # counter stools 0.61-0.66 m, bar stools 0.71-0.81 m and extra-tall ones for
+      # 40-42 in bars 0.84-0.91 m (catalogue seat heights: 24-26, 28-32, 33-36 in).
+      height_above_ground: {trapezoid: [0.25, 0.35, 0.62, 0.95], units: m}
       tilt: {gaussian: {mean: 0, sigma: 12}, units: deg}
       max_deformation: 0.12
       clearance_above: {value: 0.25, units: m}
@@ -50,7 +53,8 @@ parts:
     design_patterns: [four_legs, three_legs, one_leg_with_base, blob, body]
     params:
       ground_gap: {value: 5, units: cm}
-      height: {trapezoid: [0.25, 0.35, 0.62, 0.85], units: m}
+      # The seat's height, as above.
+      height: {trapezoid: [0.25, 0.35, 0.62, 0.95], units: m}
       leg_thickness: {uniform: [0.008, 0.12], units: m}
       min_support_fraction: 0.2
       # A chair's apron or seat rail hangs 5-12 cm below the seat (catalogue), 2 sigma of
