@@ -169,7 +169,7 @@ TEST_CASE("placeable: the seat height range in the class file decides which seat
   // time, no rebuild
   const std::string bundled = bundledClassesDir() + "/chair.yaml";
   const std::string text = slurp(bundled);
-  const std::regex range("height_above_ground: \\{trapezoid: \\[0\\.25, 0\\.35, 0\\.62, 0\\.85\\]");
+  const std::regex range("height_above_ground: \\{trapezoid: \\[0\\.25, 0\\.35, 0\\.62, 0\\.95\\]");
   REQUIRE(std::regex_search(text, range));
   const fs::path dir = fs::temp_directory_path() / "fclass_placeable_yaml";
   fs::remove_all(dir);
@@ -183,7 +183,7 @@ TEST_CASE("placeable: the seat height range in the class file decides which seat
   const int low =
       s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.42, Eigen::Vector3d::UnitY(), 0.4);
   const int high =
-      s.plate({2, 0, 0.9}, Eigen::Vector3d::UnitX(), 0.42, Eigen::Vector3d::UnitY(), 0.4);
+      s.plate({2, 0, 1.0}, Eigen::Vector3d::UnitX(), 0.42, Eigen::Vector3d::UnitY(), 0.4);
   auto seats = [&](const std::string& classes) {
     const ModelLibrary lib = loadModelLibrary({classes, bundledPatternsDir()}, builtinCatalog());
     const ClassModel* chair = lib.findClass("chair");
@@ -205,7 +205,7 @@ TEST_CASE("placeable: the seat height range in the class file decides which seat
   };
   const auto [bundled_pass, bundled_why] = seats(bundledClassesDir());
   CHECK(bundled_pass == std::vector<int>{low});
-  CHECK(bundled_why == "height_above_ground = 0.900 m outside trapezoid[0.25, 0.35, 0.62, 0.85] m");
+  CHECK(bundled_why == "height_above_ground = 1.000 m outside trapezoid[0.25, 0.35, 0.62, 0.95] m");
   const auto [raised_pass, raised_why] = seats(dir.string());
   CHECK(raised_pass == std::vector<int>{high});
   CHECK(raised_why == "height_above_ground = 0.450 m outside trapezoid[0.7, 0.8, 1, 1.1] m");
