@@ -1,8 +1,8 @@
 // stabilizer (paper 4.3.1: "for vertical stability, one small wing suffices. For
 // horizontal stability, however, two small wings of similar size are required").
 //
-// Realizations: single_fin: every plate or flat strip passing wingObstacle (wing.h,
-// deformation ≤ 0.1);
+// Realizations: single_fin: every plate, flat strip or stick passing wingObstacle (wing.h,
+// deformation ≤ 0.1; a small fin seen edge-on is a stick);
 // fin_pair: every pair of them whose areas differ at most by max_size_ratio and whose
 // normals are within max_normal_angle. Plates of the wing_normal cue (the wings) are
 // never stabilizers.
@@ -58,16 +58,20 @@ std::vector<Hypothesis> proposeStabilizer(const RecognizerCall& call) {
   const Cue* att = call.cues.find(cues::kAttachment);
   const Cue* wing = call.cues.find(cues::kWingNormal);
   const std::vector<int> attachment = att ? att->parts : std::vector<int>{};
-  std::vector<int> fins;
+  // fins: plates and flat strips (a pair shares a normal); single: those and every stick
+  // (one small fin is thin and, seen from above, edge-on: the segmentation cannot tell
+  // its thickness from its height and calls it a stick, straight or bent).
+  std::vector<int> fins, single;
   for (const PrimitivePart& p : scan.parts) {
     if (wing && contains(wing->parts, p.id)) continue;
-    if (wingObstacle(scan, p, attachment, kFinMaxDeformation, P.number("max_attachment_gap"))
-            .empty())
-      fins.push_back(p.id);
+    const double gap = P.number("max_attachment_gap");
+    if (wingObstacle(scan, p, attachment, kFinMaxDeformation, gap).empty()) fins.push_back(p.id);
+    if (wingObstacle(scan, p, attachment, kFinMaxDeformation, gap, true).empty())
+      single.push_back(p.id);
   }
   std::vector<Hypothesis> out;
   forPatterns(call, "single_fin", [&](const DesignPattern& pat, int rank, double prior) {
-    for (int id : fins) {
+    for (int id : single) {
       const PrimitivePart& p = scan.parts[id];
       HypothesisBuilder b({id}, pat, rank, prior);
       b.measure("area", p.area, P.distribution("area"));
@@ -99,14 +103,23 @@ std::vector<Hypothesis> proposeStabilizer(const RecognizerCall& call) {
   return finishHypotheses(std::move(out));
 }
 
-/// Wing surfaces not among the wings: P for single_fin, P·(P − 1)/2 for fin_pair.
+/// Wing surfaces not among the wings nor the attachment: P (and the S other sticks) for
+/// single_fin, P·(P − 1)/2 for fin_pair.
 double estimateStabilizer(const RecognizerCall& call) {
   const Cue* wing = call.cues.find(cues::kWingNormal);
-  int plates = 0;
-  for (const PrimitivePart& p : call.scan.parts)
-    if (isWingSurface(p) && !(wing && contains(wing->parts, p.id))) ++plates;
+  const Cue* att = call.cues.find(cues::kAttachment);
+  int plates = 0, sticks = 0;
+  for (const PrimitivePart& p : call.scan.parts) {
+    if (wing && contains(wing->parts, p.id)) continue;
+    if (att && contains(att->parts, p.id)) continue;
+    if (isWingSurface(p)) {
+      ++plates;
+    } else if (p.kind == PartKind::kStick) {
+      ++sticks;
+    }
+  }
   double n = 0;
-  if (usesRealization(call, "single_fin")) n += plates;
+  if (usesRealization(call, "single_fin")) n += plates + sticks;
   if (usesRealization(call, "fin_pair")) n += choose(plates, 2);
   return n;
 }
@@ -115,7 +128,7 @@ double estimateStabilizer(const RecognizerCall& call) {
 
 RecognizerImpl stabilizerImpl() {
   return {"stabilizer", proposeStabilizer, estimateStabilizer,
-          "plates and flat strips, and pairs of them"};
+          "plates, flat strips and sticks, and pairs of plates and flat strips"};
 }
 
 }  // namespace fclass

@@ -54,9 +54,10 @@ Eigen::Vector3d wingNormal(const PrimitivePart& p) {
 }
 
 std::string wingObstacle(const SegmentedScan& scan, const PrimitivePart& p,
-                         const std::vector<int>& attachment, double max_deformation,
-                         double max_gap) {
-  if (!isWingSurface(p)) return "not a plate or a flat strip";
+                         const std::vector<int>& attachment, double max_deformation, double max_gap,
+                         bool any_stick) {
+  if (!isWingSurface(p) && !(any_stick && p.kind == PartKind::kStick))
+    return any_stick ? "not a plate or a stick" : "not a plate or a flat strip";
   if (p.deformation > max_deformation)
     return "deformation " + formatSi(p.deformation, Dimension::kNone) + " above max_deformation " +
            formatSi(max_deformation, Dimension::kNone);

@@ -27,9 +27,10 @@ Eigen::Vector3d wingNormal(const PrimitivePart& p);
 /// Why part `p` cannot be a wing attached to `attachment` (empty: it can): it must be a
 /// wing surface (isWingSurface), deformed at most `max_deformation`, not one of the
 /// attachment's parts, and (when `attachment` is not empty) connected to it within
-/// `max_gap` or by occlusion.
+/// `max_gap` or by occlusion. With `any_stick`, every stick counts as a surface too (a
+/// small fin seen edge-on, whose thickness and height the sensor does not tell apart).
 std::string wingObstacle(const SegmentedScan& scan, const PrimitivePart& p,
-                         const std::vector<int>& attachment, double max_deformation,
-                         double max_gap);
+                         const std::vector<int>& attachment, double max_deformation, double max_gap,
+                         bool any_stick = false);
 
 }  // namespace fclass

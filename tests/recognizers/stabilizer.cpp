@@ -59,3 +59,33 @@ TEST_CASE("stabilizer: a fin, a fin pair, and the wings excluded by the wing_nor
   CHECK(stabilizerImpl().estimateCount(single) == Approx(3));
   CHECK(stabilizerImpl().estimateCount(two) == Approx(3));
 }
+
+TEST_CASE("stabilizer: a small fin seen edge-on is a stick, a fin but never half a pair") {
+  const ComponentSpec spec = stabilizerSpec();
+  ParamSet params = ParamSet::defaults(spec.params);
+  test::setDistribution(params, "area", Distribution::uniform(0.0001, 0.02, Dimension::kArea));
+  const DesignPattern fin = test::pattern("vertical_fin", "single_fin", 0.5, {});
+  const DesignPattern pair =
+      test::pattern("horizontal_pair", "fin_pair", 0.5, spec.realization("fin_pair")->params);
+  SceneBuilder s;
+  const int body = s.stick({-0.2, 0, 0.1}, {0.2, 0, 0.1}, 0.04);
+  // A fin 6 cm tall and 1 cm thick on the tail, seen from above: a stick, and another
+  // stick of the same size beside it.
+  const int edge_on = s.stick({-0.18, 0, 0.12}, {-0.18, 0, 0.18}, 0.01);
+  s.stick({-0.18, 0.03, 0.12}, {-0.18, 0.03, 0.18}, 0.01);
+  CueSet cues;
+  Cue att;
+  att.id = cues::kAttachment;
+  att.parts = {body};
+  cues.add(att);
+  RecognizerCall single{s.scan, params, {&fin}, cues};
+  std::vector<Hypothesis> hs = stabilizerImpl().propose(single);
+  REQUIRE(!hs.empty());
+  CHECK(hs[0].accepted());
+  CHECK(hs[0].primitives == std::vector<int>{edge_on});
+  CHECK(stabilizerImpl().estimateCount(single) == Approx(2));
+  // Two sticks share no normal: no horizontal pair of them.
+  RecognizerCall two{s.scan, params, {&pair}, cues};
+  CHECK(stabilizerImpl().propose(two).empty());
+  CHECK(stabilizerImpl().estimateCount(two) == Approx(0));
+}
