@@ -9,6 +9,7 @@
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/recognizer_common.h"
 #include "engine/relations/connected.h"
+#include "engine/relations/part_geometry.h"
 
 namespace fclass {
 
@@ -43,10 +44,7 @@ constexpr double kWingStripMinFill = 0.3;
 }  // namespace
 
 bool isWingSurface(const PrimitivePart& p) {
-  if (p.kind == PartKind::kPlate) return true;
-  return p.kind == PartKind::kStick && !p.deformed &&
-         p.extents(1) >= kWingStripFlatness * p.extents(2) &&
-         p.area >= kWingStripMinFill * p.extents(0) * p.extents(1);
+  return p.kind == PartKind::kPlate || isFlatStrip(p, kWingStripFlatness, kWingStripMinFill);
 }
 
 Eigen::Vector3d wingNormal(const PrimitivePart& p) {

@@ -301,9 +301,13 @@ Connection partConnection(const SegmentedScan& scan, int a, int b) {
 }
 
 bool isFlatStrip(const PrimitivePart& part) {
+  return isFlatStrip(part, kFlatStripRatio, kFlatStripMinFill);
+}
+
+bool isFlatStrip(const PrimitivePart& part, double min_ratio, double min_fill) {
   return part.kind == PartKind::kStick && !part.deformed &&
-         part.extents(1) >= kFlatStripRatio * part.extents(2) &&
-         part.area >= kFlatStripMinFill * part.extents(0) * part.extents(1);
+         part.extents(1) >= min_ratio * part.extents(2) &&
+         part.area >= min_fill * part.extents(0) * part.extents(1);
 }
 
 Eigen::Vector3d upperEnd(const PrimitivePart& part) {

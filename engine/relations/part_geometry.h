@@ -98,6 +98,9 @@ Connection partConnection(const SegmentedScan& scan, int a, int b);
 /// or an L of two sticks merged fills a third of its rectangle or less, a board all of
 /// it (a disc π/4, a triangle half).
 bool isFlatStrip(const PrimitivePart& part);
+/// isFlatStrip with other bounds: at least `min_ratio` times as wide as thick, at least
+/// `min_fill` of its rectangle filled (a tapered or swept wing fills less than a board).
+bool isFlatStrip(const PrimitivePart& part, double min_ratio, double min_fill);
 inline constexpr double kFlatStripRatio = 3.0;
 inline constexpr double kFlatStripMinFill = 0.5;
 
