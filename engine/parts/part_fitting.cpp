@@ -313,6 +313,22 @@ Measures measure(const std::vector<Eigen::Vector3d>& pts, double e0, double e1,
 
 }  // namespace
 
+PrincipalBox principalBox(const std::vector<Eigen::Vector3d>& points,
+                          const std::vector<int>& indices, double trim_fraction) {
+  PrincipalBox box;
+  std::vector<Eigen::Vector3d> pts;
+  pts.reserve(indices.size());
+  for (int i : indices) pts.push_back(points[i]);
+  if (pts.empty()) return box;
+  const Frame f = principalFrame(pts);
+  const AxisRanges range = trimmedRanges(pts, f.mean, f.axes, trim_fraction);
+  box.centroid = f.mean;
+  box.axes = f.axes;
+  box.extents = range.hi - range.lo;
+  box.center = f.mean + f.axes * ((range.lo + range.hi) / 2);
+  return box;
+}
+
 SurfaceShape measureShape(const std::vector<Eigen::Vector3d>& points,
                           const std::vector<int>& indices, const Eigen::Vector3d& sensor_origin,
                           const PartFitOptions& o) {

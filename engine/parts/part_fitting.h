@@ -49,6 +49,19 @@ SurfaceShape measureShape(const std::vector<Eigen::Vector3d>& points,
                           const std::vector<int>& indices, const Eigen::Vector3d& sensor_origin,
                           const PartFitOptions& options = {});
 
+/// The principal box of `points[i]` for i in `indices` (object frame, metres): centroid,
+/// principal axes (columns, by descending variance), extents along them with
+/// `trim_fraction` of the points trimmed at each end (m) and the box's centre. None of the
+/// surface measures fitPart adds (area, geodesic length, quadric), so it costs a sort per
+/// axis: for callers that test many unions of parts for a straight shape.
+struct PrincipalBox {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero(), center = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d extents = Eigen::Vector3d::Zero();
+};
+PrincipalBox principalBox(const std::vector<Eigen::Vector3d>& points,
+                          const std::vector<int>& indices, double trim_fraction = 0.002);
+
 /// Fits a part to `points[i]` for i in `indices` (object frame, metres). `sensor_origin`
 /// (same frame) orients normals and decides convexity. `normals` (optional, one unit
 /// vector per entry of `points`, NaN allowed) feeds the cylinder axis estimate; when

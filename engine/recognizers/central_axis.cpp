@@ -7,8 +7,8 @@
 // collinear_chain: every chain of three connected parts in a line — a middle part with
 // one part on either side of it along the axis the three fit as one stick, both ends
 // lying along it (their long axes within kMaxChainAngle of it, their centres within the
-// stick's thickness of its line) — fitted as one stick: an axis the segmentation cut
-// where other parts cross it (a fuselage at its wings' roots).
+// stick's thickness of its line) — the three parts' principal box, a straight stick: an
+// axis the segmentation cut where other parts cross it (a fuselage at its wings' roots).
 // Measured and graded: length, thickness (diameter), tilt (angle between the axis and
 // up, [0, 90] deg). A straight stick's seen length is a lower bound where the view cut it
 // short (DESIGN.md, "Evidence, not absence": a shaft under a canopy): beyond each end the
@@ -22,9 +22,11 @@
 #include "engine/recognizers/central_axis.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "engine/parts/part_fitting.h"
+#include "engine/parts/strided_sample.h"
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/recognizer_common.h"
 #include "engine/relations/part_geometry.h"
@@ -138,42 +140,110 @@ struct Chain {
   PrimitivePart joined;
 };
 
-/// The collinear chains of `scan` (see the header comment), each once.
-std::vector<Chain> collinearChains(const SegmentedScan& scan) {
-  std::vector<Chain> out;
+/// Largest angle (rad) between an end part's long axis and the line through the two end
+/// parts' centroids for the chain to be fitted at all: the fitted axis runs within a few
+/// degrees of that line when the ends lie along it, so kMaxChainAngle plus 15 deg of slack
+/// keeps every chain the fit could accept while a wing or a leg met across the middle
+/// (60-90 deg) is never fitted.
+constexpr double kMaxChainLineAngle = kMaxChainAngle + M_PI / 12;
+
+/// The triples (end, middle, end) worth fitting as one stick: the middle part connected
+/// to both ends, the ends' long axes along the line through their centroids
+/// (kMaxChainLineAngle), and the middle's centroid between the ends along that line and
+/// within the widest of the three parts' cross extents of it. Read from the parts'
+/// frames and the relations list only, so the chains an object of many parts offers are
+/// pruned before any point is fitted.
+std::vector<std::array<int, 3>> chainCandidates(const SegmentedScan& scan) {
   const int n = static_cast<int>(scan.parts.size());
+  std::vector<std::vector<int>> neighbours(n);
+  for (const PartRelation& r : scan.relations)
+    if (r.connection == Connection::kConnected && r.a >= 0 && r.b >= 0 && r.a < n && r.b < n &&
+        r.a != r.b) {
+      neighbours[r.a].push_back(r.b);
+      neighbours[r.b].push_back(r.a);
+    }
+  std::vector<std::array<int, 3>> out;
   for (int mid = 0; mid < n; ++mid) {
-    std::vector<int> nb;
-    for (int j = 0; j < n; ++j)
-      if (j != mid && partConnection(scan, mid, j) == Connection::kConnected) nb.push_back(j);
+    std::vector<int>& nb = neighbours[mid];
+    std::sort(nb.begin(), nb.end());
+    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+    const PrimitivePart& m = scan.parts[mid];
     for (size_t x = 0; x < nb.size(); ++x)
       for (size_t y = x + 1; y < nb.size(); ++y) {
         const PrimitivePart &a = scan.parts[nb[x]], &c = scan.parts[nb[y]];
-        std::vector<int> idx;
-        for (int id : {nb[x], mid, nb[y]})
-          idx.insert(idx.end(), scan.parts[id].point_indices.begin(),
-                     scan.parts[id].point_indices.end());
-        std::sort(idx.begin(), idx.end());
-        PartFitOptions options;
-        options.fit_quadric = false;  // the axis reads the frame, size and kind only
-        PrimitivePart joined = fitPart(scan.points, idx, scan.sensor_origin, options);
-        if (joined.kind != PartKind::kStick) continue;
-        const Eigen::Vector3d u = joined.axes.col(0).normalized();
-        const Eigen::Vector3d centre = scan.parts[mid].centroid;
-        const double sa = (a.centroid - centre).dot(u), sc = (c.centroid - centre).dot(u);
-        if (sa * sc >= 0) continue;  // both ends on one side: no line through the middle
-        bool aligned = true;
-        for (const PrimitivePart* end : {&a, &c}) {
-          const Eigen::Vector3d off =
-              (end->centroid - joined.centroid) - (end->centroid - joined.centroid).dot(u) * u;
-          aligned = aligned && undirectedAngle(end->axes.col(0), u) <= kMaxChainAngle &&
-                    off.norm() <= std::max(joined.thickness, joined.extents(1));
-        }
-        if (!aligned) continue;
-        std::vector<int> ids = {nb[x], mid, nb[y]};
-        std::sort(ids.begin(), ids.end());
-        out.push_back({ids, std::move(joined)});
+        const Eigen::Vector3d d = c.centroid - a.centroid;
+        const double span = d.norm();
+        if (!(span > 0)) continue;
+        const Eigen::Vector3d line = d / span;
+        if (undirectedAngle(a.axes.col(0), line) > kMaxChainLineAngle ||
+            undirectedAngle(c.axes.col(0), line) > kMaxChainLineAngle)
+          continue;
+        const Eigen::Vector3d to_mid = m.centroid - a.centroid;
+        const double along = to_mid.dot(line);
+        if (along <= 0 || along >= span) continue;
+        const double across = (to_mid - along * line).norm();
+        const double widest = std::max({a.extents(1), m.extents(1), c.extents(1)});
+        if (across > widest) continue;
+        out.push_back({nb[x], mid, nb[y]});
       }
+  }
+  return out;
+}
+
+/// Points a chain's principal box is read from (an even stride over its parts' points):
+/// 2000 points put the trimmed extents within a fraction of a percent of the full set's,
+/// while a bed's mattress chain of 15 000 points costs an eighth.
+constexpr int kMaxChainBoxPoints = 2000;
+
+/// The collinear chains of `scan` (see the header comment), each once. A chain is one
+/// straight stick when its elongation reaches PartFitOptions' stick_elongation: fitPart's
+/// measure max(e0/e1, L²/area), with the three parts' principal box for the extents, the
+/// box's length for L (a cut fuselage or shaft is straight) and the sum of the parts'
+/// areas. Its thickness is that area over the length, the mean width: the middle piece
+/// holds the roots of what crosses the axis and is wider than the axis. A box and a sum
+/// is what a chain of many thousand points can afford for every candidate.
+std::vector<Chain> collinearChains(const SegmentedScan& scan) {
+  std::vector<Chain> out;
+  const PartFitOptions fit;
+  for (const std::array<int, 3>& t : chainCandidates(scan)) {
+    const PrimitivePart &a = scan.parts[t[0]], &c = scan.parts[t[2]];
+    std::vector<int> idx;
+    for (int id : t)
+      idx.insert(idx.end(), scan.parts[id].point_indices.begin(),
+                 scan.parts[id].point_indices.end());
+    std::sort(idx.begin(), idx.end());
+    const PrincipalBox box =
+        principalBox(scan.points, stridedSample(idx, kMaxChainBoxPoints), fit.trim_fraction);
+    double area = 0;
+    for (int id : t) area += scan.parts[id].area;
+    const double e0 = box.extents(0), e1 = std::max(box.extents(1), 1e-9);
+    if (!(area > 0) || std::max(e0 / e1, e0 * e0 / area) < fit.stick_elongation) continue;
+    const Eigen::Vector3d u = box.axes.col(0).normalized();
+    const Eigen::Vector3d centre = scan.parts[t[1]].centroid;
+    const double sa = (a.centroid - centre).dot(u), sc = (c.centroid - centre).dot(u);
+    if (sa * sc >= 0) continue;  // both ends on one side: no line through the middle
+    bool aligned = true;
+    for (const PrimitivePart* end : {&a, &c}) {
+      const Eigen::Vector3d off =
+          (end->centroid - box.centroid) - (end->centroid - box.centroid).dot(u) * u;
+      aligned = aligned && undirectedAngle(end->axes.col(0), u) <= kMaxChainAngle &&
+                off.norm() <= box.extents(1);
+    }
+    if (!aligned) continue;
+    PrimitivePart joined;
+    joined.kind = PartKind::kStick;
+    joined.point_indices = std::move(idx);
+    joined.centroid = box.centroid;
+    joined.box_center = box.center;
+    joined.axes = box.axes;
+    joined.extents = box.extents;
+    joined.area = area;
+    joined.length = e0;
+    joined.thickness = area / e0;
+    joined.direction = u;
+    std::vector<int> ids(t.begin(), t.end());
+    std::sort(ids.begin(), ids.end());
+    out.push_back({ids, std::move(joined)});
   }
   return out;
 }
@@ -271,19 +341,12 @@ std::vector<Hypothesis> proposeCentralAxis(const RecognizerCall& call) {
 }
 
 /// The number of sticks (each is one axis hypothesis), plus, for collinear_chain, the
-/// pairs of parts connected to a common middle part (the chains tried).
+/// chains worth fitting (chainCandidates).
 double estimateCentralAxis(const RecognizerCall& call) {
   double n = 0;
   for (const PrimitivePart& p : call.scan.parts) n += p.kind == PartKind::kStick ? 1 : 0;
-  if (usesRealization(call, "collinear_chain")) {
-    const int parts = static_cast<int>(call.scan.parts.size());
-    for (int mid = 0; mid < parts; ++mid) {
-      int connected = 0;
-      for (int j = 0; j < parts; ++j)
-        connected += j != mid && partConnection(call.scan, mid, j) == Connection::kConnected;
-      n += choose(connected, 2);
-    }
-  }
+  if (usesRealization(call, "collinear_chain"))
+    n += static_cast<double>(chainCandidates(call.scan).size());
   return n;
 }
 

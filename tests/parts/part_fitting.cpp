@@ -61,6 +61,28 @@ TEST_CASE("a 0.4 x 0.3 m plane is a proper plate with the right extents") {
   CHECK((p.box_center - at).norm() < 0.003);
 }
 
+TEST_CASE("principalBox gives a 0.4 x 0.3 m plane's frame, extents and centre") {
+  const Eigen::Matrix3d R = oblique();
+  const Eigen::Vector3d at(0.1, -0.2, 0.5);
+  const auto pts = rectangle(0.4, 0.3, 0.004, R, at, 0.0005);
+  const PrincipalBox box = principalBox(pts, allIndices(pts.size()));
+  CHECK(box.extents[0] == Approx(0.4).epsilon(0.02));
+  CHECK(box.extents[1] == Approx(0.3).epsilon(0.02));
+  CHECK(box.extents[2] < 0.005);
+  CHECK(std::abs(box.axes.col(0).dot(R.col(0))) == Approx(1).margin(1e-3));
+  CHECK(std::abs(box.axes.col(2).dot(R.col(2))) == Approx(1).margin(1e-3));
+  CHECK((box.center - at).norm() < 0.003);
+  CHECK((box.centroid - at).norm() < 0.003);
+  // Only the listed points count: the first half along the rectangle's x.
+  std::vector<int> half;
+  for (size_t i = 0; i < pts.size(); ++i)
+    if ((pts[i] - at).dot(R.col(0)) < 0) half.push_back(static_cast<int>(i));
+  const PrincipalBox part = principalBox(pts, half);
+  CHECK(std::max(part.extents[0], part.extents[1]) == Approx(0.3).epsilon(0.03));
+  CHECK(std::min(part.extents[0], part.extents[1]) == Approx(0.2).epsilon(0.03));
+  CHECK((part.center - (at - 0.1 * R.col(0))).norm() < 0.004);
+}
+
 TEST_CASE("a cylinder patch of radius 4 cm is a deformed plate with a cylinder quadric") {
   const auto pts = cylinderPatch(0.04, M_PI / 3, 0.10, 0.002, 0.0003);
   // Sensor outside, in front of the patch: convex.

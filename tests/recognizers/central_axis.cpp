@@ -154,6 +154,26 @@ TEST_CASE("central_axis: an axis cut into three pieces in a line is one collinea
   }
   const Hypothesis& body = hs[0].primitives == found[0] ? hs[0] : hs[1];
   CHECK(body.measurements.at("length") == Approx(0.32).margin(0.01));
-  // Each middle part's connected pairs are the chains tried: C(4, 2) at the hub.
-  CHECK(centralAxisImpl().estimateCount(call) == Approx(3 + 6));
+  // Of the hub's C(4, 2) connected pairs only the two lines are worth fitting: a body
+  // half and a wing meet across the hub at 90 deg.
+  CHECK(centralAxisImpl().estimateCount(call) == Approx(3 + 2));
+}
+
+TEST_CASE("central_axis: a wide surface between two sticks along it is no collinear chain") {
+  const ComponentSpec spec = centralAxisSpec();
+  ParamSet params = ParamSet::defaults(spec.params);
+  const DesignPattern chain = test::pattern("collinear_chain", "collinear_chain", 1.0, {});
+  // A 1.9 x 0.9 m surface between a rail at each end along its length: the three lie in
+  // a line (a candidate), but their box is 2.5 x 0.9 m with 1.8 m2 of area: elongation
+  // max(2.8, 3.4) below the stick's 4.
+  SceneBuilder s;
+  const int head = s.stick({-1.25, 0, 0.4}, {-0.95, 0, 0.4}, 0.05);
+  const int top =
+      s.plate({0, 0, 0.4}, Eigen::Vector3d::UnitZ(), 1.9, Eigen::Vector3d::UnitX(), 0.9);
+  const int foot = s.stick({0.95, 0, 0.4}, {1.25, 0, 0.4}, 0.05);
+  for (int p : {head, foot}) s.relate(top, p, Connection::kConnected);
+  CueSet none;
+  RecognizerCall call{s.scan, params, {&chain}, none};
+  CHECK(centralAxisImpl().estimateCount(call) == Approx(2 + 1));
+  CHECK(centralAxisImpl().propose(call).empty());
 }
