@@ -10,7 +10,9 @@ parts:
   mattress:
     recognizer: placeable
     p_given_not_class: 0.2
-    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks]
+    # level_sub_surface: a mattress moulded in one piece with its headboard or rails,
+    # or joined to them by the segmentation, is the level piece of that part.
+    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks, level_sub_surface]
     params:
       area: {trapezoid: [1.0, 1.5, 4.5, 6.0], units: m2}
       length: {trapezoid: [1.6, 1.85, 2.3, 2.6], units: m}

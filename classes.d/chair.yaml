@@ -11,7 +11,9 @@ parts:
   seat:
     recognizer: placeable
     p_given_not_class: 0.3
-    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks]
+    # level_sub_surface: a seat moulded in one piece with its back and arms,
+    # or joined to them by the segmentation, is the level piece of that part.
+    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks, level_sub_surface]
     params:
       area: {trapezoid: [0.05, 0.09, 0.35, 0.6], units: m2}
       # One sitter's seat: 0.33-0.75 m along its longer side (wide armchairs); a longer

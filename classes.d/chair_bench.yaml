@@ -15,7 +15,9 @@ parts:
   seat:
     recognizer: placeable
     p_given_not_class: 0.3
-    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks]
+    # level_sub_surface: a seat moulded in one piece with its back and arms,
+    # or joined to them by the segmentation, is the level piece of that part.
+    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks, level_sub_surface]
     params:
       # Two sitters at 0.45-0.5 m each make the shortest bench (0.9-1.2 m), garden and
       # hall benches 1.2-2.0 m, long ones to 2.6 m (catalogue ranges).

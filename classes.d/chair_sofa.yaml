@@ -14,7 +14,9 @@ parts:
   seat:
     recognizer: placeable
     p_given_not_class: 0.3
-    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks]
+    # level_sub_surface: a seat moulded in one piece with its back and arms,
+    # or joined to them by the segmentation, is the level piece of that part.
+    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks, level_sub_surface]
     params:
       # Two sitters at 0.45-0.5 m each make the shortest multi-seat (a loveseat's seat,
       # 1.0-1.3 m); three-seat sofas 1.5-2.0 m, four-seat and bench seats up to 2.6 m

@@ -9,6 +9,8 @@ parts:
   top:
     recognizer: placeable
     p_given_not_class: 0.3
+    # Not level_sub_surface: a top is one rigid board (max_deformation below), and the
+    # level piece of a shell chair's or a sofa's merged part would read as a top.
     design_patterns: [single_plate, side_by_side_plates]
     params:
       area: {trapezoid: [0.15, 0.25, 3.0, 5.0], units: m2}

@@ -14,6 +14,8 @@ parts:
   top:
     recognizer: placeable
     p_given_not_class: 0.3
+    # Not level_sub_surface: a top is one rigid board (max_deformation below), and the
+    # level piece of a shell chair's or a sofa's merged part would read as a top.
     design_patterns: [single_plate, side_by_side_plates]
     params:
       # Coffee tables 0.9-1.4 m x 0.5-0.8 m, large ones to 1.6 m; square ones to 1.2 m;

@@ -6,7 +6,12 @@ generic_part: placeable
 patterns:
   single_plate:
     realization: single_plate
-    prior: 0.76
+    prior: 0.71
+  # A seat moulded in one shell with its back and arms, or one the segmentation joined to
+  # its back or legs: the level piece of a part that is also other surfaces.
+  level_sub_surface:
+    realization: level_sub_surface
+    prior: 0.05
   side_by_side_plates:
     realization: side_by_side
     prior: 0.15

@@ -10,7 +10,7 @@ fclass_add_test_suite(model
   SOURCES model/distribution.cpp model/model_library.cpp model/schema_generator.cpp model/broken_corpus.cpp
   DEPS fclass::model fclass::recognizers)
 fclass_add_test_suite(recognizers SOURCES recognizers/no_class_names.cpp recognizers/recognizer.cpp recognizers/support_to_ground.cpp recognizers/placeable.cpp recognizers/leg.cpp recognizers/handle.cpp recognizers/container.cpp recognizers/central_axis.cpp recognizers/wing.cpp recognizers/off_ground_support.cpp recognizers/stabilizer.cpp DEPS fclass::recognizers)
-fclass_add_test_suite(relations SOURCES relations/part_geometry.cpp relations/stability.cpp relations/connected.cpp relations/perpendicular.cpp relations/supports_stably.cpp relations/room_for_sitter.cpp relations/all_connected_to.cpp relations/explains_object.cpp relations/free_space.cpp DEPS fclass::relations)
+fclass_add_test_suite(relations SOURCES relations/part_geometry.cpp relations/stability.cpp relations/connected.cpp relations/perpendicular.cpp relations/supports_stably.cpp relations/room_for_sitter.cpp relations/all_connected_to.cpp relations/explains_object.cpp relations/free_space.cpp relations/level_sub_surface.cpp DEPS fclass::relations)
 fclass_add_test_suite(recognizers_real SOURCES recognizers/real_data.cpp DEPS fclass::recognizers fclass::parts)
 fclass_add_test_suite(report SOURCES report/image.cpp report/bitmap_font.cpp report/depth_image.cpp report/contact_sheet.cpp report/scan_page_names.cpp report/batch_summary.cpp report/recognizer_work_table.cpp DEPS fclass::report PNG::PNG)
 fclass_add_test_suite(io SOURCES io/manifest_reader.cpp io/scan_reader.cpp io/pcd_reader.cpp io/lzf.cpp io/ply_reader.cpp io/xyz_reader.cpp io/scan_stride.cpp DEPS fclass::io ${PCL_LIBRARIES})

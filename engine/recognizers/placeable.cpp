@@ -5,6 +5,13 @@
 //    calls a stick for its length) whose deformation is at most max_deformation and at
 //    least min_deformation (a surface that must slope or curve: a canopy).
 //  - bent_frame: every bent stick (its deformation not limited: bending is what it is).
+//  - level_sub_surface: the level sub-surface (level_sub_surface.h) of every deformed stick
+//    and of every deformed plate it is not nearly all of (at most kMaxSubSurfaceShare of
+//    the plate's points, else single_plate reads the plate): a seat moulded
+//    in one shell with its back and arms, or joined by the segmentation to its back or
+//    legs. Measured on the sub-surface's points, and its deformation must be at most
+//    max_deformation; the hypothesis maps the whole part (its other pieces are not
+//    other functional parts).
 //  - side_by_side: groups of parallel plates or sticks (`members`) that are pairwise
 //    chained by gaps ≤ max_gap, with surface height steps ≤ max_height_step (plates:
 //    along the normal), at least min_members of them; each connected group is one
@@ -28,6 +35,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "engine/core/disjoint_sets.h"
@@ -35,6 +43,7 @@
 #include "engine/recognizers/recognizer_common.h"
 #include "engine/relations/connected.h"
 #include "engine/relations/free_space.h"
+#include "engine/relations/level_sub_surface.h"
 #include "engine/relations/part_geometry.h"
 
 namespace fclass {
@@ -85,6 +94,10 @@ ComponentSpec placeableSpec() {
        "one bent stick spanning a surface: a frame bent into a loop or a curved shell the "
        "segmentation calls long along its surface (a bentwood or moulded back)",
        {}},
+      {"level_sub_surface",
+       "the level, upward-facing piece of one part that is also other surfaces (a moulded "
+       "shell's seat, a seat merged with its back)",
+       {}},
       {"side_by_side",
        "several parallel plates or sticks side by side forming one surface",
        {ParamSpec::string("members", "any", {"plates", "sticks", "any"},
@@ -106,13 +119,24 @@ namespace {
 /// Largest angle (rad) between members of a side-by-side group.
 constexpr double kParallelTolerance = 15.0 * M_PI / 180.0;
 
-/// The graded properties, the clearance and the cues of a surface made of `ids`.
+/// A sub-surface holding more than this share of its plate's points is the plate itself:
+/// single_plate's to read.
+constexpr double kMaxSubSurfaceShare = 0.9;
+/// Least middle_fill (level_sub_surface.h) of a level sub-surface: a surface carries what
+/// is placed on it (a sitter) over its middle, so more than half of the middle must be
+/// seen surface; the level rim of a ring or a frame of bars round an opening (a foot
+/// ring, a base's rails) holds less.
+constexpr double kMinMiddleFill = 0.5;
+
+/// The graded properties, the clearance and the cues of a surface made of `ids`, or,
+/// when `piece` is given, of that piece of them.
 Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
-                        const DesignPattern& pattern, int rank, double prior) {
+                        const DesignPattern& pattern, int rank, double prior,
+                        const PartSetShape* piece = nullptr) {
   const SegmentedScan& scan = call.scan;
   const ParamSet& P = call.params;
   HypothesisBuilder b(ids, pattern, rank, prior);
-  const PartSetShape s = describeParts(scan, ids);
+  const PartSetShape s = piece ? *piece : describeParts(scan, ids);
   const double gap = P.number("max_attachment_gap");
   if (const Cue* att = call.cues.find(cues::kAttachment)) {
     if (!b.require(!sharesPart(ids, att->parts),
@@ -136,7 +160,7 @@ Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
     }
   }
   double length = s.extents(0), width = s.extents(1);
-  if (ids.size() == 1) {
+  if (ids.size() == 1 && !piece) {
     length = scan.parts[ids[0]].extents(0);
     width = scan.parts[ids[0]].extents(1);
   }
@@ -225,6 +249,45 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
       out.push_back(std::move(h));
     }
   });
+  forPatterns(call, "level_sub_surface", [&](const DesignPattern& pat, int rank, double prior) {
+    const Distribution& area = call.params.distribution("area");
+    const Distribution& height = call.params.distribution("height_above_ground");
+    for (const PrimitivePart& p : scan.parts) {
+      // A proper part is planar: its level piece is all of it or a sliver. A piece has at
+      // most its part's area and lies within its heights: parts that cannot hold a
+      // surface of the graded area at a graded height are not binned.
+      if (!p.deformed || p.area < area.lower() || p.max_z < height.lower() ||
+          p.min_z > height.upper())
+        continue;
+      const LevelSubSurface sub = levelSubSurface(scan, p.id);
+      if (!sub.found) continue;
+      const double share = sub.share;
+      // A plate that is nearly all level is single_plate's to read; a deformed stick (a
+      // cushion the segmentation calls long by its curved length) is read here whole.
+      if (p.kind == PartKind::kPlate && share > kMaxSubSurfaceShare) continue;
+      if (sub.deformation > max_def || sub.middle_fill < kMinMiddleFill) {
+        HypothesisBuilder b({p.id}, pat, rank, prior);
+        b.record("deformation", sub.deformation);
+        b.record("middle_fill", sub.middle_fill);
+        char fill[128];
+        std::snprintf(fill, sizeof fill,
+                      "its level piece fills %.0f%% of its middle (a rim round an opening; at "
+                      "least %.0f%%)",
+                      100 * sub.middle_fill, 100 * kMinMiddleFill);
+        b.require(false, sub.deformation > max_def
+                             ? "its level piece's deformation " +
+                                   formatSi(sub.deformation, Dimension::kNone) +
+                                   " above max_deformation " + formatSi(max_def, Dimension::kNone)
+                             : std::string(fill));
+        out.push_back(b.finish());
+        continue;
+      }
+      Hypothesis h = gradeSurface(call, {p.id}, pat, rank, prior, &sub.shape);
+      h.measurements["deformation"] = sub.deformation;
+      h.measurements["sub_surface_share"] = share;
+      out.push_back(std::move(h));
+    }
+  });
   forPatterns(call, "side_by_side", [&](const DesignPattern& pat, int rank, double prior) {
     const std::string members = pat.params.text("members");
     const int min_members = int(pat.params.number("min_members"));
@@ -261,8 +324,8 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
   return finishHypotheses(std::move(out));
 }
 
-/// Plates (single_plate) plus members / 2 (side_by_side); with an attachment cue only
-/// parts recorded as adjacent to the attachment count.
+/// Plates (single_plate), deformed parts (level_sub_surface) plus members / 2 (side_by_side); with
+/// an attachment cue only parts recorded as adjacent to the attachment count.
 double estimatePlaceable(const RecognizerCall& call) {
   const Cue* att = call.cues.find(cues::kAttachment);
   std::vector<char> near(call.scan.parts.size(), att == nullptr);
@@ -271,14 +334,16 @@ double estimatePlaceable(const RecognizerCall& call) {
       if (contains(att->parts, r.a)) near[r.b] = 1;
       if (contains(att->parts, r.b)) near[r.a] = 1;
     }
-  double plates = 0, all = 0;
+  double plates = 0, all = 0, deformed = 0;
   for (const PrimitivePart& p : call.scan.parts) {
     if (!near[p.id]) continue;
     all += 1;
+    deformed += p.deformed ? 1 : 0;
     plates += p.kind == PartKind::kPlate || isFlatStrip(p) ? 1 : 0;
   }
   double n = 0;
   if (usesRealization(call, "single_plate")) n += plates;
+  if (usesRealization(call, "level_sub_surface")) n += deformed;
   if (usesRealization(call, "side_by_side")) n += all / 2;
   return n;
 }

@@ -128,15 +128,81 @@ double tiltFromUp(const Eigen::Vector3d& direction) {
   return undirectedAngle(direction, Eigen::Vector3d::UnitZ());
 }
 
+namespace {
+
+/// The frame, rectangle and box of the scan points `points` (indices into scan.points,
+/// at least one) into `s`: centroid, principal axes, the smallest rectangle of their
+/// projection on the plane of the two largest axes (longer side first), extents and box
+/// centre.
+void frameOfPoints(const SegmentedScan& scan, const std::vector<int>& points, PartSetShape& s) {
+  const double n = static_cast<double>(points.size());
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int i : points) sum += scan.points[i];
+  s.centroid = sum / n;
+  Scatter3 scatter;
+  for (int i : points) scatter.add(scan.points[i] - s.centroid);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(scatter.matrix() / n);
+  for (int c = 0; c < 3; ++c) s.axes.col(c) = es.eigenvectors().col(2 - c);
+  if (s.axes.determinant() < 0) s.axes.col(2) = -s.axes.col(2);
+  // The smallest rectangle holding the projection on the plane of axes 0 and 1
+  // (rotating calipers over its hull) gives axes 0 and 1, longer side first.
+  std::vector<Eigen::Vector2d> flat;
+  flat.reserve(points.size());
+  for (int i : points) {
+    const Eigen::Vector3d d = scan.points[i] - s.centroid;
+    flat.emplace_back(d.dot(s.axes.col(0)), d.dot(s.axes.col(1)));
+  }
+  const std::vector<Eigen::Vector2d> hull = convexHull(flat);
+  Eigen::Vector2d best_dir(1, 0);
+  double best_area = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; hull.size() >= 3 && k < hull.size(); ++k) {
+    const Eigen::Vector2d e = hull[(k + 1) % hull.size()] - hull[k];
+    if (e.norm() < 1e-12) continue;
+    const Eigen::Vector2d u = e.normalized(), v(-u.y(), u.x());
+    double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
+    for (const Eigen::Vector2d& q : hull) {
+      u0 = std::min(u0, q.dot(u)), u1 = std::max(u1, q.dot(u));
+      v0 = std::min(v0, q.dot(v)), v1 = std::max(v1, q.dot(v));
+    }
+    const double area = (u1 - u0) * (v1 - v0);
+    if (area < best_area - 1e-12) {
+      best_area = area;
+      best_dir = (u1 - u0 >= v1 - v0) ? u : v;  // the longer side first
+    }
+  }
+  const Eigen::Vector3d a0 = best_dir.x() * s.axes.col(0) + best_dir.y() * s.axes.col(1);
+  const Eigen::Vector3d a2 = s.axes.col(2);
+  s.axes.col(0) = a0.normalized();
+  s.axes.col(1) = a2.cross(s.axes.col(0)).normalized();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (int i : points) {
+    const Eigen::Vector3d q = s.axes.transpose() * (scan.points[i] - s.centroid);
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  s.extents = hi - lo;
+  s.box_center = s.centroid + s.axes * (0.5 * (lo + hi));
+}
+
+/// `normal` oriented upward (+z >= 0), or toward the sensor when nearly vertical.
+Eigen::Vector3d orientNormal(const SegmentedScan& scan, Eigen::Vector3d normal,
+                             const Eigen::Vector3d& at) {
+  if (normal.z() < -1e-9) normal = -normal;
+  if (std::abs(normal.z()) < 0.1 && normal.dot(scan.sensor_origin - at) < 0) normal = -normal;
+  return normal;
+}
+
+}  // namespace
+
 PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& ids) {
   PartSetShape s;
   if (ids.empty()) return s;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  int n = 0;
   s.min_z = std::numeric_limits<double>::infinity();
   s.max_z = -std::numeric_limits<double>::infinity();
   s.sticks_only = true;
   Eigen::Vector3d stick_dir = Eigen::Vector3d::Zero();
+  std::vector<int> points;
   for (int id : ids) {
     const PrimitivePart& p = scan.parts.at(id);
     s.area += p.area;
@@ -146,75 +212,24 @@ PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& id
     Eigen::Vector3d d = p.direction;
     if (stick_dir.dot(d) < 0) d = -d;
     stick_dir += d;
-    for (int i : p.point_indices) {
-      sum += scan.points[i];
-      ++n;
-    }
+    points.insert(points.end(), p.point_indices.begin(), p.point_indices.end());
   }
-  s.point_count = n;
-  if (n == 0) {  // parts without points: use their own summaries
+  s.point_count = static_cast<int>(points.size());
+  if (points.empty()) {  // parts without points: use their own summaries
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int id : ids) sum += scan.parts[id].centroid;
     s.centroid = sum / double(ids.size());
     s.axes = scan.parts[ids[0]].axes;
     s.extents = scan.parts[ids[0]].extents;
     s.box_center = s.centroid;
   } else {
-    s.centroid = sum / n;
-    Scatter3 scatter;
-    for (int id : ids)
-      for (int i : scan.parts[id].point_indices) scatter.add(scan.points[i] - s.centroid);
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(scatter.matrix() / n);
-    for (int c = 0; c < 3; ++c) s.axes.col(c) = es.eigenvectors().col(2 - c);
-    if (s.axes.determinant() < 0) s.axes.col(2) = -s.axes.col(2);
-    // The smallest rectangle holding the projection on the plane of axes 0 and 1
-    // (rotating calipers over its hull) gives axes 0 and 1, longer side first.
-    std::vector<Eigen::Vector2d> flat;
-    flat.reserve(n);
-    for (int id : ids)
-      for (int i : scan.parts[id].point_indices) {
-        const Eigen::Vector3d d = scan.points[i] - s.centroid;
-        flat.emplace_back(d.dot(s.axes.col(0)), d.dot(s.axes.col(1)));
-      }
-    const std::vector<Eigen::Vector2d> hull = convexHull(flat);
-    Eigen::Vector2d best_dir(1, 0);
-    double best_area = std::numeric_limits<double>::infinity();
-    for (size_t k = 0; hull.size() >= 3 && k < hull.size(); ++k) {
-      const Eigen::Vector2d e = hull[(k + 1) % hull.size()] - hull[k];
-      if (e.norm() < 1e-12) continue;
-      const Eigen::Vector2d u = e.normalized(), v(-u.y(), u.x());
-      double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
-      for (const Eigen::Vector2d& q : hull) {
-        u0 = std::min(u0, q.dot(u)), u1 = std::max(u1, q.dot(u));
-        v0 = std::min(v0, q.dot(v)), v1 = std::max(v1, q.dot(v));
-      }
-      const double area = (u1 - u0) * (v1 - v0);
-      if (area < best_area - 1e-12) {
-        best_area = area;
-        best_dir = (u1 - u0 >= v1 - v0) ? u : v;  // the longer side first
-      }
-    }
-    const Eigen::Vector3d a0 = best_dir.x() * s.axes.col(0) + best_dir.y() * s.axes.col(1);
-    const Eigen::Vector3d a2 = s.axes.col(2);
-    s.axes.col(0) = a0.normalized();
-    s.axes.col(1) = a2.cross(s.axes.col(0)).normalized();
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-    Eigen::Vector3d hi = -lo;
-    for (int id : ids)
-      for (int i : scan.parts[id].point_indices) {
-        const Eigen::Vector3d q = s.axes.transpose() * (scan.points[i] - s.centroid);
-        lo = lo.cwiseMin(q);
-        hi = hi.cwiseMax(q);
-      }
-    s.extents = hi - lo;
-    s.box_center = s.centroid + s.axes * (0.5 * (lo + hi));
+    frameOfPoints(scan, points, s);
   }
-  s.normal = (ids.size() == 1 && scan.parts[ids[0]].kind == PartKind::kPlate)
-                 ? scan.parts[ids[0]].direction
-                 : Eigen::Vector3d(s.axes.col(2));
-  if (s.normal.z() < -1e-9) s.normal = -s.normal;
-  if (std::abs(s.normal.z()) < 0.1 && s.normal.dot(scan.sensor_origin - s.centroid) < 0 &&
-      !(ids.size() == 1 && scan.parts[ids[0]].kind == PartKind::kPlate))
-    s.normal = -s.normal;
+  const bool one_plate = ids.size() == 1 && scan.parts[ids[0]].kind == PartKind::kPlate;
+  // A single plate keeps its own normal (toward the sensor, as fitted).
+  s.normal = one_plate ? scan.parts[ids[0]].direction
+                       : orientNormal(scan, s.axes.col(2), s.centroid);
+  if (one_plate && s.normal.z() < -1e-9) s.normal = -s.normal;
   if (s.sticks_only) {
     s.direction =
         stick_dir.norm() > 0 ? Eigen::Vector3d(stick_dir.normalized()) : Eigen::Vector3d::UnitZ();
@@ -222,6 +237,24 @@ PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& id
   } else {
     s.direction = s.normal;
   }
+  return s;
+}
+
+PartSetShape describePoints(const SegmentedScan& scan, const std::vector<int>& points,
+                            double area) {
+  PartSetShape s;
+  if (points.empty()) return s;
+  s.area = area;
+  s.point_count = static_cast<int>(points.size());
+  s.min_z = std::numeric_limits<double>::infinity();
+  s.max_z = -std::numeric_limits<double>::infinity();
+  for (int i : points) {
+    s.min_z = std::min(s.min_z, scan.points[i].z());
+    s.max_z = std::max(s.max_z, scan.points[i].z());
+  }
+  frameOfPoints(scan, points, s);
+  s.normal = orientNormal(scan, s.axes.col(2), s.centroid);
+  s.direction = s.normal;
   return s;
 }
 

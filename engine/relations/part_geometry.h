@@ -62,6 +62,13 @@ struct PartSetShape {
 /// Summary of `ids` (part ids of `scan`). An empty set gives a zero shape.
 PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& ids);
 
+/// Summary of the scan points `points` (indices into scan.points) taken as one surface,
+/// as describeParts gives a set of parts: `area` (m²) is the caller's measure of it, the
+/// normal the smallest principal axis (upward, or toward the sensor when vertical), the
+/// heights the points' full range. No points give a zero shape.
+PartSetShape describePoints(const SegmentedScan& scan, const std::vector<int>& points,
+                            double area);
+
 /// Smallest distance (m) from `p` to the points of the parts `ids` (at most
 /// `max_points` points per part, evenly strided; then the exact minimum near the best).
 double distanceToParts(const SegmentedScan& scan, const Eigen::Vector3d& p,

@@ -90,9 +90,10 @@ TEST_CASE("the chair file says what the paper says a chair is") {
   CHECK(seat->params.distribution("tilt").params[1] == Approx(12 * M_PI / 180));
   CHECK(seat->params.number("clearance_above") == Approx(0.25));
   CHECK(seat->params.number("max_attachment_gap") == Approx(0.03));
-  // No design_patterns given: all patterns of the set, in file order.
-  CHECK(seat->design_patterns ==
-        std::vector<std::string>{"single_plate", "side_by_side_plates", "side_by_side_sticks"});
+  // The design_patterns the file lists, in its order.
+  CHECK(seat->design_patterns == std::vector<std::string>{"single_plate", "side_by_side_plates",
+                                                          "side_by_side_sticks",
+                                                          "level_sub_surface"});
   CHECK(chair->part("support_to_ground")->design_patterns ==
         std::vector<std::string>{"four_legs", "three_legs", "one_leg_with_base", "blob", "body"});
   REQUIRE(chair->relations.size() == 5);

@@ -84,6 +84,77 @@ TEST_CASE("placeable: a horizontal plate is measured and publishes the supported
   CHECK(h.cues_out[1].id == cues::kAttachment);
 }
 
+namespace {
+
+/// Points every 8 mm over the rectangle at `corner` spanned by the side vectors `u`, `v`.
+void addRectangle(std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& corner,
+                  const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+  const int nu = int(u.norm() / 0.008), nv = int(v.norm() / 0.008);
+  for (int i = 0; i <= nu; ++i)
+    for (int j = 0; j <= nv; ++j)
+      pts.push_back(corner + u * (double(i) / nu) + v * (double(j) / nv));
+}
+
+}  // namespace
+
+TEST_CASE("placeable: a shell's level piece is a surface, a ring's rim is not") {
+  Fixture f;
+  const std::vector<ParamSpec> none;
+  const DesignPattern level = test::pattern("level_sub_surface", "level_sub_surface", 0.05, none);
+  f.patterns = {&f.single, &level};
+  test::setNumber(f.params, "max_deformation", 0.12);
+  SceneBuilder s;
+  // A tub chair in one deformed part: a 0.46 x 0.44 m seat at 0.42 m, a back 0.4 m high
+  // at its rear edge, an arm 0.2 m high along each side.
+  std::vector<Eigen::Vector3d> shell;
+  addRectangle(shell, {-0.23, -0.22, 0.42}, {0.46, 0, 0}, {0, 0.44, 0});
+  addRectangle(shell, {-0.23, 0.22, 0.42}, {0.46, 0, 0}, {0, 0.04, 0.4});
+  for (double x : {-0.23, 0.23}) addRectangle(shell, {x, -0.22, 0.42}, {0, 0.44, 0}, {0, 0, 0.2});
+  const int tub = s.cloud(shell, PartKind::kPlate, 0.2 + 0.18 + 2 * 0.088, true);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  const Hypothesis* seat = nullptr;
+  for (const Hypothesis& h : hs)
+    if (h.pattern == "level_sub_surface") seat = &h;
+  REQUIRE(seat != nullptr);
+  CHECK(seat->primitives == std::vector<int>{tub});
+  CHECK(seat->accepted());
+  CHECK(seat->measurements.at("height_above_ground") == Approx(0.42).margin(0.01));
+  CHECK(seat->measurements.at("length") == Approx(0.46).margin(0.03));
+  CHECK(seat->measurements.at("width") == Approx(0.44).margin(0.03));
+  CHECK(seat->measurements.at("area") == Approx(0.2).epsilon(0.15));
+  CHECK(seat->measurements.at("tilt") == Approx(0).margin(0.03));
+  CHECK(seat->measurements.at("sub_surface_share") < 0.6);
+  // The supported surface is the seat's: its centre, not the shell's.
+  REQUIRE_FALSE(seat->cues_out.empty());
+  CHECK(seat->cues_out[0].value == Approx(0.42).margin(0.01));
+
+  // A level foot ring round an empty middle (outer radius 0.3 m, inner 0.22 m) joined to
+  // an upright column in one part.
+  SceneBuilder r;
+  std::vector<Eigen::Vector3d> ring;
+  for (double rad = 0.22; rad <= 0.3; rad += 0.008)
+    for (int k = 0; k < int(2 * M_PI * rad / 0.008); ++k)
+      ring.emplace_back(rad * std::cos(k * 0.008 / rad), rad * std::sin(k * 0.008 / rad), 0.3);
+  addRectangle(ring, {-0.03, 0.25, 0.3}, {0.06, 0, 0}, {0, 0, 0.6});
+  r.cloud(ring, PartKind::kPlate, 0.13 + 0.036, true);
+  const Hypothesis* rim = nullptr;
+  const std::vector<Hypothesis> ring_hs = f.run(r.scan);
+  for (const Hypothesis& h : ring_hs)
+    if (h.pattern == "level_sub_surface") rim = &h;
+  REQUIRE(rim != nullptr);
+  CHECK_FALSE(rim->accepted());
+  CHECK(std::regex_search(rim->rejection,
+                          std::regex("^its level piece fills [0-9]+% of its middle \\(a rim round "
+                                     "an opening; at least 50%\\)$")));
+
+  // A proper (planar) plate is single_plate's alone.
+  SceneBuilder p;
+  p.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 0.5, Eigen::Vector3d::UnitY(), 0.4);
+  const std::vector<Hypothesis> flat = f.run(p.scan);
+  REQUIRE(flat.size() == 1);
+  CHECK(flat[0].pattern == "single_plate");
+}
+
 TEST_CASE("placeable: a deformed plate beyond max_deformation is rejected") {
   Fixture f;
   SceneBuilder s;

@@ -110,6 +110,20 @@ class SceneBuilder {
     return part.id;
   }
 
+  /// A part made of `pts` (a shape the builders above do not make: a moulded shell), its
+  /// frame and extents those of their principal axes; `area` m², `deformed` as given.
+  int cloud(const std::vector<Eigen::Vector3d>& pts, PartKind kind, double area, bool deformed) {
+    PrimitivePart& part = add(pts, kind);
+    part.area = area;
+    part.deformed = deformed;
+    part.deformation = deformed ? 0.1 : 0.0;
+    part.length = part.extents(0);
+    part.thickness = part.extents(2);
+    part.direction = part.axes.col(2).z() < 0 ? Eigen::Vector3d(-part.axes.col(2))
+                                              : Eigen::Vector3d(part.axes.col(2));
+    return part.id;
+  }
+
   /// Points that belong to no part (clutter, noise).
   void loosePoints(const std::vector<Eigen::Vector3d>& pts) {
     for (const Eigen::Vector3d& p : pts) {
