@@ -42,3 +42,5 @@ fclass_add_test_suite(cli_search_order SOURCES cli/search_order.cpp DEPS fclass:
 add_dependencies(test_cli_search_order fclass)
 fclass_add_test_suite(cli_clutter_experiment SOURCES cli/clutter_experiment.cpp DEPS fclass::core)
 add_dependencies(test_cli_clutter_experiment fclass fclass-scanner)
+fclass_add_test_suite(cli_range_experiment SOURCES cli/range_experiment.cpp DEPS fclass::core)
+add_dependencies(test_cli_range_experiment fclass fclass-scanner)

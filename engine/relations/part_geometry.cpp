@@ -227,8 +227,8 @@ PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& id
   }
   const bool one_plate = ids.size() == 1 && scan.parts[ids[0]].kind == PartKind::kPlate;
   // A single plate keeps its own normal (toward the sensor, as fitted).
-  s.normal = one_plate ? scan.parts[ids[0]].direction
-                       : orientNormal(scan, s.axes.col(2), s.centroid);
+  s.normal =
+      one_plate ? scan.parts[ids[0]].direction : orientNormal(scan, s.axes.col(2), s.centroid);
   if (one_plate && s.normal.z() < -1e-9) s.normal = -s.normal;
   if (s.sticks_only) {
     s.direction =

@@ -46,6 +46,11 @@ std::vector<CorpusScan> generateCorpus(const std::vector<Recipe>& recipes,
     throw InputError("clutter = " + std::to_string(options.clutter) + " must be in [0, 1000]");
   }
   if (options.sensor) sensorOptions(*options.sensor);  // throws for an unknown id
+  if (options.distance_m && !(*options.distance_m >= kMinCorpusDistance &&
+                              *options.distance_m <= kMaxCorpusDistance)) {
+    throw InputError("distance = " + fixed(*options.distance_m, 3) + " m must be in [" +
+                     fixed(kMinCorpusDistance, 1) + ", " + fixed(kMaxCorpusDistance, 1) + "] m");
+  }
   int total = 0;
   for (const Recipe& r : recipes) total += options.count ? *options.count : r.count;
 
@@ -75,14 +80,17 @@ std::vector<CorpusScan> generateCorpus(const std::vector<Recipe>& recipes,
       setup.sensor = sensorOptions(sensor_id);
       setup.azimuth_deg = recipe.azimuth_deg.sample(view_rng);
       setup.elevation_deg = recipe.elevation_deg.sample(view_rng);
-      setup.fit_fraction = recipe.fit.sample(view_rng);
+      setup.fit_fraction = recipe.fit.sample(view_rng);  // drawn either way: same views
+      setup.distance_m = options.distance_m;
       setup.seed = deriveSeed(seed, 3);
       setup.labels = true;  // needed for handle_visible even when not written
       if (options.clutter > 0) {
         ClutterOptions clutter;
         clutter.count = options.clutter;
-        const double distance = fitDistance(subject, setup.azimuth_deg, setup.elevation_deg,
-                                            setup.sensor, setup.fit_fraction);
+        const double distance =
+            setup.distance_m ? *setup.distance_m
+                             : fitDistance(subject, setup.azimuth_deg, setup.elevation_deg,
+                                           setup.sensor, setup.fit_fraction);
         ClutterView view{
             orbitPose(subject.center(), setup.azimuth_deg, setup.elevation_deg, distance),
             setup.sensor};

@@ -13,6 +13,10 @@
 
 namespace fclass::synth {
 
+/// m: the range of CorpusOptions::distance_m: nearer than 0.5 m a Kinect sees nothing
+/// (its minimum range), farther than 10 m a piece of furniture is a few pixels.
+constexpr double kMinCorpusDistance = 0.5, kMaxCorpusDistance = 10.0;
+
 struct CorpusOptions {
   std::string out_dir;       ///< must exist
   std::optional<int> count;  ///< scans per recipe; default: each recipe's count
@@ -21,6 +25,10 @@ struct CorpusOptions {
   /// of a recipe with N sticks is scan k with N - 1 sticks plus one more stick.
   int clutter = 0;
   std::optional<std::string> sensor;  ///< overrides the recipes' sensors
+  /// m: the sensor's distance from the object's centre for every scan, in place of the
+  /// recipes' framing (`fit`); azimuth and elevation are drawn as without it. Within
+  /// [kMinCorpusDistance, kMaxCorpusDistance].
+  std::optional<double> distance_m;
   bool labels = true;                 ///< write the per-point part label field
   /// Called after each scan with (scans done, scans in total, file name).
   std::function<void(int, int, const std::string&)> progress;

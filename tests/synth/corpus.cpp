@@ -193,4 +193,31 @@ TEST_CASE("bad corpus options are input errors") {
   o.count = 1;
   o.sensor = "sonar";
   CHECK_THROWS_WITH(generateCorpus({}, o), "unknown sensor 'sonar' (known: kinect, laser)");
+  o.sensor.reset();
+  o.distance_m = 0.2;
+  CHECK_THROWS_WITH(generateCorpus({}, o), "distance = 0.200 m must be in [0.5, 10.0] m");
+}
+
+TEST_CASE("a corpus at a given distance sees the same views from that range") {
+  CorpusOptions o;
+  o.count = 2;
+  o.seed = 3;
+  o.out_dir = freshDir("framed");
+  const auto framed = generateCorpus({bundled("chair_four_legs")}, o);
+  o.out_dir = freshDir("far");
+  o.distance_m = 3.5;
+  const auto far = generateCorpus({bundled("chair_four_legs")}, o);
+  REQUIRE(far.size() == 2);
+  for (size_t k = 0; k < far.size(); ++k) {
+    const std::string& notes = far[k].row.notes;
+    CHECK(notes.find("; dist_m=3.5000;") != std::string::npos);
+    // Azimuth, elevation and the chair's parameters are those of the framed run.
+    const auto view = [](const std::string& n) {
+      return n.substr(n.find("azimuth="), n.find("; fit=") - n.find("azimuth="));
+    };
+    CHECK(view(notes) == view(framed[k].row.notes));
+    CHECK(notes.substr(notes.find("; parts=")) ==
+          framed[k].row.notes.substr(framed[k].row.notes.find("; parts=")));
+    CHECK(framed[k].row.notes.find("; dist_m=3.5000;") == std::string::npos);
+  }
 }

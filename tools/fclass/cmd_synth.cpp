@@ -30,6 +30,7 @@ struct SynthArgs {
   std::uint64_t seed = 1;
   int clutter = 0;
   std::optional<std::string> sensor;
+  std::optional<double> distance;
   bool no_labels = false;
   std::string contact_sheet;
   int columns = 8;
@@ -89,6 +90,7 @@ void runSynth(const SynthArgs& a) {
   options.seed = a.seed;
   options.clutter = a.clutter;
   options.sensor = a.sensor;
+  options.distance_m = a.distance;
   options.labels = !a.no_labels;
   std::vector<RgbImage> thumbnails;
   if (!a.contact_sheet.empty()) {
@@ -142,6 +144,9 @@ void addSynthCommand(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "corpus seed; the same seed gives the same files");
   cmd->add_option("--clutter", args->clutter, "sticks lying around every object (default 0)");
   cmd->add_option("--sensor", args->sensor, "override the recipes' sensor: kinect or laser");
+  cmd->add_option("--distance", args->distance,
+                  "sensor distance from each object's centre in m (0.5-10), in place of the "
+                  "recipes' framing; the same views otherwise");
   cmd->add_flag("--no-labels", args->no_labels, "leave out the per-point part label field");
   cmd->add_option("--contact-sheet", args->contact_sheet,
                   "also write a PNG of all depth images with their file names");
