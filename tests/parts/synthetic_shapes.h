@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -58,6 +59,44 @@ inline std::vector<Eigen::Vector3d> cylinderPatch(double r, double half_angle, d
       if (sigma > 0) p += n();
       pts.push_back(p);
     }
+  return pts;
+}
+
+/// Points every `step` over the parallelogram at `corner` spanned by the side vectors
+/// `u` and `v` (m; inclusive edges, at least one step along each side).
+inline std::vector<Eigen::Vector3d> parallelogram(const Eigen::Vector3d& corner,
+                                                  const Eigen::Vector3d& u,
+                                                  const Eigen::Vector3d& v, double step = 0.008) {
+  std::vector<Eigen::Vector3d> pts;
+  const int nu = std::max(1, static_cast<int>(u.norm() / step)),
+            nv = std::max(1, static_cast<int>(v.norm() / step));
+  for (int i = 0; i <= nu; ++i)
+    for (int j = 0; j <= nv; ++j)
+      pts.push_back(corner + u * (static_cast<double>(i) / nu) + v * (static_cast<double>(j) / nv));
+  return pts;
+}
+
+/// A tub chair moulded in one piece, every 8 mm: a 0.46 x 0.44 m seat at 0.42 m, a back
+/// 0.4 m high rising from its rear edge (y = 0.22 m) and an arm 0.2 m high along each
+/// side (x = ±0.23 m).
+inline std::vector<Eigen::Vector3d> tubChair() {
+  std::vector<Eigen::Vector3d> pts =
+      parallelogram({-0.23, -0.22, 0.42}, {0.46, 0, 0}, {0, 0.44, 0});
+  for (const auto& face : {parallelogram({-0.23, 0.22, 0.42}, {0.46, 0, 0}, {0, 0.04, 0.4}),
+                           parallelogram({-0.23, -0.22, 0.42}, {0, 0.44, 0}, {0, 0, 0.2}),
+                           parallelogram({0.23, -0.22, 0.42}, {0, 0.44, 0}, {0, 0, 0.2})})
+    pts.insert(pts.end(), face.begin(), face.end());
+  return pts;
+}
+
+/// A level ring about the z axis at height `z` between radii `inner` and `outer` (m),
+/// every `step` along and across it (a foot ring round an empty middle).
+inline std::vector<Eigen::Vector3d> levelRing(double inner, double outer, double z,
+                                              double step = 0.008) {
+  std::vector<Eigen::Vector3d> pts;
+  for (double r = inner; r <= outer; r += step)
+    for (int k = 0; k < static_cast<int>(2 * M_PI * r / step); ++k)
+      pts.emplace_back(r * std::cos(k * step / r), r * std::sin(k * step / r), z);
   return pts;
 }
 

@@ -14,6 +14,7 @@
 #include "engine/recognizers/builtin_catalog.h"
 #include "engine/recognizers/cue_ids.h"
 #include "engine/relations/part_geometry.h"
+#include "tests/parts/synthetic_shapes.h"
 #include "tests/recognizers/scene_builder.h"
 
 using Catch::Detail::Approx;
@@ -84,19 +85,6 @@ TEST_CASE("placeable: a horizontal plate is measured and publishes the supported
   CHECK(h.cues_out[1].id == cues::kAttachment);
 }
 
-namespace {
-
-/// Points every 8 mm over the rectangle at `corner` spanned by the side vectors `u`, `v`.
-void addRectangle(std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& corner,
-                  const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
-  const int nu = int(u.norm() / 0.008), nv = int(v.norm() / 0.008);
-  for (int i = 0; i <= nu; ++i)
-    for (int j = 0; j <= nv; ++j)
-      pts.push_back(corner + u * (double(i) / nu) + v * (double(j) / nv));
-}
-
-}  // namespace
-
 TEST_CASE("placeable: a shell's level piece is a surface, a ring's rim is not") {
   Fixture f;
   const std::vector<ParamSpec> none;
@@ -106,11 +94,7 @@ TEST_CASE("placeable: a shell's level piece is a surface, a ring's rim is not") 
   SceneBuilder s;
   // A tub chair in one deformed part: a 0.46 x 0.44 m seat at 0.42 m, a back 0.4 m high
   // at its rear edge, an arm 0.2 m high along each side.
-  std::vector<Eigen::Vector3d> shell;
-  addRectangle(shell, {-0.23, -0.22, 0.42}, {0.46, 0, 0}, {0, 0.44, 0});
-  addRectangle(shell, {-0.23, 0.22, 0.42}, {0.46, 0, 0}, {0, 0.04, 0.4});
-  for (double x : {-0.23, 0.23}) addRectangle(shell, {x, -0.22, 0.42}, {0, 0.44, 0}, {0, 0, 0.2});
-  const int tub = s.cloud(shell, PartKind::kPlate, 0.2 + 0.18 + 2 * 0.088, true);
+  const int tub = s.cloud(test::tubChair(), PartKind::kPlate, 0.2 + 0.18 + 2 * 0.088, true);
   const std::vector<Hypothesis> hs = f.run(s.scan);
   const Hypothesis* seat = nullptr;
   for (const Hypothesis& h : hs)
@@ -131,11 +115,10 @@ TEST_CASE("placeable: a shell's level piece is a surface, a ring's rim is not") 
   // A level foot ring round an empty middle (outer radius 0.3 m, inner 0.22 m) joined to
   // an upright column in one part.
   SceneBuilder r;
-  std::vector<Eigen::Vector3d> ring;
-  for (double rad = 0.22; rad <= 0.3; rad += 0.008)
-    for (int k = 0; k < int(2 * M_PI * rad / 0.008); ++k)
-      ring.emplace_back(rad * std::cos(k * 0.008 / rad), rad * std::sin(k * 0.008 / rad), 0.3);
-  addRectangle(ring, {-0.03, 0.25, 0.3}, {0.06, 0, 0}, {0, 0, 0.6});
+  std::vector<Eigen::Vector3d> ring = test::levelRing(0.22, 0.3, 0.3);
+  const std::vector<Eigen::Vector3d> column =
+      test::parallelogram({-0.03, 0.25, 0.3}, {0.06, 0, 0}, {0, 0, 0.6});
+  ring.insert(ring.end(), column.begin(), column.end());
   r.cloud(ring, PartKind::kPlate, 0.13 + 0.036, true);
   const Hypothesis* rim = nullptr;
   const std::vector<Hypothesis> ring_hs = f.run(r.scan);

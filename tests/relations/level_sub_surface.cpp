@@ -5,21 +5,13 @@
 #include <random>
 
 #include "engine/parts/part_fitting.h"
+#include "tests/parts/synthetic_shapes.h"
 
 using Catch::Detail::Approx;
 using namespace fclass;
+using namespace fclass::test;
 
 namespace {
-
-/// Points every `step` m over the rectangle at `corner` spanned by `u` and `v` (full
-/// side vectors, m).
-void addRectangle(std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& corner,
-                  const Eigen::Vector3d& u, const Eigen::Vector3d& v, double step = 0.008) {
-  const int nu = std::max(1, int(u.norm() / step)), nv = std::max(1, int(v.norm() / step));
-  for (int i = 0; i <= nu; ++i)
-    for (int j = 0; j <= nv; ++j)
-      pts.push_back(corner + u * (double(i) / nu) + v * (double(j) / nv));
-}
 
 /// A scan of one part of `area` m² made of `pts`, seen from `sensor` (object frame, m),
 /// each point moved along its ray by Kinect depth noise (σ = 1.5e-3 r²) when `noisy`.
@@ -52,16 +44,6 @@ SegmentedScan onePart(std::vector<Eigen::Vector3d> pts, double area, const Eigen
   return scan;
 }
 
-/// A tub chair moulded in one piece: a 0.46 x 0.44 m seat at 0.42 m, a back 0.4 m high
-/// rising from its rear edge (y = 0.22) and an arm 0.2 m high along each side.
-std::vector<Eigen::Vector3d> tubChair() {
-  std::vector<Eigen::Vector3d> pts;
-  addRectangle(pts, {-0.23, -0.22, 0.42}, {0.46, 0, 0}, {0, 0.44, 0});
-  addRectangle(pts, {-0.23, 0.22, 0.42}, {0.46, 0, 0}, {0, 0.04, 0.4});
-  for (double x : {-0.23, 0.23}) addRectangle(pts, {x, -0.22, 0.42}, {0, 0.44, 0}, {0, 0, 0.2});
-  return pts;
-}
-
 }  // namespace
 
 TEST_CASE("levelSubSurface: a shell's seat is its level piece, without the back and arms") {
@@ -86,12 +68,7 @@ TEST_CASE("levelSubSurface: a shell's seat is its level piece, without the back 
 
 TEST_CASE("levelSubSurface: a ring's level rim leaves its middle empty") {
   // A foot ring of outer radius 0.3 m and inner 0.22 m, level at 0.3 m.
-  std::vector<Eigen::Vector3d> pts;
-  for (double r = 0.22; r <= 0.3; r += 0.008)
-    for (int k = 0; k < int(2 * M_PI * r / 0.008); ++k) {
-      const double a = k * 0.008 / r;
-      pts.emplace_back(r * std::cos(a), r * std::sin(a), 0.3);
-    }
+  const std::vector<Eigen::Vector3d> pts = levelRing(0.22, 0.3, 0.3);
   const SegmentedScan scan = onePart(pts, M_PI * (0.09 - 0.0484), {0.0, -2.0, 1.6}, false);
   const LevelSubSurface sub = levelSubSurface(scan, 0);
   REQUIRE(sub.found);
@@ -100,8 +77,7 @@ TEST_CASE("levelSubSurface: a ring's level rim leaves its middle empty") {
 }
 
 TEST_CASE("levelSubSurface: an upright board has no level piece") {
-  std::vector<Eigen::Vector3d> pts;
-  addRectangle(pts, {-0.3, 0, 0.2}, {0.6, 0, 0}, {0, 0, 0.5});
+  const std::vector<Eigen::Vector3d> pts = parallelogram({-0.3, 0, 0.2}, {0.6, 0, 0}, {0, 0, 0.5});
   const SegmentedScan scan = onePart(pts, 0.3, {0.0, -2.0, 1.2}, true);
   CHECK_FALSE(levelSubSurface(scan, 0).found);
   // An id that names no part finds nothing either.
