@@ -90,14 +90,14 @@ LevelSubSurface levelSubSurface(const SegmentedScan& scan, int part,
                          [](const Cell& c, const std::pair<int, int>& k) { return c.key < k; });
     return it != cells.end() && it->key == key ? static_cast<int>(it - cells.begin()) : -1;
   };
-  std::vector<int> group(cells.size(), -1);
+  std::vector<char> grouped(cells.size(), 0);
   std::vector<int> best;
   std::vector<int> stack, members;
   for (size_t start = 0; start < cells.size(); ++start) {
-    if (!cells[start].level || group[start] >= 0) continue;
+    if (!cells[start].level || grouped[start]) continue;
     members.clear();
     stack = {static_cast<int>(start)};
-    group[start] = static_cast<int>(start);
+    grouped[start] = 1;
     while (!stack.empty()) {
       const int at = stack.back();
       stack.pop_back();
@@ -109,12 +109,12 @@ LevelSubSurface levelSubSurface(const SegmentedScan& scan, int part,
                                             {c.key.first, c.key.second - 1}};
       for (const auto& key : sides) {
         const int nb = find(key);
-        if (nb < 0 || group[nb] >= 0 || !cells[nb].level) continue;
+        if (nb < 0 || grouped[nb] || !cells[nb].level) continue;
         const double step = std::abs(cells[nb].median - c.median);
         const double allowed =
             slope_rise + o.relief + 2 * std::hypot(c.median_sigma, cells[nb].median_sigma);
         if (step > allowed) continue;
-        group[nb] = static_cast<int>(start);
+        grouped[nb] = 1;
         stack.push_back(nb);
       }
     }
@@ -152,9 +152,8 @@ LevelSubSurface levelSubSurface(const SegmentedScan& scan, int part,
   const double half_u = 0.25 * out.shape.extents(0) * Eigen::Vector2d(a0.x(), a0.y()).norm();
   const double half_v = 0.25 * out.shape.extents(1) * Eigen::Vector2d(a1.x(), a1.y()).norm();
   const double reach = std::hypot(half_u, half_v);
-  std::vector<std::pair<int, int>> mine;
-  for (int c : best) mine.push_back(cells[c].key);
-  std::sort(mine.begin(), mine.end());
+  std::vector<char> mine(cells.size(), 0);
+  for (int c : best) mine[c] = 1;
   int inside = 0, held = 0;
   const int i0 = static_cast<int>(std::floor((centre.x() - reach) / cell));
   const int i1 = static_cast<int>(std::floor((centre.x() + reach) / cell));
@@ -165,7 +164,8 @@ LevelSubSurface levelSubSurface(const SegmentedScan& scan, int part,
       const Eigen::Vector2d d = Eigen::Vector2d((i + 0.5) * cell, (j + 0.5) * cell) - centre;
       if (std::abs(d.dot(u)) > half_u || std::abs(d.dot(v)) > half_v) continue;
       ++inside;
-      held += std::binary_search(mine.begin(), mine.end(), std::make_pair(i, j));
+      const int c = find({i, j});
+      held += c >= 0 && mine[c];
     }
   out.middle_fill = inside > 0 ? static_cast<double>(held) / inside : 1.0;
   out.found = true;
