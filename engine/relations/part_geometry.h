@@ -66,8 +66,7 @@ PartSetShape describeParts(const SegmentedScan& scan, const std::vector<int>& id
 /// as describeParts gives a set of parts: `area` (m²) is the caller's measure of it, the
 /// normal the smallest principal axis (upward, or toward the sensor when vertical), the
 /// heights the points' full range. No points give a zero shape.
-PartSetShape describePoints(const SegmentedScan& scan, const std::vector<int>& points,
-                            double area);
+PartSetShape describePoints(const SegmentedScan& scan, const std::vector<int>& points, double area);
 
 /// Smallest distance (m) from `p` to the points of the parts `ids` (at most
 /// `max_points` points per part, evenly strided; then the exact minimum near the best).
