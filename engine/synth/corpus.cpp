@@ -46,8 +46,8 @@ std::vector<CorpusScan> generateCorpus(const std::vector<Recipe>& recipes,
     throw InputError("clutter = " + std::to_string(options.clutter) + " must be in [0, 1000]");
   }
   if (options.sensor) sensorOptions(*options.sensor);  // throws for an unknown id
-  if (options.distance_m && !(*options.distance_m >= kMinCorpusDistance &&
-                              *options.distance_m <= kMaxCorpusDistance)) {
+  if (options.distance_m &&
+      !(*options.distance_m >= kMinCorpusDistance && *options.distance_m <= kMaxCorpusDistance)) {
     throw InputError("distance = " + fixed(*options.distance_m, 3) + " m must be in [" +
                      fixed(kMinCorpusDistance, 1) + ", " + fixed(kMaxCorpusDistance, 1) + "] m");
   }
@@ -87,10 +87,10 @@ std::vector<CorpusScan> generateCorpus(const std::vector<Recipe>& recipes,
       if (options.clutter > 0) {
         ClutterOptions clutter;
         clutter.count = options.clutter;
-        const double distance =
-            setup.distance_m ? *setup.distance_m
-                             : fitDistance(subject, setup.azimuth_deg, setup.elevation_deg,
-                                           setup.sensor, setup.fit_fraction);
+        const double distance = setup.distance_m
+                                    ? *setup.distance_m
+                                    : fitDistance(subject, setup.azimuth_deg, setup.elevation_deg,
+                                                  setup.sensor, setup.fit_fraction);
         ClutterView view{
             orbitPose(subject.center(), setup.azimuth_deg, setup.elevation_deg, distance),
             setup.sensor};

@@ -29,7 +29,7 @@ struct CorpusOptions {
   /// recipes' framing (`fit`); azimuth and elevation are drawn as without it. Within
   /// [kMinCorpusDistance, kMaxCorpusDistance].
   std::optional<double> distance_m;
-  bool labels = true;                 ///< write the per-point part label field
+  bool labels = true;  ///< write the per-point part label field
   /// Called after each scan with (scans done, scans in total, file name).
   std::function<void(int, int, const std::string&)> progress;
   /// Called with each scan and its manifest row after it was written (e.g. to keep a
