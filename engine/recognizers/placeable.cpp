@@ -16,7 +16,10 @@
 //    chained by gaps ≤ max_gap, with surface height steps ≤ max_height_step (plates:
 //    along the normal), at least min_members of them; each connected group is one
 //    hypothesis.
-// Hard test: length / width at most max_length_to_width (when > 0).
+// Hard tests: length / width at most max_length_to_width (when > 0); the surface does
+// not continue level into a larger connected plate (normals within kContinuationAngle,
+// heights within kContinuationStep plus two sigma of noise): a piece of a mattress or a
+// board the segmentation cut is no surface of its own.
 // Measured and graded: area (summed), length and width (the sides of the surface's
 // rectangle: a plate's extents 0 and 1, a group's principal extents), height_above_ground
 // (centre z), tilt (angle between the surface normal and up), and, when clearance_above
@@ -128,6 +131,35 @@ constexpr double kMaxSubSurfaceShare = 0.9;
 /// ring, a base's rails) holds less.
 constexpr double kMinMiddleFill = 0.5;
 
+/// Largest angle (rad) between the normals of a surface and a plate it continues into:
+/// the pieces of one board, mattress or cushion the segmentation split meet within a few
+/// degrees (a cushion's crown, a mattress's sag: 5 deg); a seat and the back or arm it
+/// joins meet at 60-100 deg.
+constexpr double kContinuationAngle = 10.0 * M_PI / 180.0;
+/// Largest height step (m) between a surface and a plate it continues into, beside two
+/// sigma of depth noise: a board's or a mattress's top is one level within 1 cm.
+constexpr double kContinuationStep = 0.01;
+
+/// The id of a plate connected to one of `ids` that continues surface `s` level (normals
+/// within kContinuationAngle, heights within kContinuationStep plus two sigma of noise)
+/// and is larger than it: `s` is then a piece of that plate's surface. -1 when none.
+int largerContinuation(const SegmentedScan& scan, const std::vector<int>& ids,
+                       const PartSetShape& s) {
+  for (const PartRelation& r : scan.relations) {
+    if (r.connection != Connection::kConnected) continue;
+    const bool a_in = contains(ids, r.a), b_in = contains(ids, r.b);
+    if (a_in == b_in) continue;
+    const PrimitivePart& q = scan.parts[a_in ? r.b : r.a];
+    if (q.kind != PartKind::kPlate || q.area <= s.area) continue;
+    if (undirectedAngle(q.direction, s.normal) > kContinuationAngle) continue;
+    if (std::abs(q.centroid.z() - s.centroid.z()) >
+        kContinuationStep + 2 * scan.noiseAt(s.centroid))
+      continue;
+    return q.id;
+  }
+  return -1;
+}
+
 /// The graded properties, the clearance and the cues of a surface made of `ids`, or,
 /// when `piece` is given, of that piece of them.
 Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
@@ -159,6 +191,10 @@ Hypothesis gradeSurface(const RecognizerCall& call, std::vector<int> ids,
         break;
     }
   }
+  const int larger = largerContinuation(scan, ids, s);
+  if (!b.require(larger < 0, "it continues level into the larger plate " + std::to_string(larger) +
+                                 ": a piece of that surface"))
+    return b.finish();
   double length = s.extents(0), width = s.extents(1);
   if (ids.size() == 1 && !piece) {
     length = scan.parts[ids[0]].extents(0);

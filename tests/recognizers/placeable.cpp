@@ -411,3 +411,41 @@ TEST_CASE("placeable: bent_frame takes a bent stick as one surface, with its pla
   CHECK(hs[0].measurements.at("height_above_ground") == Approx(0.72).margin(0.02));
   CHECK(find(hs, {leg}) == nullptr);
 }
+
+TEST_CASE("placeable: a piece of a larger level surface is no surface of its own") {
+  Fixture f;
+  SceneBuilder s;
+  // a mattress the segmentation cut in two at a fold of its cover: a 1.4 × 1.4 m piece
+  // and a 0.5 × 0.4 m one beside it, level with it and connected
+  const int big =
+      s.plate({0, 0, 0.46}, Eigen::Vector3d::UnitX(), 1.4, Eigen::Vector3d::UnitY(), 1.4);
+  const int piece =
+      s.plate({0.95, 0, 0.465}, Eigen::Vector3d::UnitX(), 0.5, Eigen::Vector3d::UnitY(), 0.4);
+  // an armrest 20 cm above the piece's level, connected to it, continues nothing
+  const int arm =
+      s.plate({0.95, 0.3, 0.665}, Eigen::Vector3d::UnitX(), 0.5, Eigen::Vector3d::UnitY(), 0.2);
+  s.relate(big, piece, Connection::kConnected);
+  s.relate(piece, arm, Connection::kConnected);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  const Hypothesis* hp = find(hs, {piece});
+  REQUIRE(hp != nullptr);
+  CHECK(hp->rejection == "it continues level into the larger plate 0: a piece of that surface");
+  const Hypothesis* hb = find(hs, {big});
+  REQUIRE(hb != nullptr);
+  CHECK(hb->accepted());
+  const Hypothesis* ha = find(hs, {arm});
+  REQUIRE(ha != nullptr);
+  CHECK(ha->accepted());
+
+  // the same piece 3.5 cm below the big one's top (more than 1 cm and two sigma of noise,
+  // 5 mm at 1.9 m) is a step, not its continuation
+  SceneBuilder step;
+  const int big2 =
+      step.plate({0, 0, 0.46}, Eigen::Vector3d::UnitX(), 1.4, Eigen::Vector3d::UnitY(), 1.4);
+  const int low =
+      step.plate({0.95, 0, 0.425}, Eigen::Vector3d::UnitX(), 0.5, Eigen::Vector3d::UnitY(), 0.4);
+  step.relate(big2, low, Connection::kConnected);
+  const std::vector<Hypothesis> stepped = f.run(step.scan);
+  REQUIRE(find(stepped, {low}) != nullptr);
+  CHECK(find(stepped, {low})->accepted());
+}
