@@ -27,21 +27,28 @@
 //    Each hidden leg multiplies in hidden_leg_grade.
 //  - leg_with_base: one candidate leg (its lower end may be higher than ground_gap when a
 //    base carries it) plus the base: every other part lying below 30% of the surface's
-//    height, reaching the ground and within max_top_gap of the leg's lower end. With no
-//    base seen, the leg's lower end within ground_gap (the band removed with the plane
-//    included) and that band at least min_hidden_base_height high, the base is unseen,
-//    not absent: a disc of hidden_base_radius around the leg's foot, and the grade
-//    multiplies in hidden_base_grade.
+//    height, reaching the ground and within max_top_gap of the leg's lower end. A seen
+//    base is symmetric about the leg (a star, a disc): its footprint holds the disc of
+//    kSymmetricBaseFootprint of its farthest seen point's distance from the leg's foot
+//    (one arm seen stands for the star). With no base seen, the leg's lower end within
+//    ground_gap (the band removed with the plane included) and that band at least
+//    min_hidden_base_height high, the base is unseen, not absent: a disc of
+//    hidden_base_radius around the leg's foot, and the grade multiplies in
+//    hidden_base_grade. Either disc is published as support_footprint.
 //  - blob: a mid-level blob reaching the ground whose top comes within max_top_gap of the
 //    surface (or that contains it; then its other parts are the support).
 //  - body: the parts of any kind hanging below the surface (lowest point more than
-//    max_top_gap under the surface's), joined to it through connected parts that hang
-//    below it too: side panels, a plinth, an upholstered base, panel ends. What rises from
-//    the surface's level (a back) is not part of it. Its stability polygon (connections
+//    max_top_gap under the surface's), joined to it or to its rims (connected parts no
+//    higher than it that hang less) through connected parts that hang below it too, or
+//    passing behind one of them (occluded) with their centroid under the surface: side
+//    panels, a plinth, an upholstered base, panel ends, a pedestal whose top the
+//    surface's front edge hides. What rises from the surface's level (a back) is not
+//    part of it. Its stability polygon (connections
 //    and footprint) is the hull of its points within ground_gap of the ground; where
 //    that hull does not hold the surface, also of the hull's corners mirrored through
 //    the surface's centre that lie under it and whose column the sensor did not see
-//    free (at most max_seen_free_fraction; they lower the grade); where even that does
+//    free (at most max_seen_free_fraction, and at most kHiddenFootMaxFree of its foot, as
+//    for a hidden leg; they lower the grade); where even that does
 //    not, and the body is closed underneath (at most kMaxOpenColumns of the columns
 //    under the surface seen free), also the places under the surface the sensor could
 //    not see down to (lowering the grade too). A level part in it of half the surface's
@@ -563,6 +570,30 @@ void proposeLegs(const RecognizerCall& call, const std::vector<Surface>& surfs,
   });
 }
 
+/// The footprint of a column's base holds the disc of this fraction of its farthest
+/// seen point's distance from the column's foot: the polygon of a star's arm tips holds
+/// cos(180 deg / arms) of their reach, 0.71 for four arms, 0.81 for five (the office
+/// chair's, BIFMA X5.1); a disc holds all of it.
+constexpr double kSymmetricBaseFootprint = 0.7;
+
+/// m, the farthest ground-projected distance of `base`'s points from `foot` (xy).
+double baseReach(const SegmentedScan& scan, const std::vector<int>& base,
+                 const Eigen::Vector2d& foot) {
+  double reach = 0;
+  for (int id : base)
+    for (int k : scan.parts[id].point_indices)
+      reach = std::max(reach, (scan.points[k].head<2>() - foot).norm());
+  return reach;
+}
+
+/// Appends 12 points of the circle of `radius` (m) around `centre` (xy) to `footprint`.
+void addDisc(const Eigen::Vector2d& centre, double radius,
+             std::vector<Eigen::Vector2d>* footprint) {
+  for (int k = 0; k < 12; ++k)
+    footprint->push_back(centre +
+                         radius * Eigen::Vector2d(std::cos(k * M_PI / 6), std::sin(k * M_PI / 6)));
+}
+
 void proposeLegWithBase(const RecognizerCall& call, const std::vector<Surface>& surfs,
                         std::vector<Hypothesis>& out) {
   const std::vector<LegShape> legs = legCandidates(call, false);
@@ -592,20 +623,25 @@ void proposeLegWithBase(const RecognizerCall& call, const std::vector<Surface>& 
           g.connections = {c.leg.top.head<2>()};
           g.tops = {c.leg.top};
           g.footprint.push_back(c.leg.bottom.head<2>());
-          if (base.empty() && call.scan.removedHeightAt(c.leg.bottom) >=
-                                  pat.params.number("min_hidden_base_height")) {
+          const std::size_t seen_points = g.footprint.size();
+          if (!base.empty()) {
+            // A column's base is symmetric about it (a star or a disc): the arms or the
+            // rim the sensor missed stand where the seen ones do, rotated.
+            const double reach = baseReach(call.scan, base, c.leg.bottom.head<2>());
+            b.record("base_reach", reach);
+            addDisc(c.leg.bottom.head<2>(), kSymmetricBaseFootprint * reach, &g.footprint);
+          } else if (call.scan.removedHeightAt(c.leg.bottom) >=
+                     pat.params.number("min_hidden_base_height")) {
             // The leg ends in the band removed with the floor: a base that low was removed
             // with it, unseen rather than absent. Its footprint is the pattern's disc.
-            const double r = pat.params.number("hidden_base_radius");
-            for (int k = 0; k < 12; ++k)
-              g.footprint.push_back(
-                  c.leg.bottom.head<2>() +
-                  r * Eigen::Vector2d(std::cos(k * M_PI / 6), std::sin(k * M_PI / 6)));
+            addDisc(c.leg.bottom.head<2>(), pat.params.number("hidden_base_radius"), &g.footprint);
             b.factor("hidden_base", pat.params.number("hidden_base_grade"),
                      "no base seen: it would lie in the band removed with the support plane");
+          }
+          if (g.footprint.size() > seen_points) {  // the base's disc, for supports_stably
             Cue foot;
             foot.id = cues::kSupportFootprint;
-            for (size_t k = 1; k < g.footprint.size(); ++k)
+            for (std::size_t k = seen_points; k < g.footprint.size(); ++k)
               foot.points.push_back(Eigen::Vector3d(g.footprint[k].x(), g.footprint[k].y(), 0));
             b.addCue(foot);
           }
@@ -685,21 +721,47 @@ void proposeBlob(const RecognizerCall& call, const std::vector<Surface>& surfs,
   });
 }
 
+/// True when `p` (object frame, m) lies under the rectangle of `s` in ground projection.
+bool underSurface(const Surface& s, const Eigen::Vector3d& p) {
+  const Eigen::Vector2d d = (p - s.shape.box_center).head<2>();
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector2d axis = s.shape.axes.col(k).head<2>();
+    if (axis.norm() < 1e-9) return false;
+    if (std::abs(d.dot(axis.normalized())) > 0.5 * s.shape.extents(k)) return false;
+  }
+  return true;
+}
+
 /// The parts hanging below `s` (lowest point more than `drop` under the surface's) that
-/// are joined to it through connected parts hanging below it too; ascending ids.
+/// are joined to it or its rims through connected parts hanging below it too, or that
+/// pass behind one of them (occluded) with their centroid under the surface: a pedestal
+/// whose top the surface's front edge hides. Ascending ids.
 std::vector<int> bodyBelow(const SegmentedScan& scan, const Surface& s, double drop) {
   const auto hangs = [&](int id) {
     return !contains(s.parts, id) && scan.parts[id].min_z < s.shape.min_z - drop;
   };
+  const auto joins = [&](const PartRelation& r, int w) {
+    return r.connection == Connection::kConnected ||
+           (r.connection == Connection::kOccluded && underSurface(s, scan.parts[w].centroid));
+  };
   std::vector<int> body, frontier = s.parts;
   std::vector<char> taken(scan.parts.size(), 0);
+  // The surface's rims and edges (connected parts no higher than it, hanging less than
+  // `drop`) belong to it: what hangs from them hangs from the surface.
+  for (const PartRelation& r : scan.relations) {
+    if (r.connection != Connection::kConnected) continue;
+    for (const auto& [v, w] : {std::pair{r.a, r.b}, std::pair{r.b, r.a}})
+      if (contains(s.parts, v) && !contains(s.parts, w) && !contains(frontier, w) && !hangs(w) &&
+          scan.parts[w].max_z <= s.shape.max_z + drop)
+        frontier.push_back(w);
+  }
   while (!frontier.empty()) {
     const int v = frontier.back();
     frontier.pop_back();
     for (const PartRelation& r : scan.relations) {
-      if (r.connection != Connection::kConnected || (r.a != v && r.b != v)) continue;
+      if (r.a != v && r.b != v) continue;
       const int w = r.a == v ? r.b : r.a;
-      if (w < 0 || w >= int(taken.size()) || taken[w] || !hangs(w)) continue;
+      if (w < 0 || w >= int(taken.size()) || taken[w] || !hangs(w) || !joins(r, w)) continue;
       taken[w] = 1;
       body.push_back(w);
       frontier.push_back(w);
@@ -731,18 +793,30 @@ constexpr double kHiddenColumnWidth = 0.04;
 constexpr double kMaxOpenColumns = 0.1;
 
 /// Census of the column under surface `s` at `xy` (m), a leg's width wide, from just
-/// above the band removed with the floor to 2 cm under the surface; empty (no samples)
-/// where that leaves nothing.
+/// above the band removed with the floor to 2 cm under the surface (with `foot_only`,
+/// only its foot: its lowest quarter, at least kHiddenFootHeight, as for a hidden leg);
+/// empty (no samples) where that leaves nothing.
 /// `candidates`: the scan points (indices) that may lie in such a column (pointsUnder).
 VolumeCensus columnUnder(const RecognizerCall& call, const Surface& s, const Eigen::Vector2d& xy,
-                         const std::vector<int>& candidates) {
+                         const std::vector<int>& candidates, bool foot_only = false) {
   const double z0 = call.scan.removedHeightAt(Eigen::Vector3d(xy.x(), xy.y(), 0)) + 0.01;
-  const double z1 = s.shape.min_z - 0.02;
+  double z1 = s.shape.min_z - 0.02;
   if (z1 <= z0) return {};
+  if (foot_only) z1 = std::min(z1, z0 + std::max(kHiddenFootHeight, (z1 - z0) / 4));
   return censusBoxAmong(call.scan, call.space, Eigen::Vector3d(xy.x(), xy.y(), 0.5 * (z0 + z1)),
                         Eigen::Matrix3d::Identity(),
                         Eigen::Vector3d(kHiddenColumnWidth, kHiddenColumnWidth, z1 - z0),
                         kHiddenColumnWidth / 3, candidates);
+}
+
+/// True when a body may stand unseen at `xy` under `s`: its column holds samples, at
+/// most `max_free` of them seen free, and its foot is not seen empty (at most
+/// kHiddenFootMaxFree free: a panel or a leg that stops short of the floor leaves it so).
+bool mayStandUnseen(const RecognizerCall& call, const Surface& s, const Eigen::Vector2d& xy,
+                    const std::vector<int>& candidates, double max_free) {
+  const VolumeCensus c = columnUnder(call, s, xy, candidates);
+  if (c.samples == 0 || c.freeFraction() > max_free) return false;
+  return columnUnder(call, s, xy, candidates, true).freeFraction() <= kHiddenFootMaxFree;
 }
 
 /// The scan points under surface `s` (below its lowest point) whose xy lies within a
@@ -828,23 +902,29 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
         const bool held = alone.stable && alone.centre_margin >= P.number("min_centre_margin");
         if (!held && call.space && !seen.empty()) {
           const std::vector<Eigen::Vector2d> under = convexHull(projection);
-          // the centre of the surface's outline, not of its seen points
-          const Eigen::Vector2d centre = polygonCentroid(under);
+          // the centre of the surface's outline, not of its seen points; a place mirrored
+          // through the seen points' centroid is tried too (the outline's centre shifts
+          // where the sensor saw only part of it), as for hidden legs
+          const Eigen::Vector2d centres[2] = {polygonCentroid(under), s.shape.centroid.head<2>()};
           std::vector<Eigen::Vector2d> places;
-          for (const Eigen::Vector2d& p : seen) places.push_back(2 * centre - p);
+          for (const Eigen::Vector2d& p : seen)
+            for (const Eigen::Vector2d& c : centres) places.push_back(2 * c - p);
           const std::vector<int> candidates = pointsUnder(call, s, places);
           int mirrored = 0;
           for (const Eigen::Vector2d& p : seen) {
-            const Eigen::Vector2d xy = 2 * centre - p;
             // as far outside the surface as the seen contact is (a frame wider than its
             // mattress), within max_top_gap
             const double overhang = std::max(0.0, signedDistanceConvex(under, p));
-            if (!insideConvex(under, xy, P.number("max_top_gap") + overhang)) continue;
-            const VolumeCensus c = columnUnder(call, s, xy, candidates);
-            if (c.samples == 0 || c.freeFraction() > pat.params.number("max_seen_free_fraction"))
-              continue;
-            contacts.push_back(xy);
-            ++mirrored;
+            for (const Eigen::Vector2d& c : centres) {
+              const Eigen::Vector2d xy = 2 * c - p;
+              if (!insideConvex(under, xy, P.number("max_top_gap") + overhang)) continue;
+              if (!mayStandUnseen(call, s, xy, candidates,
+                                  pat.params.number("max_seen_free_fraction")))
+                continue;
+              contacts.push_back(xy);
+              ++mirrored;
+              break;
+            }
           }
           const double share = double(mirrored) / double(seen.size());
           b.record("mirrored_contact_fraction", share);

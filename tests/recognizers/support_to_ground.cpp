@@ -238,6 +238,29 @@ TEST_CASE("support_to_ground: one leg with a base, and a leg without one") {
         0);
 }
 
+TEST_CASE("support_to_ground: a column's base seen by one arm stands as the whole star") {
+  Fixture f;
+  SceneBuilder s;
+  const int seat = seatPlate(s);
+  const int column = s.stick({0.0, 0, 0.03}, {0.0, 0, 0.44}, 0.05);
+  // one arm of a star base seen, 0.3 m long on the floor; the others hidden or lost
+  const int arm = s.stick({0.02, 0, 0.015}, {0.3, 0, 0.015}, 0.03);
+  std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  const Hypothesis* h = best(hs, "one_leg_with_base");
+  REQUIRE(h != nullptr);
+  CHECK(h->primitives == std::vector<int>{column, arm});
+  // the farthest seen point of the base: the arm's tip and its half thickness
+  CHECK(h->measurements.at("base_reach") == Approx(0.3).margin(0.002));
+  const Cue* foot = nullptr;
+  for (const Cue& c : h->cues_out)
+    if (c.id == cues::kSupportFootprint) foot = &c;
+  REQUIRE(foot != nullptr);
+  REQUIRE(foot->points.size() == 12);
+  // a disc of 0.7 of the reach round the column's foot
+  CHECK(foot->points[0].head<2>().norm() ==
+        Approx(0.7 * h->measurements.at("base_reach")).margin(0.005));
+}
+
 TEST_CASE("support_to_ground: a column whose base could lie in the band removed with the floor") {
   Fixture f;
   SceneBuilder s;
@@ -517,6 +540,17 @@ struct BodyScene {
     s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
     seat = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 1.2, Eigen::Vector3d::UnitY(), 0.5);
   }
+  /// A sofa's front panel under the seat's front edge and the front 0.3 m of one arm down
+  /// to the floor (the rest, the other arm and the back out of view); their ids.
+  std::pair<int, int> frontAndArm() {
+    const int front =
+        s.plate({0, -0.25, 0.2}, Eigen::Vector3d::UnitX(), 1.2, Eigen::Vector3d::UnitZ(), 0.4);
+    const int arm =
+        s.plate({0.6, -0.1, 0.3}, Eigen::Vector3d::UnitY(), 0.3, Eigen::Vector3d::UnitZ(), 0.6);
+    s.relate(seat, front, Connection::kConnected);
+    s.relate(front, arm, Connection::kConnected);
+    return {front, arm};
+  }
   /// The single body hypothesis, without oracle (`view` 0), behind the board (1) or
   /// seen through (2).
   Hypothesis run(int view) const {
@@ -534,14 +568,7 @@ struct BodyScene {
 
 TEST_CASE("support_to_ground: a sofa's front and arm carry its seat, standing unseen behind") {
   BodyScene b;
-  // a front panel under the seat's front edge and the front 0.3 m of one arm down to the
-  // floor (the rest, the other arm and the back out of view)
-  const int front =
-      b.s.plate({0, -0.25, 0.2}, Eigen::Vector3d::UnitX(), 1.2, Eigen::Vector3d::UnitZ(), 0.4);
-  const int arm =
-      b.s.plate({0.6, -0.1, 0.3}, Eigen::Vector3d::UnitY(), 0.3, Eigen::Vector3d::UnitZ(), 0.6);
-  b.s.relate(b.seat, front, Connection::kConnected);
-  b.s.relate(front, arm, Connection::kConnected);
+  const auto [front, arm] = b.frontAndArm();
   // seen: the front's and the arm's lower edges, a triangle in front of the seat's centre
   Hypothesis h = b.run(0);
   CHECK(h.primitives == std::vector<int>{front, arm});
@@ -563,6 +590,25 @@ TEST_CASE("support_to_ground: a sofa's front and arm carry its seat, standing un
   CHECK(h.measurements.at("mirrored_contact_fraction") == 0.0);
   CHECK(h.measurements.at("open_column_fraction") == 1.0);
   CHECK(!h.accepted());
+}
+
+TEST_CASE(
+    "support_to_ground: a body's mirrored half does not stand where its foot was seen empty") {
+  BodyScene b;
+  b.frontAndArm();
+  // a board 1 m away hides the space behind the seat above about 9 cm; below it the floor
+  // is seen through: the mirrored places' columns are mostly unseen, their feet free, as
+  // where a panel or a leg stops short of the floor
+  OracleScene view(3.5);
+  for (int v = 0; v <= 29; ++v)
+    for (int u = 0; u < view.scan.width; ++u) view.boardAt(u, v);
+  const SpaceOracle space(view.scan, view.sensor_to_object);
+  const std::vector<Hypothesis> hs = b.f.run(b.s.scan, surfaceCue(b.seat, 0.45), &space);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].measurements.at("mirrored_contact_fraction") == 0.0);
+  CHECK(hs[0].rejection ==
+        "unstable: the supported centre lies 0.097 m outside the polygon of the connection "
+        "points");
 }
 
 TEST_CASE("support_to_ground: a plinth closed underneath stands where the sensor could not see") {
@@ -673,4 +719,26 @@ TEST_CASE("support_to_ground: a box's side hanging from the surface makes it a b
   test::setNumber(f.params, "hanging_end_height", 0.3);
   s.scan.parts[face].extents(0) = 0.15;
   CHECK(f.run(s.scan, surfaceCue(top, 0.8))[0].accepted());
+}
+
+TEST_CASE("support_to_ground: a pedestal whose top the seat's front edge hides is its body") {
+  BodyFixture f;
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  const int seat = seatPlate(s);
+  // the seat's front rim, connected to it, and a pedestal under the seat's middle whose
+  // top the rim hides: the segmentation relates the pedestal to the rim by occlusion only
+  const int rim =
+      s.plate({0, -0.2, 0.43}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.04);
+  const int pedestal =
+      s.plate({0, 0, 0.15}, Eigen::Vector3d::UnitX(), 0.35, Eigen::Vector3d::UnitZ(), 0.3);
+  s.relate(seat, rim, Connection::kConnected);
+  s.relate(rim, pedestal, Connection::kOccluded);
+  std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].primitives == std::vector<int>{pedestal});
+  // a part seen behind the rim but not under the seat is no part of its body
+  s.part(pedestal).centroid.y() = 0.5;
+  hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  CHECK(hs.empty());
 }

@@ -117,10 +117,11 @@ TEST_CASE("clutter sticks on the floor do not change the verdict, and the reposi
   CHECK(legs.calls == 1);
   // the estimate counts, under every pattern, the sets of the four legs the seat's cue
   // leaves (the clutter lies far below the seat) and the body below the seat: 26, as
-  // many as proposed, one stable
+  // many as proposed, two stable: the four legs, and the body of the front legs and the
+  // rear ones seen behind the seat
   CHECK(legs.estimated_hypotheses == 26);
   CHECK(legs.hypotheses == 26);
-  CHECK(legs.accepted == 1);
+  CHECK(legs.accepted == 2);
   CHECK(legs.estimated_work == 3);
 }
 
