@@ -572,8 +572,8 @@ void proposeLegs(const RecognizerCall& call, const std::vector<Surface>& surfs,
 
 /// The footprint of a column's base holds the disc of this fraction of its farthest
 /// seen point's distance from the column's foot: the polygon of a star's arm tips holds
-/// cos(180 deg / arms) of their reach, 0.71 for four arms, 0.81 for five (the office
-/// chair's, BIFMA X5.1); a disc holds all of it.
+/// cos(180 deg / arms) of their reach, 0.71 for four arms, 0.81 for five (a
+/// swivel seat's, BIFMA X5.1); a disc holds all of it.
 constexpr double kSymmetricBaseFootprint = 0.7;
 
 /// m, the farthest ground-projected distance of `base`'s points from `foot` (xy).
