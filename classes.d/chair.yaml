@@ -58,7 +58,11 @@ parts:
       # The seat's height, as above.
       height: {trapezoid: [0.25, 0.35, 0.62, 0.95], units: m}
       leg_thickness: {uniform: [0.008, 0.12], units: m}
-      min_support_fraction: 0.2
+      # Three legs inset under a square seat stand on a circle of radius r = half the
+      # side less the inset; their triangle, 1.3 r², is 20 % of a 0.45 m seat with 5 cm
+      # inset (a stool's round seat: 25 %). 0.15 leaves the seat seen in part room; the
+      # stability proper is the centre over the polygon, with its margin.
+      min_support_fraction: 0.15
       # A chair's apron or seat rail hangs 5-12 cm below the seat (catalogue), 2 sigma of
       # depth noise at 3.5 m more is 16 cm; an upholstered front goes down to its legs
       # (at most 25 cm above the floor). A wide upright face hanging deeper and ending
@@ -74,7 +78,7 @@ relations:
   - {relation: above, parts: [back_support, seat], params: {min_height_difference: {value: 10, units: cm}},
      p_given_class: 0.98, p_given_not_class: 0.5}
   - {relation: connected, parts: [support_to_ground, seat], p_given_class: 0.95, p_given_not_class: 0.5}
-  - {relation: supports_stably, parts: [support_to_ground, seat], params: {min_support_fraction: 0.2},
+  - {relation: supports_stably, parts: [support_to_ground, seat], params: {min_support_fraction: 0.15},
      p_given_class: 0.95, p_given_not_class: 0.3}
 cues:
   - {from: seat, give: supported_surface, to: [support_to_ground]}
