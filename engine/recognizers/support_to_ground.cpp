@@ -381,6 +381,12 @@ constexpr double kHiddenFootHeight = 0.05;
 /// a leg's width off the real leg sees the floor beside it through a third of the foot.
 constexpr double kHiddenFootMaxFree = 0.5;
 
+/// m, the top of the foot of a column from `z0` up to `z1` (heights, m): its lowest
+/// quarter, at least kHiddenFootHeight, never above `z1`.
+double footTop(double z0, double z1) {
+  return std::min(z1, z0 + std::max(kHiddenFootHeight, (z1 - z0) / 4));
+}
+
 /// One legs hypothesis: the `chosen` seen legs plus `hidden` legs the sensor could not
 /// see (their places predicted by hiddenLegPositions must be under the surface, apart
 /// from the other legs, and not seen empty by the space oracle).
@@ -481,7 +487,7 @@ Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
           // A leg stands on the floor: the foot of the column (its lowest quarter, at
           // least kHiddenFootHeight) seen empty is a leg ending above the floor, however
           // much of the column above it a seen part fills.
-          foot_census = box(z0, std::min(z1, z0 + std::max(kHiddenFootHeight, (z1 - z0) / 4)));
+          foot_census = box(z0, footTop(z0, z1));
         }
         const double score = std::max(here.freeFraction() / std::max(max_seen_free, 1e-9),
                                       foot_census.freeFraction() / kHiddenFootMaxFree);
@@ -802,7 +808,7 @@ VolumeCensus columnUnder(const RecognizerCall& call, const Surface& s, const Eig
   const double z0 = call.scan.removedHeightAt(Eigen::Vector3d(xy.x(), xy.y(), 0)) + 0.01;
   double z1 = s.shape.min_z - 0.02;
   if (z1 <= z0) return {};
-  if (foot_only) z1 = std::min(z1, z0 + std::max(kHiddenFootHeight, (z1 - z0) / 4));
+  if (foot_only) z1 = footTop(z0, z1);
   return censusBoxAmong(call.scan, call.space, Eigen::Vector3d(xy.x(), xy.y(), 0.5 * (z0 + z1)),
                         Eigen::Matrix3d::Identity(),
                         Eigen::Vector3d(kHiddenColumnWidth, kHiddenColumnWidth, z1 - z0),
