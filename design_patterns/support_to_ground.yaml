@@ -27,7 +27,13 @@ patterns:
   # Side panels, a plinth or an upholstered base (a sofa's front and arms, a bed's panel
   # ends, a desk's pedestals): what hangs below the surface, joined to it, down to the
   # ground. Half of the surface over its footprint, as for a blob.
+  # An upholstered base on short feet set back under it hides them from a sensor that
+  # looks down: its lowest point floats by the feet's height, 5-20 cm on sofas, armchairs
+  # and bed frames (catalogue leg heights). ground_gap already allows 5 cm above the band
+  # removed with the floor: 15 cm more. The floor must not be seen under it (closed body).
   body:
     realization: body
     prior: 0.1
-    params: {min_footprint_fraction: 0.5}
+    params:
+      min_footprint_fraction: 0.5
+      max_hidden_foot_height: {value: 15, units: cm}

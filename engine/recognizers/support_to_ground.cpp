@@ -51,8 +51,12 @@
 //    for a hidden leg; they lower the grade); where even that does
 //    not, and the body is closed underneath (at most kMaxOpenColumns of the columns
 //    under the surface seen free), also the places under the surface the sensor could
-//    not see down to (lowering the grade too). A level part in it of half the surface's
-//    area or more is what the surface rests on (an object on a seat).
+//    not see down to (lowering the grade too). A body none of whose parts reaches the
+//    ground but whose lowest point is at most max_hidden_foot_height above the ground gap
+//    stands on feet it hides: only on the places under the surface where the sensor did
+//    not see the floor below that point (as a closed body, whatever the open share). A
+//    level part in it of half the surface's area or more is what the surface rests on
+//    (an object on a seat).
 //  - blob and body, with max_hanging_drop > 0: an upright plate among their parts at
 //    least half as wide as the surface's shorter side, hanging from the surface more
 //    than max_hanging_drop and ending more than hanging_end_height above the ground, is
@@ -70,6 +74,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -162,7 +167,12 @@ ComponentSpec supportToGroundSpec() {
             "a seen contact mirrored through the supported part's centre "
             "(the unseen half of a symmetric body: an upholstered base's back edge, a far "
             "panel end) counts when the sensor saw at most this much of its "
-            "column down to the ground free")}},
+            "column down to the ground free"),
+        ParamSpec::quantity(
+            "max_hidden_foot_height", Dimension::kLength, 0.0,
+            "a body whose lowest point is at most this far above the ground gap, closed "
+            "underneath, stands on feet the body hides (short feet set back under an "
+            "upholstered base); 0: a body stands only on what reaches the ground")}},
   };
   s.cues_read = {cues::kSupportedSurface};
   s.cues_written = {cues::kSupportTop, cues::kSupportFootprint};
@@ -804,9 +814,10 @@ constexpr double kMaxOpenColumns = 0.1;
 /// empty (no samples) where that leaves nothing.
 /// `candidates`: the scan points (indices) that may lie in such a column (pointsUnder).
 VolumeCensus columnUnder(const RecognizerCall& call, const Surface& s, const Eigen::Vector2d& xy,
-                         const std::vector<int>& candidates, bool foot_only = false) {
+                         const std::vector<int>& candidates, bool foot_only = false,
+                         double top = std::numeric_limits<double>::infinity()) {
   const double z0 = call.scan.removedHeightAt(Eigen::Vector3d(xy.x(), xy.y(), 0)) + 0.01;
-  double z1 = s.shape.min_z - 0.02;
+  double z1 = std::min(top, s.shape.min_z - 0.02);
   if (z1 <= z0) return {};
   if (foot_only) z1 = footTop(z0, z1);
   return censusBoxAmong(call.scan, call.space, Eigen::Vector3d(xy.x(), xy.y(), 0.5 * (z0 + z1)),
@@ -871,14 +882,26 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
                         formatSi(p.area, Dimension::kArea) + ", the surface " +
                         formatSi(s.shape.area, Dimension::kArea) + "): an object on a surface");
       }
+      // A body that floats above the ground band by at most max_hidden_foot_height may
+      // stand on feet it hides: only the columns under it, below its lowest point, are
+      // tested (the closed-body test below), and only where the sensor could not see.
+      double feet_top = std::numeric_limits<double>::infinity();
       if (b.ok() && grounded.empty()) {
         const PrimitivePart* lowest = &call.scan.parts[body.front()];
         for (int id : body)
           if (call.scan.parts[id].min_z < lowest->min_z) lowest = &call.scan.parts[id];
         const Eigen::Vector3d bottom(lowest->centroid.x(), lowest->centroid.y(), lowest->min_z);
-        b.require(false, "the body's lowest point is " +
-                             formatSi(lowest->min_z, Dimension::kLength) + " above the ground (" +
-                             groundGapText(call, bottom) + ")");
+        const double max_foot = pat.params.number("max_hidden_foot_height");
+        if (call.space && max_foot > 0 && lowest->min_z <= groundGapAt(call, bottom) + max_foot)
+          feet_top = lowest->min_z - 0.01;
+        else
+          b.require(false,
+                    "the body's lowest point is " + formatSi(lowest->min_z, Dimension::kLength) +
+                        " above the ground (" + groundGapText(call, bottom) +
+                        (max_foot > 0
+                             ? " + max_hidden_foot_height " + formatSi(max_foot, Dimension::kLength)
+                             : std::string()) +
+                        ")");
       }
       if (b.ok()) {
         // It stands where it meets the ground: the connections and the footprint are the
@@ -953,7 +976,7 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
           std::vector<Eigen::Vector2d> unseen;
           int open = 0;
           for (const Eigen::Vector2d& xy : columns) {
-            const VolumeCensus c = columnUnder(call, s, xy, candidates);
+            const VolumeCensus c = columnUnder(call, s, xy, candidates, false, feet_top);
             if (c.samples == 0) continue;
             if (c.freeFraction() > pat.params.number("max_seen_free_fraction"))
               ++open;
@@ -962,12 +985,21 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
           }
           const double open_fraction = double(open) / double(std::max<size_t>(1, columns.size()));
           b.record("open_column_fraction", open_fraction);
-          if (open_fraction <= kMaxOpenColumns && !unseen.empty()) {
+          // Feet hidden under a floating body stand where the sensor did not see under
+          // it: the floor is seen under its edges (to the gap's height over the ray's
+          // slope), and the stability test decides whether the rest holds it.
+          const bool hidden_feet = std::isfinite(feet_top);
+          if ((open_fraction <= kMaxOpenColumns || hidden_feet) && !unseen.empty()) {
             contacts.insert(contacts.end(), unseen.begin(), unseen.end());
             const double share = double(unseen.size()) / double(columns.size());
             b.record("unseen_footprint_fraction", share);
             b.factor("unseen_footprint", 1 - 0.5 * share,
                      "the body stands unseen under too much of the surface");
+          } else if (hidden_feet) {
+            b.require(false, "the body's lowest point is " +
+                                 formatSi(feet_top + 0.01, Dimension::kLength) +
+                                 " above the ground and the floor was seen under all of it: "
+                                 "no feet hide under it");
           }
         }
         SupportGeometry g;

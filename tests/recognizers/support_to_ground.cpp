@@ -633,6 +633,41 @@ TEST_CASE("support_to_ground: a plinth closed underneath stands where the sensor
   CHECK(h.measurements.at("open_column_fraction") == 1.0);
 }
 
+TEST_CASE("support_to_ground: a floating upholstered base stands on feet it hides") {
+  BodyScene b;
+  // the seat's upholstered front, from 0.12 m above the floor up to the seat: the feet
+  // under it are not in the scan
+  const int front =
+      b.s.plate({0, -0.25, 0.28}, Eigen::Vector3d::UnitX(), 1.2, Eigen::Vector3d::UnitZ(), 0.32);
+  b.s.relate(b.seat, front, Connection::kConnected);
+  // the realization's default: a body stands only on what reaches the ground
+  Hypothesis h = b.run(1);
+  CHECK(h.rejection ==
+        "the body's lowest point is 0.120 m above the ground (at most ground_gap 0.030 m)");
+  // support_to_ground.yaml's 15 cm of hidden feet
+  test::setNumber(b.body.params, "max_hidden_foot_height", 0.15);
+  // behind a board nothing under the seat was seen: the feet may stand anywhere under it
+  h = b.run(1);
+  CHECK(h.accepted());
+  CHECK(h.measurements.at("unseen_footprint_fraction") == 1.0);
+  CHECK(h.grade == Approx(std::sqrt(0.5)));
+  // seen through to the wall: the floor under the whole base was seen, no feet are there
+  h = b.run(2);
+  CHECK(!h.accepted());
+  CHECK(h.rejection ==
+        "the body's lowest point is 0.120 m above the ground and the floor was seen under all "
+        "of it: no feet hide under it");
+  // no oracle: nothing tells where the sensor could see
+  CHECK(b.run(0).rejection ==
+        "the body's lowest point is 0.120 m above the ground (at most ground_gap 0.030 m + "
+        "max_hidden_foot_height 0.150 m)");
+  // a base ending 0.25 m up floats higher than feet are tall
+  b.s.scan.parts[front].min_z = 0.25;
+  CHECK(b.run(1).rejection ==
+        "the body's lowest point is 0.250 m above the ground (at most ground_gap 0.030 m + "
+        "max_hidden_foot_height 0.150 m)");
+}
+
 /// The fixture with the body pattern alone.
 struct BodyFixture : Fixture {
   DesignPattern body = test::pattern("body", "body", 1.0, spec.realization("body")->params);
