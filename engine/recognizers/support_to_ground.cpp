@@ -55,8 +55,8 @@
 //    ground but whose lowest point is at most max_hidden_foot_height above the ground gap
 //    stands on feet it hides: only on the places under the surface where the sensor did
 //    not see the floor below that point (as a closed body, whatever the open share). A
-//    level part in it of half the surface's area or more is what the surface rests on
-//    (an object on a seat).
+//    level face in it (a plate or a flat strip, not a deformed stick) of half the
+//    surface's area or more is what the surface rests on (an object on a seat).
 //  - blob and body, with max_hanging_drop > 0: an upright plate among their parts at
 //    least half as wide as the surface's shorter side, hanging from the surface more
 //    than max_hanging_drop and ending more than hanging_end_height above the ground, is
@@ -875,7 +875,11 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
         // a rug) carries nothing up, and its points along the floor are no footprint.
         if (p.min_z <= groundGapAt(call, p) && p.max_z >= kMinRiseFraction * s.shape.min_z)
           grounded.push_back(id);
-        const bool level = p.max_z - p.min_z <= kLevelHeightRatio * p.extents(1);
+        // A face: a plate or a flat strip (a board the segmentation calls a stick). A
+        // deformed stick is no face to rest on however flat its bounds: a bent frame, or
+        // aprons wrapping a corner, which in plan are as wide as long.
+        const bool face = p.kind == PartKind::kPlate || isFlatStrip(p);
+        const bool level = face && p.max_z - p.min_z <= kLevelHeightRatio * p.extents(1);
         if (b.ok() && level)
           b.require(p.area < kMaxLevelFaceFraction * s.shape.area,
                     "the surface rests on level part " + std::to_string(id) + " (" +

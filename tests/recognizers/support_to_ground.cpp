@@ -717,6 +717,38 @@ TEST_CASE("support_to_ground: a body stands on what reaches the ground, not on a
         "surface");
 }
 
+TEST_CASE("support_to_ground: aprons wrapping a corner are no level face the surface rests on") {
+  BodyFixture f;
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  const int seat = seatPlate(s);
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) {
+      const int leg = s.stick({x, y, 0.0}, {x, y, 0.44}, 0.03);
+      s.relate(seat, leg, Connection::kConnected);
+    }
+  // the front and right aprons, 8 cm deep under the seat's edges, in one deformed part:
+  // in plan as wide as long (0.4 x 0.4 m), 8 cm high, 0.064 m2 of faces
+  const int aprons = s.polyline({{-0.2, -0.2, 0.40}, {0.2, -0.2, 0.40}, {0.2, 0.2, 0.40}}, 0.08);
+  s.relate(seat, aprons, Connection::kConnected);
+  PrimitivePart& a = s.scan.parts[aprons];
+  a.deformed = true;
+  a.extents = Eigen::Vector3d(0.4, 0.4, 0.08);
+  a.min_z = 0.36;
+  a.max_z = 0.44;
+  a.area = 0.1;  // more than half the seat's 0.16 m2
+  std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].accepted());
+  // the same bounds as a plate are a level face under the seat: an object on a surface
+  a.kind = PartKind::kPlate;
+  a.direction = Eigen::Vector3d::UnitZ();
+  hs = f.run(s.scan, surfaceCue(seat, 0.45));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].rejection == "the surface rests on level part " + std::to_string(aprons) +
+                               " (0.1000 m2, the surface 0.1600 m2): an object on a surface");
+}
+
 TEST_CASE("support_to_ground: a box's side hanging from the surface makes it a box's top") {
   BodyFixture f;
   // A chair whose seat a 0.35 m box hides: the box's top at 0.8 m, its front face down to
