@@ -39,6 +39,12 @@ parts:
       # a 1.1-1.2 m top on a 0.55-0.7 m base), a quarter of its area; inset legs and
       # trestles hold more. The stability test proper is the centre over the polygon.
       min_support_fraction: 0.25
+      # A table's apron hangs 7-15 cm below its top and a desk's drawer up to 20 cm
+      # (catalogue), 2 sigma of depth noise at 3.5 m more is 25 cm; panel ends and
+      # pedestals go down to the floor. A wide upright face hanging deeper and ending
+      # higher is the side of a box standing on something, its top taken for the top.
+      max_hanging_drop: {value: 25, units: cm}
+      hanging_end_height: {value: 30, units: cm}
 relations:
   - {relation: connected, parts: [support_to_ground, top], p_given_class: 0.95, p_given_not_class: 0.5}
   # The bound of the support's own stability test (min_support_fraction above).

@@ -61,6 +61,8 @@
 //    least half as wide as the surface's shorter side, hanging from the surface more
 //    than max_hanging_drop and ending more than hanging_end_height above the ground, is
 //    a box's side: the surface is the top of a box standing on something (hangingFace).
+//    A face that reaches lower ends where it narrows below that width (a box's side the
+//    segmentation joined to the leg or apron under it).
 // Stability (stability.h) is a hard test for every realization: the connection points
 // (leg tops; a blob's top band) must enclose the surface's centre (one leg: within
 // max_centre_offset of it), and at least min_support_fraction (blob:
@@ -676,6 +678,38 @@ constexpr double kHangingFaceMinTilt = 0.7854;
 /// the box; a leg's upper piece the segmentation cut off is narrow.
 constexpr double kHangingFaceMinWidth = 0.5;
 
+/// Height (m) of a wide face's slabs for wideFaceBottom: three rows of a Kinect at 3.5 m
+/// (6 mm pixels), so that a slab's width is measured on a few rows of points.
+constexpr double kFaceSlab = 0.02;
+
+/// The lowest height (m, object frame) down to which upright plate `p` is at least
+/// `min_width` wide, slab by slab (kFaceSlab) from its top: a box's side merged with the
+/// leg or apron below it ends where it narrows to them. Slabs with fewer than 3 points (a
+/// piece hidden behind a leg) neither end it nor extend it. p.min_z when it never narrows.
+double wideFaceBottom(const SegmentedScan& scan, const PrimitivePart& p, double min_width) {
+  Eigen::Vector3d across = p.direction.cross(Eigen::Vector3d::UnitZ());
+  if (across.norm() < 1e-9) return p.min_z;
+  across.normalize();
+  const int slabs = std::max(1, int(std::ceil((p.max_z - p.min_z) / kFaceSlab)));
+  std::vector<double> lo(slabs, INFINITY), hi(slabs, -INFINITY);
+  std::vector<int> count(slabs, 0);
+  for (int i : p.point_indices) {
+    const Eigen::Vector3d& q = scan.points[i];
+    const int k = std::clamp(int((p.max_z - q.z()) / kFaceSlab), 0, slabs - 1);
+    const double t = q.dot(across);
+    lo[k] = std::min(lo[k], t);
+    hi[k] = std::max(hi[k], t);
+    ++count[k];
+  }
+  double bottom = p.max_z;
+  for (int k = 0; k < slabs; ++k) {
+    if (count[k] < 3) continue;
+    if (hi[k] - lo[k] < min_width) break;
+    bottom = std::max(p.min_z, p.max_z - (k + 1) * kFaceSlab);
+  }
+  return bottom;
+}
+
 /// Why `s` is the top of a box standing on something rather than a surface its support
 /// carries (empty: it is not): a plate among `support` hanging from the surface (its top
 /// within max_top_gap of it), upright and wide (kHangingFaceMin*), ending more than
@@ -692,10 +726,16 @@ std::string hangingFace(const RecognizerCall& call, const Surface& s,
     if (p.kind != PartKind::kPlate || tiltFromUp(p.direction) < kHangingFaceMinTilt) continue;
     if (p.extents(0) < kHangingFaceMinWidth * width) continue;
     if (p.max_z < s.shape.min_z - P.number("max_top_gap")) continue;
-    const double drop = s.shape.min_z - p.min_z;
-    if (drop <= max_drop || p.min_z <= P.number("hanging_end_height")) continue;
+    // A face reaching the floor may be a box's side merged with a leg or an apron below
+    // it: it ends where it narrows to them (a face ending higher is read whole: its
+    // narrow slabs may be where the box hides it).
+    const double bottom = p.min_z <= P.number("hanging_end_height")
+                              ? wideFaceBottom(call.scan, p, kHangingFaceMinWidth * width)
+                              : p.min_z;
+    const double drop = s.shape.min_z - bottom;
+    if (drop <= max_drop || bottom <= P.number("hanging_end_height")) continue;
     return "upright face " + std::to_string(id) + " hangs " + formatSi(drop, Dimension::kLength) +
-           " from the surface and ends " + formatSi(p.min_z, Dimension::kLength) +
+           " from the surface and ends " + formatSi(bottom, Dimension::kLength) +
            " above the ground (deeper than max_hanging_drop " +
            formatSi(max_drop, Dimension::kLength) + ", higher than hanging_end_height " +
            formatSi(P.number("hanging_end_height"), Dimension::kLength) +

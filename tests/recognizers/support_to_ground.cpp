@@ -717,6 +717,53 @@ TEST_CASE("support_to_ground: a body stands on what reaches the ground, not on a
         "surface");
 }
 
+TEST_CASE("support_to_ground: a box's side merged with the leg below it ends where it narrows") {
+  BodyFixture f;
+  test::setNumber(f.params, "max_hanging_drop", 0.2);
+  test::setNumber(f.params, "hanging_end_height", 0.3);
+  // The box of the test above, its front face joined by the segmentation to the chair's
+  // front right leg under it: one upright part from the box's top down to the floor.
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  const int top =
+      s.plate({0, 0, 0.8}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i <= 40; ++i)
+    for (int k = 0; k <= 35; ++k) pts.emplace_back(-0.2 + 0.01 * i, -0.2, 0.45 + 0.01 * k);
+  for (int i = 0; i <= 3; ++i)
+    for (int k = 0; k < 45; ++k) pts.emplace_back(0.17 + 0.01 * i, -0.2, 0.01 * k);
+  const int face = s.cloud(pts, PartKind::kPlate, 0.4 * 0.35 + 0.03 * 0.45, false);
+  s.relate(top, face, Connection::kConnected);
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) {
+      if (x > 0 && y < 0) continue;  // the leg in the face
+      const int leg = s.stick({x, y, 0.0}, {x, y, 0.44}, 0.03);
+      s.relate(face, leg, Connection::kConnected);
+    }
+  std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(top, 0.8));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].rejection ==
+        "upright face 1 hangs 0.360 m from the surface and ends 0.440 m above the ground (deeper "
+        "than max_hanging_drop 0.200 m, higher than hanging_end_height 0.300 m): the surface is "
+        "the top of a box standing on something");
+  // a front as wide as the seat down to the floor (an upholstered base's) is read whole:
+  // with two rear legs it holds the surface
+  SceneBuilder base;
+  base.scan.sensor_origin = s.scan.sensor_origin;
+  const int seat =
+      base.plate({0, 0, 0.8}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int front =
+      base.plate({0, -0.2, 0.4}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.8);
+  base.relate(seat, front, Connection::kConnected);
+  for (double x : {-0.17, 0.17}) {
+    const int leg = base.stick({x, 0.17, 0.0}, {x, 0.17, 0.79}, 0.03);
+    base.relate(seat, leg, Connection::kConnected);
+  }
+  hs = f.run(base.scan, surfaceCue(seat, 0.8));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].accepted());
+}
+
 TEST_CASE("support_to_ground: aprons wrapping a corner are no level face the surface rests on") {
   BodyFixture f;
   SceneBuilder s;
