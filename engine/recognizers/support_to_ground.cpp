@@ -56,7 +56,12 @@
 //    stands on feet it hides: only on the places under the surface where the sensor did
 //    not see the floor below that point (as a closed body, whatever the open share). A
 //    level face in it (a plate or a flat strip, not a deformed stick) of half the
-//    surface's area or more is what the surface rests on (an object on a seat).
+//    surface's area or more is what the surface rests on (an object on a seat). A part
+//    reaching the ground holds the surface only if it rises to a quarter of its height
+//    or, a stick, more than twice its width (a base's foot sloping up to its hub): what
+//    lies on the floor carries nothing up. A body that reaches the ground with a plate
+//    (a pedestal's base, panel ends) must hold min_panel_footprint_fraction of the
+//    surface, not min_footprint_fraction (the footprint is extended to the latter first).
 //  - blob and body, with max_hanging_drop > 0: an upright plate among their parts at
 //    least half as wide as the surface's shorter side, hanging from the surface more
 //    than max_hanging_drop and ending more than hanging_end_height above the ground, is
@@ -170,6 +175,9 @@ ComponentSpec supportToGroundSpec() {
             "(the unseen half of a symmetric body: an upholstered base's back edge, a far "
             "panel end) counts when the sensor saw at most this much of its "
             "column down to the ground free"),
+        ParamSpec::number("min_panel_footprint_fraction", 0.5, 0.0, 1.0,
+                          "min_footprint_fraction for a body that reaches the ground with a "
+                          "plate (a pedestal's base, panel ends: they stand on their width)"),
         ParamSpec::quantity(
             "max_hidden_foot_height", Dimension::kLength, 0.0,
             "a body whose lowest point is at most this far above the ground gap, closed "
@@ -840,6 +848,9 @@ constexpr double kLevelHeightRatio = 0.36;
 /// do the lower pieces of a leg the segmentation cut; a part lying on the floor rises
 /// only its own thickness, a few cm (a quarter of a seat's height is 10 cm or more).
 constexpr double kMinRiseFraction = 0.25;
+/// ... or, a stick, rises more than this many times its width: one lying on the floor
+/// spans in height only its cross-section (its width, and depth noise of a few mm).
+constexpr double kMinFootRiseWidths = 2.0;
 /// Side (m) of the column tested under a mirrored contact, where the body may stand
 /// unseen: a leg's width, as for a hidden leg's column.
 constexpr double kHiddenColumnWidth = 0.04;
@@ -913,8 +924,12 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
         const PrimitivePart& p = call.scan.parts[id];
         // ... and rise toward it: a part lying on the floor (a stick that touches a leg,
         // a rug) carries nothing up, and its points along the floor are no footprint.
-        if (p.min_z <= groundGapAt(call, p) && p.max_z >= kMinRiseFraction * s.shape.min_z)
-          grounded.push_back(id);
+        // A stick sloping up from the floor more than twice its width (a base's foot
+        // rising to its hub) is no stick lying on it, which spans its own width.
+        const bool rises =
+            p.max_z >= kMinRiseFraction * s.shape.min_z ||
+            (p.kind == PartKind::kStick && p.max_z - p.min_z > kMinFootRiseWidths * p.extents(1));
+        if (p.min_z <= groundGapAt(call, p) && rises) grounded.push_back(id);
         // A face: a plate or a flat strip (a board the segmentation calls a stick). A
         // deformed stick is no face to rest on however flat its bounds: a bent frame, or
         // aprons wrapping a corner, which in plan are as wide as long.
@@ -936,7 +951,12 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
           if (call.scan.parts[id].min_z < lowest->min_z) lowest = &call.scan.parts[id];
         const Eigen::Vector3d bottom(lowest->centroid.x(), lowest->centroid.y(), lowest->min_z);
         const double max_foot = pat.params.number("max_hidden_foot_height");
-        if (call.space && max_foot > 0 && lowest->min_z <= groundGapAt(call, bottom) + max_foot)
+        if (lowest->min_z <= groundGapAt(call, bottom))
+          b.require(false,
+                    "what of the body reaches the ground lies on it: no part there rises "
+                    "to a quarter of the surface's height, nor a stick twice its width");
+        else if (call.space && max_foot > 0 &&
+                 lowest->min_z <= groundGapAt(call, bottom) + max_foot)
           feet_top = lowest->min_z - 0.01;
         else
           b.require(false,
@@ -969,7 +989,17 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
         // (DESIGN.md, "Evidence, not absence").
         std::vector<Eigen::Vector2d> seen = convexHull(contacts);
         const std::vector<Eigen::Vector2d> projection = groundProjection(call.scan, s.parts);
+        // The footprint is extended (mirrored, unseen) until it holds min_footprint_fraction;
+        // the final test asks less of a body that reaches the ground with a plate (a
+        // pedestal's base, a panel end), which stands on that plate's full width: one of
+        // sticks alone (legs and rails) must hold more, lest it pass for legs the legs
+        // realizations, which count legs, would not accept.
         const double min_fraction = pat.params.number("min_footprint_fraction");
+        bool panel = false;
+        for (int id : grounded) panel = panel || call.scan.parts[id].kind == PartKind::kPlate;
+        const double final_fraction =
+            panel ? std::min(min_fraction, pat.params.number("min_panel_footprint_fraction"))
+                  : min_fraction;
         const StabilityResult alone =
             assessStability(seen, seen, s.shape.centroid.head<2>(), projection, 0.0, min_fraction);
         const bool held = alone.stable && alone.centre_margin >= P.number("min_centre_margin");
@@ -1071,7 +1101,7 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
                   : s.shape.min_z;
           g.tops.emplace_back(at.x(), at.y(), z);
         }
-        gradeSupport(b, call, s, g, 0.0, pat.params.number("min_footprint_fraction"));
+        gradeSupport(b, call, s, g, 0.0, final_fraction);
       }
       out.push_back(b.finish());
     }

@@ -717,6 +717,79 @@ TEST_CASE("support_to_ground: a body stands on what reaches the ground, not on a
         "surface");
 }
 
+TEST_CASE("support_to_ground: a base's feet rising to their hub stand on the floor") {
+  // A 0.6 m square top at 0.72 m on a column whose foot the top hides, its four feet
+  // sloping from the hub at 0.13 m down to the floor 0.35 m out: they rise 11 cm, more
+  // than twice their 4 cm width, though far less than a quarter of the top's height.
+  BodyFixture f;
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -2.0, 1.2);
+  const int top =
+      s.plate({0, 0, 0.72}, Eigen::Vector3d::UnitX(), 0.6, Eigen::Vector3d::UnitY(), 0.6);
+  const int column = s.stick({0, 0, 0.15}, {0, 0, 0.71}, 0.06);
+  s.relate(top, column, Connection::kConnected);
+  std::vector<int> feet;
+  for (const Eigen::Vector3d& out : {Eigen::Vector3d(0.35, 0, 0), Eigen::Vector3d(-0.35, 0, 0),
+                                     Eigen::Vector3d(0, 0.35, 0), Eigen::Vector3d(0, -0.35, 0)}) {
+    feet.push_back(s.stick({0, 0, 0.13}, out + Eigen::Vector3d(0, 0, 0.02), 0.04));
+    s.relate(column, feet.back(), Connection::kConnected);
+  }
+  std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(top, 0.72));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].accepted());
+  // the same feet flat on the floor, 2 cm high, carry nothing up
+  for (int id : feet) s.scan.parts[id].max_z = s.scan.parts[id].min_z + 0.02;
+  hs = f.run(s.scan, surfaceCue(top, 0.72));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].rejection ==
+        "what of the body reaches the ground lies on it: no part there rises to a quarter of the "
+        "surface's height, nor a stick twice its width");
+}
+
+TEST_CASE("support_to_ground: panel ends stand on their width, legs must spread wider") {
+  // A 1.6 x 0.8 m top at 0.72 m on two panel ends 0.7 m apart, each 0.6 m deep: their
+  // feet's hull (0.42 m2) holds 42 % of the samples of the top's projection.
+  BodyFixture f;
+  test::setNumber(f.body.params, "min_panel_footprint_fraction", 0.25);
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -2.0, 1.2);
+  const int top =
+      s.plate({0, 0, 0.72}, Eigen::Vector3d::UnitX(), 1.6, Eigen::Vector3d::UnitY(), 0.8);
+  std::vector<int> ends;
+  for (double x : {-0.35, 0.35}) {
+    ends.push_back(
+        s.plate({x, 0, 0.35}, Eigen::Vector3d::UnitY(), 0.6, Eigen::Vector3d::UnitZ(), 0.7));
+    s.relate(top, ends.back(), Connection::kConnected);
+  }
+  std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(top, 0.72));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].primitives == ends);
+  CHECK(hs[0].accepted());
+  // without the panels' bound the body must hold half of the top
+  test::setNumber(f.body.params, "min_panel_footprint_fraction", 0.5);
+  hs = f.run(s.scan, surfaceCue(top, 0.72));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].rejection ==
+        "unstable: only 42% of the supported part's ground projection lies inside the support "
+        "polygon (at least 50%)");
+  // four legs at the panels' corners, seen as one body with a rail, are legs: half
+  test::setNumber(f.body.params, "min_panel_footprint_fraction", 0.25);
+  SceneBuilder legs;
+  legs.scan.sensor_origin = s.scan.sensor_origin;
+  const int top2 =
+      legs.plate({0, 0, 0.72}, Eigen::Vector3d::UnitX(), 1.6, Eigen::Vector3d::UnitY(), 0.8);
+  const int rail = legs.stick({-0.35, -0.3, 0.6}, {0.35, -0.3, 0.6}, 0.03);
+  legs.relate(top2, rail, Connection::kConnected);
+  for (double x : {-0.35, 0.35})
+    for (double y : {-0.3, 0.3}) {
+      const int leg = legs.stick({x, y, 0.0}, {x, y, 0.71}, 0.04);
+      legs.relate(top2, leg, Connection::kConnected);
+    }
+  hs = f.run(legs.scan, surfaceCue(top2, 0.72));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].rejection.rfind("unstable: only ", 0) == 0);
+}
+
 TEST_CASE("support_to_ground: a box's side merged with the leg below it ends where it narrows") {
   BodyFixture f;
   test::setNumber(f.params, "max_hanging_drop", 0.2);
