@@ -64,9 +64,13 @@ CueSet surfaceCue(int seat, double height) {
   return cues;
 }
 
-int seatPlate(SceneBuilder& s, double side = 0.4) {
-  return s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), side, Eigen::Vector3d::UnitY(), side);
+/// A level plate (a seat, a top) centred over the origin at `height` (m), `x` by `y` m.
+int levelPlate(SceneBuilder& s, double height, double x, double y) {
+  return s.plate({0, 0, height}, Eigen::Vector3d::UnitX(), x, Eigen::Vector3d::UnitY(), y);
 }
+
+/// A square seat of side `side` (m) at 0.45 m.
+int seatPlate(SceneBuilder& s, double side = 0.4) { return levelPlate(s, 0.45, side, side); }
 
 /// A scene with the 0.4 m seat at 0.45 m, seen from 1.5 m in front of it (-y) and 0.3 m up,
 /// as the oracle scenes below see it; `*seat` is the seat's part id.
@@ -220,8 +224,7 @@ TEST_CASE("support_to_ground: one leg with a base, and a leg without one") {
   SceneBuilder s;
   const int seat = seatPlate(s);
   s.stick({0.01, 0, 0.03}, {0.01, 0, 0.44}, 0.05);
-  const int foot =
-      s.plate({0, 0, 0.01}, Eigen::Vector3d::UnitX(), 0.45, Eigen::Vector3d::UnitY(), 0.45);
+  const int foot = levelPlate(s, 0.01, 0.45, 0.45);
   std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45));
   const Hypothesis* h = best(hs, "one_leg_with_base");
   REQUIRE(h != nullptr);
@@ -292,8 +295,7 @@ TEST_CASE("support_to_ground: a column whose base could lie in the band removed 
 TEST_CASE("support_to_ground: a seat outside the height range is rejected") {
   Fixture f;
   SceneBuilder s;
-  const int seat =
-      s.plate({0, 0, 0.95}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int seat = levelPlate(s, 0.95, 0.4, 0.4);
   for (double x : {-0.17, 0.17})
     for (double y : {-0.17, 0.17}) s.stick({x, y, 0}, {x, y, 0.94}, 0.03);
   const std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.95));
@@ -538,7 +540,7 @@ struct BodyScene {
     body = test::pattern("body", "body", 1.0, f.spec.realization("body")->params);
     f.patterns = {&body};
     s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
-    seat = s.plate({0, 0, 0.45}, Eigen::Vector3d::UnitX(), 1.2, Eigen::Vector3d::UnitY(), 0.5);
+    seat = levelPlate(s, 0.45, 1.2, 0.5);
   }
   /// A sofa's front panel under the seat's front edge and the front 0.3 m of one arm down
   /// to the floor (the rest, the other arm and the back out of view); their ids.
@@ -687,8 +689,7 @@ TEST_CASE("support_to_ground: a body stands on what reaches the ground, not on a
       s.relate(seat, legs.back(), Connection::kConnected);
     }
   // a 0.2 m box on the seat: its top at 0.65 m, its front face down to the seat
-  const int box_top =
-      s.plate({0, 0, 0.65}, Eigen::Vector3d::UnitX(), 0.2, Eigen::Vector3d::UnitY(), 0.2);
+  const int box_top = levelPlate(s, 0.65, 0.2, 0.2);
   const int box_front =
       s.plate({0, -0.1, 0.55}, Eigen::Vector3d::UnitX(), 0.2, Eigen::Vector3d::UnitZ(), 0.2);
   s.relate(box_top, box_front, Connection::kConnected);
@@ -724,8 +725,7 @@ TEST_CASE("support_to_ground: a base's feet rising to their hub stand on the flo
   BodyFixture f;
   SceneBuilder s;
   s.scan.sensor_origin = Eigen::Vector3d(0, -2.0, 1.2);
-  const int top =
-      s.plate({0, 0, 0.72}, Eigen::Vector3d::UnitX(), 0.6, Eigen::Vector3d::UnitY(), 0.6);
+  const int top = levelPlate(s, 0.72, 0.6, 0.6);
   const int column = s.stick({0, 0, 0.15}, {0, 0, 0.71}, 0.06);
   s.relate(top, column, Connection::kConnected);
   std::vector<int> feet;
@@ -753,8 +753,7 @@ TEST_CASE("support_to_ground: panel ends stand on their width, legs must spread 
   test::setNumber(f.body.params, "min_panel_footprint_fraction", 0.25);
   SceneBuilder s;
   s.scan.sensor_origin = Eigen::Vector3d(0, -2.0, 1.2);
-  const int top =
-      s.plate({0, 0, 0.72}, Eigen::Vector3d::UnitX(), 1.6, Eigen::Vector3d::UnitY(), 0.8);
+  const int top = levelPlate(s, 0.72, 1.6, 0.8);
   std::vector<int> ends;
   for (double x : {-0.35, 0.35}) {
     ends.push_back(
@@ -776,8 +775,7 @@ TEST_CASE("support_to_ground: panel ends stand on their width, legs must spread 
   test::setNumber(f.body.params, "min_panel_footprint_fraction", 0.25);
   SceneBuilder legs;
   legs.scan.sensor_origin = s.scan.sensor_origin;
-  const int top2 =
-      legs.plate({0, 0, 0.72}, Eigen::Vector3d::UnitX(), 1.6, Eigen::Vector3d::UnitY(), 0.8);
+  const int top2 = levelPlate(legs, 0.72, 1.6, 0.8);
   const int rail = legs.stick({-0.35, -0.3, 0.6}, {0.35, -0.3, 0.6}, 0.03);
   legs.relate(top2, rail, Connection::kConnected);
   for (double x : {-0.35, 0.35})
@@ -798,8 +796,7 @@ TEST_CASE("support_to_ground: a box's side merged with the leg below it ends whe
   // front right leg under it: one upright part from the box's top down to the floor.
   SceneBuilder s;
   s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
-  const int top =
-      s.plate({0, 0, 0.8}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int top = levelPlate(s, 0.8, 0.4, 0.4);
   std::vector<Eigen::Vector3d> pts;
   for (int i = 0; i <= 40; ++i)
     for (int k = 0; k <= 35; ++k) pts.emplace_back(-0.2 + 0.01 * i, -0.2, 0.45 + 0.01 * k);
@@ -823,8 +820,7 @@ TEST_CASE("support_to_ground: a box's side merged with the leg below it ends whe
   // with two rear legs it holds the surface
   SceneBuilder base;
   base.scan.sensor_origin = s.scan.sensor_origin;
-  const int seat =
-      base.plate({0, 0, 0.8}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int seat = levelPlate(base, 0.8, 0.4, 0.4);
   const int front =
       base.plate({0, -0.2, 0.4}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.8);
   base.relate(seat, front, Connection::kConnected);
@@ -876,8 +872,7 @@ TEST_CASE("support_to_ground: a box's side hanging from the surface makes it a b
   // front as the other body scenes.
   SceneBuilder s;
   s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
-  const int top =
-      s.plate({0, 0, 0.8}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitY(), 0.4);
+  const int top = levelPlate(s, 0.8, 0.4, 0.4);
   const int face =
       s.plate({0, -0.2, 0.625}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.35);
   s.relate(top, face, Connection::kConnected);
