@@ -17,7 +17,8 @@ parts:
       aperture_tilt: {gaussian: {mean: 0, sigma: 15}, units: deg}
 # A glass is its container: a handle, 10-20 % of a mug's surface (a 1.5 cm strap looped
 # 10 cm round, beside a body 8 cm across and 9 cm high), is something to grasp it by;
-# what else segmentation leaves beside a glass's container (specks of rim and base)
-# stays under 15 % of its points.
+# what else segmentation leaves beside a glass's container (specks of rim, a stem's
+# foot) stays under 10 % of its points (at most 8 % on the 26 glasses the dev sets
+# accept; a blocked mug's handle leaves 9-14 %).
 whole_object_tests:
-  - {test: explains_object, parts: [container], params: {min_fraction: 0.85}}
+  - {test: explains_object, parts: [container], params: {min_fraction: 0.9}}
