@@ -62,7 +62,8 @@
 //    lies on the floor carries nothing up. A body that reaches the ground with a plate
 //    (a pedestal's base, panel ends) must hold min_panel_footprint_fraction of the
 //    surface, not min_footprint_fraction (the footprint is extended to the latter first).
-//  - blob and body, with max_hanging_drop > 0: an upright plate among their parts at
+//  - every realization, with max_hanging_drop > 0: an upright plate connected to the
+//    surface, and for blob and body also one among their parts, at
 //    least half as wide as the surface's shorter side, hanging from the surface more
 //    than max_hanging_drop and ending more than hanging_end_height above the ground, is
 //    a box's side: the surface is the top of a box standing on something (hangingFace).
@@ -123,9 +124,9 @@ ComponentSpec supportToGroundSpec() {
                         "must lie inside the support polygon (second stability test)"),
       ParamSpec::quantity("max_hanging_drop", Dimension::kLength, 0.0,
                           "deepest an upright face as wide as half the surface may hang from "
-                          "it and end in mid-air (blob and body; 0: any): deeper, and ending "
-                          "more than hanging_end_height above the ground, it is the side of a "
-                          "box standing on something under the surface"),
+                          "it and end in mid-air (0: any): deeper, and ending more than "
+                          "hanging_end_height above the ground, it is the side of a box "
+                          "standing on something under the surface"),
       ParamSpec::quantity("hanging_end_height", Dimension::kLength, 0.3,
                           "height above the ground above which the lower end of a hanging "
                           "face is in mid-air (max_hanging_drop)"),
@@ -339,9 +340,29 @@ std::vector<Surface> surfaces(const RecognizerCall& call) {
   return out;
 }
 
-/// Common grading: height, the stability tests, the support_top cue.
+std::string hangingFace(const RecognizerCall& call, const Surface& s,
+                        const std::vector<int>& support);
+
+/// The parts connected to `s` that are not its own, ascending.
+std::vector<int> connectedTo(const SegmentedScan& scan, const Surface& s) {
+  std::vector<int> out;
+  for (const PartRelation& r : scan.relations) {
+    if (r.connection != Connection::kConnected) continue;
+    if (contains(s.parts, r.a) && !contains(s.parts, r.b)) out.push_back(r.b);
+    if (contains(s.parts, r.b) && !contains(s.parts, r.a)) out.push_back(r.a);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+/// Common grading: a box's side hanging from the surface (whatever holds it: legs seen
+/// below a box on a seat hold the seat, not the box's top), height, the stability tests,
+/// the support_top cue.
 void gradeSupport(HypothesisBuilder& b, const RecognizerCall& call, const Surface& surface,
                   const SupportGeometry& g, double centre_offset, double min_fraction) {
+  const std::string box_side = hangingFace(call, surface, connectedTo(call.scan, surface));
+  if (!b.require(box_side.empty(), box_side)) return;
   b.measure("height", surface.shape.centroid.z(), call.params.distribution("height"));
   if (!b.ok()) return;
   const StabilityResult st =

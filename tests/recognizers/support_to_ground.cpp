@@ -69,6 +69,27 @@ int levelPlate(SceneBuilder& s, double height, double x, double y) {
   return s.plate({0, 0, height}, Eigen::Vector3d::UnitX(), x, Eigen::Vector3d::UnitY(), y);
 }
 
+/// Four 3 cm legs at (±0.17, ±0.17) m from the floor up to `top_z` (m), connected to part
+/// `to`; their ids.
+std::vector<int> fourLegsUnder(SceneBuilder& s, int to, double top_z) {
+  std::vector<int> legs;
+  for (double x : {-0.17, 0.17})
+    for (double y : {-0.17, 0.17}) {
+      legs.push_back(s.stick({x, y, 0.0}, {x, y, top_z}, 0.03));
+      s.relate(to, legs.back(), Connection::kConnected);
+    }
+  return legs;
+}
+
+/// The front face of a 0.35 m box whose 0.4 m top (part `top`) is at 0.8 m: 0.4 m wide,
+/// down to 0.45 m, connected to the top; its id.
+int boxFrontFace(SceneBuilder& s, int top) {
+  const int face =
+      s.plate({0, -0.2, 0.625}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.35);
+  s.relate(top, face, Connection::kConnected);
+  return face;
+}
+
 /// A square seat of side `side` (m) at 0.45 m.
 int seatPlate(SceneBuilder& s, double side = 0.4) { return levelPlate(s, 0.45, side, side); }
 
@@ -788,6 +809,30 @@ TEST_CASE("support_to_ground: panel ends stand on their width, legs must spread 
   CHECK(hs[0].rejection.rfind("unstable: only ", 0) == 0);
 }
 
+TEST_CASE("support_to_ground: legs under a box's side hold no box's top") {
+  // Four legs reaching up to a 0.4 m top at 0.8 m, and a face as wide hanging from its
+  // front edge down to 0.45 m: a box on a chair whose legs were extended up behind it.
+  Fixture f;
+  f.patterns = {&f.four};
+  test::setDistribution(f.params, "height",
+                        Distribution::trapezoid(0.25, 0.35, 0.62, 0.95, Dimension::kLength));
+  SceneBuilder s;
+  s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
+  test::setNumber(f.params, "max_hanging_drop", 0.2);
+  const int top = levelPlate(s, 0.8, 0.4, 0.4);
+  fourLegsUnder(s, top, 0.79);
+  // a stool's high seat on its legs
+  CHECK(f.run(s.scan, surfaceCue(top, 0.8)).at(0).accepted());
+  const int face = boxFrontFace(s, top);
+  const std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(top, 0.8));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].rejection ==
+        "upright face " + std::to_string(face) +
+            " hangs 0.350 m from the surface and ends 0.450 m above the ground (deeper than "
+            "max_hanging_drop 0.200 m, higher than hanging_end_height 0.300 m): the surface is "
+            "the top of a box standing on something");
+}
+
 TEST_CASE("support_to_ground: a box's side merged with the leg below it ends where it narrows") {
   BodyFixture f;
   test::setNumber(f.params, "max_hanging_drop", 0.2);
@@ -873,14 +918,8 @@ TEST_CASE("support_to_ground: a box's side hanging from the surface makes it a b
   SceneBuilder s;
   s.scan.sensor_origin = Eigen::Vector3d(0, -1.5, 0.3);
   const int top = levelPlate(s, 0.8, 0.4, 0.4);
-  const int face =
-      s.plate({0, -0.2, 0.625}, Eigen::Vector3d::UnitX(), 0.4, Eigen::Vector3d::UnitZ(), 0.35);
-  s.relate(top, face, Connection::kConnected);
-  for (double x : {-0.17, 0.17})
-    for (double y : {-0.17, 0.17}) {
-      const int leg = s.stick({x, y, 0.0}, {x, y, 0.44}, 0.03);
-      s.relate(face, leg, Connection::kConnected);
-    }
+  const int face = boxFrontFace(s, top);
+  fourLegsUnder(s, face, 0.44);
   // without the bound the legs hold the box's top as they would a seat
   std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(top, 0.8));
   REQUIRE(hs.size() == 1);
