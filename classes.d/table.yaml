@@ -39,6 +39,8 @@ parts:
       # a 1.1-1.2 m top on a 0.55-0.7 m base), a quarter of its area; inset legs and
       # trestles hold more. The stability test proper is the centre over the polygon.
       min_support_fraction: 0.25
+      # ... and a body that stands on a plate (a pedestal's base, two panel ends) as much.
+      min_panel_footprint_fraction: 0.25
       # A table's apron hangs 7-15 cm below its top and a desk's drawer up to 20 cm
       # (catalogue), 2 sigma of depth noise at 3.5 m more is 25 cm; panel ends and
       # pedestals go down to the floor. A wide upright face hanging deeper and ending

@@ -31,13 +31,9 @@ patterns:
   # looks down: its lowest point floats by the feet's height, 5-20 cm on sofas, armchairs
   # and bed frames (catalogue leg heights). ground_gap already allows 5 cm above the band
   # removed with the floor: 15 cm more. The floor must not be seen under it (closed body).
-  # A pedestal's base or two panel ends stand on their width: a pedestal table's base
-  # spans about half the top's diameter (catalogue: 1.1-1.2 m tops on 0.55-0.7 m bases),
-  # a quarter of its area.
   body:
     realization: body
     prior: 0.1
     params:
       min_footprint_fraction: 0.5
-      min_panel_footprint_fraction: 0.25
       max_hidden_foot_height: {value: 15, units: cm}

@@ -122,6 +122,11 @@ ComponentSpec supportToGroundSpec() {
       ParamSpec::number("min_support_fraction", 0.6, 0.0, 1.0,
                         "smallest fraction of the supported part's ground projection that "
                         "must lie inside the support polygon (second stability test)"),
+      ParamSpec::number("min_panel_footprint_fraction", 1.0, 0.0, 1.0,
+                        "a body that reaches the ground with a plate (a pedestal's base, panel "
+                        "ends: they stand on their width) must hold this fraction of the "
+                        "supported part's ground projection where it is less than the body "
+                        "pattern's min_footprint_fraction"),
       ParamSpec::quantity("max_hanging_drop", Dimension::kLength, 0.0,
                           "deepest an upright face as wide as half the surface may hang from "
                           "it and end in mid-air (0: any): deeper, and ending more than "
@@ -176,9 +181,6 @@ ComponentSpec supportToGroundSpec() {
             "(the unseen half of a symmetric body: an upholstered base's back edge, a far "
             "panel end) counts when the sensor saw at most this much of its "
             "column down to the ground free"),
-        ParamSpec::number("min_panel_footprint_fraction", 0.5, 0.0, 1.0,
-                          "min_footprint_fraction for a body that reaches the ground with a "
-                          "plate (a pedestal's base, panel ends: they stand on their width)"),
         ParamSpec::quantity(
             "max_hidden_foot_height", Dimension::kLength, 0.0,
             "a body whose lowest point is at most this far above the ground gap, closed "
@@ -1019,8 +1021,7 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
         bool panel = false;
         for (int id : grounded) panel = panel || call.scan.parts[id].kind == PartKind::kPlate;
         const double final_fraction =
-            panel ? std::min(min_fraction, pat.params.number("min_panel_footprint_fraction"))
-                  : min_fraction;
+            panel ? std::min(min_fraction, P.number("min_panel_footprint_fraction")) : min_fraction;
         const StabilityResult alone =
             assessStability(seen, seen, s.shape.centroid.head<2>(), projection, 0.0, min_fraction);
         const bool held = alone.stable && alone.centre_margin >= P.number("min_centre_margin");

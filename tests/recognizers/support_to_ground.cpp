@@ -771,7 +771,7 @@ TEST_CASE("support_to_ground: panel ends stand on their width, legs must spread 
   // A 1.6 x 0.8 m top at 0.72 m on two panel ends 0.7 m apart, each 0.6 m deep: their
   // feet's hull (0.42 m2) holds 42 % of the samples of the top's projection.
   BodyFixture f;
-  test::setNumber(f.body.params, "min_panel_footprint_fraction", 0.25);
+  test::setNumber(f.params, "min_panel_footprint_fraction", 0.25);
   SceneBuilder s;
   s.scan.sensor_origin = Eigen::Vector3d(0, -2.0, 1.2);
   const int top = levelPlate(s, 0.72, 1.6, 0.8);
@@ -785,15 +785,15 @@ TEST_CASE("support_to_ground: panel ends stand on their width, legs must spread 
   REQUIRE(hs.size() == 1);
   CHECK(hs[0].primitives == ends);
   CHECK(hs[0].accepted());
-  // without the panels' bound the body must hold half of the top
-  test::setNumber(f.body.params, "min_panel_footprint_fraction", 0.5);
+  // without the panels' bound (the default) the body must hold half of the top
+  test::setNumber(f.params, "min_panel_footprint_fraction", 1.0);
   hs = f.run(s.scan, surfaceCue(top, 0.72));
   REQUIRE(hs.size() == 1);
   CHECK(hs[0].rejection ==
         "unstable: only 42% of the supported part's ground projection lies inside the support "
         "polygon (at least 50%)");
   // four legs at the panels' corners, seen as one body with a rail, are legs: half
-  test::setNumber(f.body.params, "min_panel_footprint_fraction", 0.25);
+  test::setNumber(f.params, "min_panel_footprint_fraction", 0.25);
   SceneBuilder legs;
   legs.scan.sensor_origin = s.scan.sensor_origin;
   const int top2 = levelPlate(legs, 0.72, 1.6, 0.8);
