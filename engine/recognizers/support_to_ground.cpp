@@ -967,7 +967,8 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
       // A body that floats above the ground band by at most max_hidden_foot_height may
       // stand on feet it hides: only the columns under it, below its lowest point, are
       // tested (the closed-body test below), and only where the sensor could not see.
-      double feet_top = std::numeric_limits<double>::infinity();
+      // `floating`: that lowest point (m) when so, else infinity.
+      double floating = std::numeric_limits<double>::infinity();
       if (b.ok() && grounded.empty()) {
         const PrimitivePart* lowest = &call.scan.parts[body.front()];
         for (int id : body)
@@ -980,7 +981,7 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
                     "to a quarter of the surface's height, nor a stick twice its width");
         else if (call.space && max_foot > 0 &&
                  lowest->min_z <= groundGapAt(call, bottom) + max_foot)
-          feet_top = lowest->min_z - 0.01;
+          floating = lowest->min_z;
         else
           b.require(false,
                     "the body's lowest point is " + formatSi(lowest->min_z, Dimension::kLength) +
@@ -1072,7 +1073,7 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
           std::vector<Eigen::Vector2d> unseen;
           int open = 0;
           for (const Eigen::Vector2d& xy : columns) {
-            const VolumeCensus c = columnUnder(call, s, xy, candidates, false, feet_top);
+            const VolumeCensus c = columnUnder(call, s, xy, candidates, false, floating - 0.01);
             if (c.samples == 0) continue;
             if (c.freeFraction() > pat.params.number("max_seen_free_fraction"))
               ++open;
@@ -1084,7 +1085,7 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
           // Feet hidden under a floating body stand where the sensor did not see under
           // it: the floor is seen under its edges (to the gap's height over the ray's
           // slope), and the stability test decides whether the rest holds it.
-          const bool hidden_feet = std::isfinite(feet_top);
+          const bool hidden_feet = std::isfinite(floating);
           if ((open_fraction <= kMaxOpenColumns || hidden_feet) && !unseen.empty()) {
             contacts.insert(contacts.end(), unseen.begin(), unseen.end());
             const double share = double(unseen.size()) / double(columns.size());
@@ -1093,7 +1094,7 @@ void proposeBody(const RecognizerCall& call, const std::vector<Surface>& surfs,
                      "the body stands unseen under too much of the surface");
           } else if (hidden_feet) {
             b.require(false, "the body's lowest point is " +
-                                 formatSi(feet_top + 0.01, Dimension::kLength) +
+                                 formatSi(floating, Dimension::kLength) +
                                  " above the ground and the floor was seen under all of it: "
                                  "no feet hide under it");
           }
