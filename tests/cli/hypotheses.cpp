@@ -99,3 +99,46 @@ TEST_CASE("fclass hypotheses: --class name/variant inspects that description, na
   // one sitter's seat: that cushion is too long for it
   for (const auto& h : j["parts"]["seat"]) CHECK(h["primitives"] != nlohmann::json::array({3}));
 }
+
+TEST_CASE(
+    "fclass hypotheses --given: the parts a given part's cues reach are proposed under them") {
+  const fclass::test::RunResult plain =
+      fclass::test::runFclass("hypotheses " + kMug + " --class mug");
+  const fclass::test::RunResult given = fclass::test::runFclass(
+      "hypotheses " + kMug + " --class mug --verbose --given container=1,0");
+  REQUIRE(plain.exit_code == 0);
+  REQUIRE(given.exit_code == 0);
+  // Without a cue every handle candidate is tried; with the container's attachment only
+  // the parts touching it, and the line says which cue the handle got from where.
+  CHECK(plain.out.find("handle (handle): 1 hypotheses, 3 rejected, n_h estimate 4\n") !=
+        std::string::npos);
+  CHECK(given.out.find("container (container): 1 hypotheses, 0 rejected, n_h estimate 1, given "
+                       "[0,1]\n") != std::string::npos);
+  CHECK(given.out.find("handle (handle): 1 hypotheses, 1 rejected, n_h estimate 2; cues: "
+                       "attachment from container\n  [2]          two_sided              0.964\n  "
+                       "[2]          one_sided              0.000  rejected: attached at both "
+                       "ends\n") != std::string::npos);
+  const fclass::test::RunResult json =
+      fclass::test::runFclass("hypotheses " + kMug + " --class mug --json --given container=0,1");
+  REQUIRE(json.exit_code == 0);
+  CHECK(nlohmann::json::parse(json.out)["given"]["container"] == nlohmann::json::array({0, 1}));
+}
+
+TEST_CASE("fclass hypotheses --given: a part or parts that cannot be given exit 2 with one line") {
+  fclass::test::RunResult r =
+      fclass::test::runFclass("hypotheses " + kMug + " --class mug --given handle=0");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err ==
+        "fclass: --given handle=0: no accepted hypothesis of these parts (two_sided rejected: its "
+        "middle lies on the attachment)\n");
+  r = fclass::test::runFclass("hypotheses " + kMug + " --class mug --given cup=0");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "fclass: --given cup=0: mug has no part 'cup' (its parts: container, handle)\n");
+  r = fclass::test::runFclass("hypotheses " + kMug + " --class mug --given container=x");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "fclass: --given container=x: expected PART=ID[,ID...]\n");
+  r = fclass::test::runFclass("hypotheses " + kMug +
+                              " --class mug --given container=0,1 --given container=0,1");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "fclass: --given container=0,1: part 'container' is given twice\n");
+}
