@@ -85,6 +85,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/leg.h"
@@ -281,6 +282,11 @@ std::vector<Candidate> legsReaching(const RecognizerCall& call, const Surface& s
   // A top farther than max_gap from the surface's bounds is farther from all its points:
   // one box test per leg instead of a pass over the surface (clutter adds many legs).
   const Eigen::AlignedBox3d bounds = partsBounds(call.scan, surface.parts);
+  std::map<int, int> legs_of;
+  for (const LegShape& l : legs) ++legs_of[l.part];
+  std::set<int> framed;
+  for (const auto& [part, n] : legs_of)
+    if (n > 1) framed.insert(part);
   for (const LegShape& l : legs) {
     if (contains(surface.parts, l.part)) continue;
     const double d = bounds.exteriorDistance(l.top) > max_gap
@@ -289,6 +295,17 @@ std::vector<Candidate> legsReaching(const RecognizerCall& call, const Surface& s
     if (d <= max_gap) {
       out.push_back({l, d});
       continue;
+    }
+    // A leg of a frame (a part holding several legs: legs and the rail joining them)
+    // holds the surface through its rail: the part meeting the surface is the contact,
+    // wherever the leg's own top stands (front legs ahead of a seat whose front edge
+    // the segmentation gave to the rail).
+    if (framed.count(l.part)) {
+      const RelationResult r = connectedSets(call.scan, {l.part}, surface.parts, max_gap, false);
+      if (r.holds && l.top.z() >= surface.shape.min_z - max_gap) {
+        out.push_back({l, r.value});
+        continue;
+      }
     }
     // An occluded adjacency is the hypothesis that the leg goes on, unseen behind the
     // surface, up to it: the leg is extended along its axis to the surface.
@@ -479,14 +496,21 @@ Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
     const std::vector<Eigen::Vector2d> foot_places_b =
         hiddenLegPositions(seen_feet, count, centre_b);
     const std::vector<Eigen::Vector2d> under = convexHull(groundProjection(call.scan, s.parts));
+    // Hidden legs mirror the seen ones: where those stand outside the surface seen (an
+    // armchair's frame wider than its inset seat), the hidden ones may stand as far out,
+    // with the same slack.
+    double overhang = 0;
+    for (const LegShape& l : chosen)
+      overhang = std::max(overhang, signedDistanceConvex(under, l.top.head<2>()));
+    const double outside = P.number("max_top_gap") + overhang;
     const double max_seen_free = pat.params.number("max_seen_free_fraction");
     for (size_t k = 0; k < places.size() && b.ok(); ++k) {
       Eigen::Vector2d xy = places[k];
       char where[64];
       std::snprintf(where, sizeof where, "(%.2f, %.2f) m", xy.x(), xy.y());
-      if (!b.require(insideConvex(under, xy, P.number("max_top_gap")),
-                     std::string("the hidden leg's place ") + where +
-                         " is not under the supported surface"))
+      if (!b.require(insideConvex(under, xy, outside), std::string("the hidden leg's place ") +
+                                                           where +
+                                                           " is not under the supported surface"))
         break;
       if (!b.require(call.space != nullptr,
                      "a hidden leg needs a space oracle to check that its place was not seen"))
@@ -507,7 +531,7 @@ Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
         const Eigen::Vector2d top_at = xy_a + t * (xy_b - xy_a);
         const Eigen::Vector2d foot_at = fxy_a + t * (fxy_b - fxy_a);
         if (t > 0 && (top_at - xy_a).norm() < 1e-3) break;  // one prediction: one column
-        if (t > 0 && !insideConvex(under, top_at, P.number("max_top_gap"))) continue;
+        if (t > 0 && !insideConvex(under, top_at, outside)) continue;
         const Eigen::Vector3d foot(foot_at.x(), foot_at.y(), 0);
         const double z0 = call.scan.removedHeightAt(foot) + 0.01;
         const double z1 = s.shape.min_z - 0.02;

@@ -963,3 +963,36 @@ TEST_CASE("support_to_ground: a pedestal whose top the seat's front edge hides i
   hs = f.run(s.scan, surfaceCue(seat, 0.45));
   CHECK(hs.empty());
 }
+
+TEST_CASE("support_to_ground: a frame's legs hold the seat through its rail, wider than the seat") {
+  Fixture f;
+  f.allowTwoHiddenOfFour();
+  int seat = -1;
+  SceneBuilder s = seatSeenFromFront(&seat);
+  // An armchair's front frame in one bent part: two 3 cm legs 0.52 m apart, 10 cm in
+  // front of the 0.4 m seat and 6 cm outside its sides, joined by a rail at 0.44 m that
+  // meets the seat's front edge (the segmentation gave the rail that edge: they are
+  // recorded as connected, their seen points 8.5 cm apart).
+  const int frame = s.polyline(
+      {{-0.26, -0.3, 0}, {-0.26, -0.3, 0.44}, {0.26, -0.3, 0.44}, {0.26, -0.3, 0}}, 0.03);
+  s.relate(seat, frame, Connection::kConnected);
+  const CueSet cues = surfaceCue(seat, 0.45);
+  const OracleScene hidden(1.0);  // the rear legs' places hidden behind a board
+  const SpaceOracle behind(hidden.scan, hidden.sensor_to_object);
+  const std::vector<Hypothesis> hs = f.run(s.scan, cues, &behind);
+  const Hypothesis* h = best(hs, "four_legs");
+  REQUIRE(h != nullptr);
+  CHECK(h->primitives == std::vector<int>{frame});
+  CHECK(h->measurements.at("hidden_legs") == 2);
+  // the hidden legs mirror the frame's, outside the seat's rear corners as far
+  REQUIRE(h->cues_out.size() == 1);
+  REQUIRE(h->cues_out[0].points.size() == 4);
+  for (int k = 2; k < 4; ++k) {
+    CHECK(std::abs(h->cues_out[0].points[k].x()) == Approx(0.26).margin(0.01));
+    CHECK(h->cues_out[0].points[k].y() == Approx(0.3).margin(0.01));
+  }
+  // The same frame not joined to the seat holds nothing.
+  SceneBuilder t = seatSeenFromFront(&seat);
+  t.polyline({{-0.26, -0.3, 0}, {-0.26, -0.3, 0.44}, {0.26, -0.3, 0.44}, {0.26, -0.3, 0}}, 0.03);
+  CHECK(best(f.run(t.scan, cues, &behind), "four_legs") == nullptr);
+}
