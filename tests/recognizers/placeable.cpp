@@ -27,7 +27,7 @@ namespace {
 struct Fixture {
   ComponentSpec spec = placeableSpec();
   ParamSet params = ParamSet::defaults(spec.params);
-  DesignPattern single, plates, sticks;
+  DesignPattern single, plates, sticks, level;
   std::vector<const DesignPattern*> patterns;
   Fixture() {
     const std::vector<ParamSpec>& side = spec.realization("side_by_side")->params;
@@ -40,6 +40,12 @@ struct Fixture {
     m.text = "plates";
     plates.params.set("members", m);
     patterns = {&single, &plates, &sticks};
+  }
+  /// single_plate and level_sub_surface only, with a seat's max_deformation (0.12).
+  void withLevelSubSurface() {
+    level = test::pattern("level_sub_surface", "level_sub_surface", 0.05, {});
+    patterns = {&single, &level};
+    test::setNumber(params, "max_deformation", 0.12);
   }
   std::vector<Hypothesis> run(const SegmentedScan& scan, const CueSet& cues = {}) const {
     RecognizerCall call{scan, params, patterns, cues};
@@ -87,10 +93,7 @@ TEST_CASE("placeable: a horizontal plate is measured and publishes the supported
 
 TEST_CASE("placeable: a shell's level piece is a surface, a ring's rim is not") {
   Fixture f;
-  const std::vector<ParamSpec> none;
-  const DesignPattern level = test::pattern("level_sub_surface", "level_sub_surface", 0.05, none);
-  f.patterns = {&f.single, &level};
-  test::setNumber(f.params, "max_deformation", 0.12);
+  f.withLevelSubSurface();
   SceneBuilder s;
   // A tub chair in one deformed part: a 0.46 x 0.44 m seat at 0.42 m, a back 0.4 m high
   // at its rear edge, an arm 0.2 m high along each side.
@@ -448,4 +451,34 @@ TEST_CASE("placeable: a piece of a larger level surface is no surface of its own
   const std::vector<Hypothesis> stepped = f.run(step.scan);
   REQUIRE(find(stepped, {low}) != nullptr);
   CHECK(find(stepped, {low})->accepted());
+}
+
+TEST_CASE("placeable: a level piece continuing into a plate beside it is one surface with it") {
+  Fixture f;
+  f.withLevelSubSurface();
+  SceneBuilder s;
+  // A 0.38 x 0.36 m stool seat at 0.7 m cut across by the segmentation: its front 0.2 m a
+  // plate of its own, its rear 0.16 m one part with the 0.3 m back rising from its edge.
+  const int front =
+      s.plate({0, -0.08, 0.7}, Eigen::Vector3d::UnitX(), 0.38, Eigen::Vector3d::UnitY(), 0.2);
+  std::vector<Eigen::Vector3d> rear =
+      test::parallelogram({-0.19, 0.02, 0.7}, {0.38, 0, 0}, {0, 0.16, 0});
+  const std::vector<Eigen::Vector3d> back =
+      test::parallelogram({-0.19, 0.18, 0.7}, {0.38, 0, 0}, {0, 0, 0.3});
+  rear.insert(rear.end(), back.begin(), back.end());
+  const int shell = s.cloud(rear, PartKind::kPlate, 0.38 * 0.46, true);
+  s.relate(front, shell, Connection::kConnected);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  // the front alone is too narrow a seat for the graded width
+  const Hypothesis* both = find(hs, {front, shell});
+  REQUIRE(both != nullptr);
+  CHECK(both->pattern == "level_sub_surface");
+  CHECK(both->accepted());
+  CHECK(both->measurements.at("length") == Approx(0.38).margin(0.02));
+  CHECK(both->measurements.at("width") == Approx(0.36).margin(0.02));
+  CHECK(both->measurements.at("area") == Approx(0.38 * 0.36).epsilon(0.15));
+  CHECK(both->measurements.at("height_above_ground") == Approx(0.7).margin(0.01));
+  CHECK(both->measurements.at("tilt") == Approx(0).margin(0.03));
+  for (const Hypothesis& h : hs)  // the level piece is not graded on its own
+    CHECK_FALSE((h.pattern == "level_sub_surface" && h.primitives == std::vector<int>{shell}));
 }
