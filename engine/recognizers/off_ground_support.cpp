@@ -2,18 +2,22 @@
 // the same surface and size ... the two wings share the same normal").
 //
 // Realization wing_pair: every pair of wing surfaces (plates or flat strips, wing.h)
-// passing wingObstacle with deformation ≤ 0.1. Hard tests: the wings' sizes differ at
-// most by max_size_ratio, as a length: the larger of their spans' ratio and the square
-// root of their areas' ratio (one view foreshortens or half hides the far wing: its seen
-// area shrinks with both its span and its chord, its span alone with its length); the
-// normals (wingNormal) are within max_normal_angle; with an attachment cue, both touch it
-// (gap ≤ max_attachment_gap or occlusion) and lie on opposite sides of its axis (the cue's
-// point and direction).
+// passing wingObstacle with deformation ≤ 0.1; fewer than two give one rejected
+// hypothesis that says what every other part lacks. Hard tests: the wings' sizes differ
+// at most by max_size_ratio, as a length: with an attachment cue the ratio of their
+// reaches from its axis (a tip stands where it stands however much of the wing the view
+// foreshortens, the fuselage hides or the segmentation joins to the fuselage), without
+// one the larger of their spans' ratio and the square root of their areas' ratio (one
+// view foreshortens or half hides the far wing: its seen area shrinks with both its span
+// and its chord, its span alone with its length); the normals (wingNormal) are within
+// max_normal_angle; with an attachment cue, both touch it (gap ≤ max_attachment_gap,
+// occlusion or the removed band: wingObstacle) and lie on opposite sides of its axis
+// (the cue's point and direction).
 // With an attachment cue, each wing also reaches out from its axis at least half its own
 // length (kMinWingReach).
 // Measured and graded: wing_area and wing_span of each wing (both enter the mean),
 // wing_tilt (the mean normal's angle from up);
-// recorded: size_ratio, normal_angle.
+// recorded: size_ratio, normal_angle, reach and reach_2.
 // Cue read: attachment. Cues written: wing_normal (the wings, their mean normal),
 // attachment (the wings).
 #include "engine/recognizers/off_ground_support.h"
@@ -40,8 +44,9 @@ ComponentSpec offGroundSupportSpec() {
       ParamSpec::distribution("wing_span", Dimension::kLength, "span of each wing",
                               Distribution::uniform(0.0, 1e3, Dimension::kLength)),
       ParamSpec::number("max_size_ratio", 1.6, 1.0, 100.0,
-                        "largest ratio of the wings' sizes as lengths: the larger of their "
-                        "spans' ratio and the square root of their areas' ratio"),
+                        "largest ratio of the wings' sizes as lengths: their reaches from the "
+                        "attachment's axis, or without one the larger of their spans' ratio "
+                        "and the square root of their areas' ratio"),
       ParamSpec::quantity("max_normal_angle", Dimension::kAngle, 0.2618,
                           "largest angle between the two wings' normals"),
       ParamSpec::quantity("max_attachment_gap", Dimension::kLength, 0.03,
@@ -83,11 +88,31 @@ std::vector<Hypothesis> proposeOffGroundSupport(const RecognizerCall& call) {
   const Cue* att = call.cues.find(cues::kAttachment);
   const std::vector<int> attachment = att ? att->parts : std::vector<int>{};
   std::vector<int> wings;
-  for (const PrimitivePart& p : scan.parts)
-    if (wingObstacle(scan, p, attachment, kWingMaxDeformation, P.number("max_attachment_gap"))
-            .empty())
+  std::string obstacles;  // why the parts that are not the attachment's are no wings
+  for (const PrimitivePart& p : scan.parts) {
+    const std::string why =
+        wingObstacle(scan, p, attachment, kWingMaxDeformation, P.number("max_attachment_gap"));
+    if (why.empty())
       wings.push_back(p.id);
+    else if (!contains(attachment, p.id))
+      obstacles += "; part " + std::to_string(p.id) + ": " + why;
+  }
   std::vector<Hypothesis> out;
+  if (wings.size() < 2 && !scan.parts.empty()) {
+    if (obstacles.empty())
+      obstacles = "; every other part is the attachment's " + idList(attachment);
+    // No pair to grade: say what each other part lacks (a wing merged with the
+    // fuselage is "not a plate or a flat strip" or the attachment itself, one cut off
+    // from it "not connected").
+    forPatterns(call, "wing_pair", [&](const DesignPattern& pat, int rank, double prior) {
+      HypothesisBuilder b(wings, pat, rank, prior);
+      b.require(false, std::to_string(wings.size()) + " wing surface" +
+                           (wings.size() == 1 ? " (part " + std::to_string(wings[0]) + ")" : "s") +
+                           ", two needed" + obstacles);
+      out.push_back(b.finish());
+    });
+    return finishHypotheses(std::move(out));
+  }
   forPatterns(call, "wing_pair", [&](const DesignPattern& pat, int rank, double prior) {
     for (size_t i = 0; i < wings.size(); ++i)
       for (size_t j = i + 1; j < wings.size(); ++j) {
@@ -98,15 +123,34 @@ std::vector<Hypothesis> proposeOffGroundSupport(const RecognizerCall& call) {
             std::max(a.area, c.area) / std::max(std::min(a.area, c.area), 1e-12);
         const double span_ratio = std::max(a.extents(0), c.extents(0)) /
                                   std::max(std::min(a.extents(0), c.extents(0)), 1e-12);
-        const double ratio = std::max(span_ratio, std::sqrt(area_ratio));
+        // With the fuselage's axis known, a wing's size is its reach from the axis: the
+        // tip stands where it stands however much of the wing the view foreshortens,
+        // the fuselage hides or the segmentation gives to the fuselage; without it, the
+        // larger of the spans' ratio and the areas' as a length.
+        double reach[2] = {0, 0};
+        if (att) {
+          const Eigen::Vector3d axis = att->direction.normalized();
+          for (int k = 0; k < 2; ++k)
+            for (int q : (k ? c : a).point_indices) {
+              const Eigen::Vector3d r = scan.points[q] - att->point;
+              reach[k] = std::max(reach[k], (r - r.dot(axis) * axis).norm());
+            }
+        }
+        const double ratio =
+            att ? std::max(reach[0], reach[1]) / std::max(std::min(reach[0], reach[1]), 1e-12)
+                : std::max(span_ratio, std::sqrt(area_ratio));
         const Eigen::Vector3d na = wingNormal(a), nc = wingNormal(c);
         const double angle = undirectedAngle(na, nc);
         b.record("size_ratio", ratio);
         b.record("normal_angle", angle);
         b.require(ratio <= P.number("max_size_ratio"),
                   "wing sizes differ by a factor " + formatSi(ratio, Dimension::kNone) +
-                      " (spans " + formatSi(span_ratio, Dimension::kNone) + ", areas " +
-                      formatSi(area_ratio, Dimension::kNone) + "; at most max_size_ratio " +
+                      (att ? " (reaches from the attachment's axis " +
+                                 formatSi(reach[0], Dimension::kLength) + " and " +
+                                 formatSi(reach[1], Dimension::kLength)
+                           : " (spans " + formatSi(span_ratio, Dimension::kNone) + ", areas " +
+                                 formatSi(area_ratio, Dimension::kNone)) +
+                      "; at most max_size_ratio " +
                       formatSi(P.number("max_size_ratio"), Dimension::kNone) + ")");
         b.require(angle <= P.number("max_normal_angle"),
                   "wing normals " + formatSi(angle, Dimension::kAngle) + " apart (at most " +
@@ -127,18 +171,14 @@ std::vector<Hypothesis> proposeOffGroundSupport(const RecognizerCall& call) {
           ra -= ra.dot(axis) * axis;
           rc -= rc.dot(axis) * axis;
           b.require(ra.dot(rc) < 0, "both wings lie on the same side of the attachment");
-          for (const PrimitivePart* w : {&a, &c}) {
-            double reach = 0;
-            for (int k : w->point_indices) {
-              Eigen::Vector3d r = scan.points[k] - att->point;
-              reach = std::max(reach, (r - r.dot(axis) * axis).norm());
-            }
-            b.record(w == &a ? "reach" : "reach_2", reach);
-            b.require(reach >= kMinWingReach * w->extents(0),
-                      "wing " + std::to_string(w->id) + " reaches only " +
-                          formatSi(reach, Dimension::kLength) + " out from the attachment's " +
+          for (int k = 0; k < 2; ++k) {
+            const PrimitivePart& w = k ? c : a;
+            b.record(k ? "reach_2" : "reach", reach[k]);
+            b.require(reach[k] >= kMinWingReach * w.extents(0),
+                      "wing " + std::to_string(w.id) + " reaches only " +
+                          formatSi(reach[k], Dimension::kLength) + " out from the attachment's " +
                           "axis (at least " + formatSi(kMinWingReach, Dimension::kNone) +
-                          " of its length " + formatSi(w->extents(0), Dimension::kLength) + ")");
+                          " of its length " + formatSi(w.extents(0), Dimension::kLength) + ")");
           }
           // The wings' plane holds the attachment's axis (a fuselage: the wings' incidence
           // is a few degrees; the rest allows a merged or curved fuselage's axis).

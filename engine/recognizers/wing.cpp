@@ -6,6 +6,9 @@
 // Cue read: attachment (the wing must touch it). Cues written: none.
 #include "engine/recognizers/wing.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/recognizer_common.h"
 #include "engine/relations/connected.h"
@@ -43,8 +46,41 @@ constexpr double kWingStripFlatness = 2.0;
 constexpr double kWingStripMinFill = 0.3;
 }  // namespace
 
+namespace {
+/// Most points of a part compared for the closest pair (an even stride over them).
+constexpr size_t kMaxGapPoints = 400;
+}  // namespace
+
+bool joinedUnderBand(const SegmentedScan& scan, const PrimitivePart& p,
+                     const std::vector<int>& attachment, double max_gap) {
+  const auto low = [&](const Eigen::Vector3d& q) {
+    return q.z() <= scan.removedHeightAt(q) + max_gap;
+  };
+  std::vector<Eigen::Vector3d> mine, theirs;
+  const auto sample = [&](const PrimitivePart& part, std::vector<Eigen::Vector3d>& out) {
+    const size_t stride = std::max<size_t>(1, part.point_indices.size() / kMaxGapPoints);
+    for (size_t k = 0; k < part.point_indices.size(); k += stride) {
+      const Eigen::Vector3d& q = scan.points[part.point_indices[k]];
+      if (low(q)) out.push_back(q);
+    }
+  };
+  sample(p, mine);
+  for (int id : attachment) sample(scan.parts[id], theirs);
+  double best = INFINITY;
+  for (const Eigen::Vector3d& a : mine)
+    for (const Eigen::Vector3d& b : theirs) best = std::min(best, (a - b).squaredNorm());
+  return std::sqrt(best) <= p.extents(0);
+}
+
 bool isWingSurface(const PrimitivePart& p) {
-  return p.kind == PartKind::kPlate || isFlatStrip(p, kWingStripFlatness, kWingStripMinFill);
+  if (p.kind == PartKind::kPlate || isFlatStrip(p, kWingStripFlatness, kWingStripMinFill))
+    return true;
+  // A strip the segmentation calls bent (a nacelle under it, a dihedral, a wingtip
+  // curving up) is a wing's surface all the same when it is flat across: its bending
+  // is then for wingObstacle's max_deformation to bound.
+  return p.kind == PartKind::kStick && p.deformed &&
+         p.extents(1) >= kWingStripFlatness * p.extents(2) &&
+         p.area >= kWingStripMinFill * p.extents(0) * p.extents(1);
 }
 
 Eigen::Vector3d wingNormal(const PrimitivePart& p) {
@@ -62,7 +98,8 @@ std::string wingObstacle(const SegmentedScan& scan, const PrimitivePart& p,
   if (contains(attachment, p.id)) return "part of the attachment";
   if (!attachment.empty()) {
     const RelationResult r = connectedSets(scan, {p.id}, attachment, max_gap, true);
-    if (!r.holds) return "not connected to the attachment " + idList(attachment) + ": " + r.reason;
+    if (!r.holds && !joinedUnderBand(scan, p, attachment, max_gap))
+      return "not connected to the attachment " + idList(attachment) + ": " + r.reason;
   }
   return {};
 }

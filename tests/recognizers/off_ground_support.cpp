@@ -71,8 +71,67 @@ TEST_CASE("off_ground_support: two wings of very different sizes are rejected") 
   const std::vector<Hypothesis> hs = f.run(p.s.scan, p.axis());
   REQUIRE(hs.size() == 1);
   CHECK_FALSE(hs[0].accepted());
+  // Each wing's reach from the axis: its span plus the 2 cm of the fuselage's half width.
   CHECK(hs[0].rejection ==
+        "wing sizes differ by a factor 2.67 (reaches from the attachment's axis 0.320 m and "
+        "0.120 m; at most max_size_ratio 1.6)");
+  // Without the fuselage's axis, the spans' ratio and the areas' as a length.
+  const std::vector<Hypothesis> free = f.run(p.s.scan, CueSet{});
+  REQUIRE(free.size() == 1);
+  CHECK(free[0].rejection ==
         "wing sizes differ by a factor 3 (spans 3, areas 3; at most max_size_ratio 1.6)");
+}
+
+TEST_CASE("off_ground_support: a wing cut at its root is compared by its tip's reach") {
+  // The near wing whole, the far one's inner 10 cm given to the fuselage by the
+  // segmentation: spans 0.25 and 0.15 m (1.67 apart), both tips 0.27 m out.
+  Fixture f;
+  SceneBuilder s;
+  const int body = s.stick({-0.2, 0, 0.1}, {0.2, 0, 0.1}, 0.04);
+  const int near =
+      s.plate({0, 0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
+  const int root =
+      s.plate({0, -0.07, 0.1}, Eigen::Vector3d::UnitY(), 0.1, Eigen::Vector3d::UnitX(), 0.08);
+  const int far =
+      s.plate({0, -0.195, 0.1}, Eigen::Vector3d::UnitY(), 0.15, Eigen::Vector3d::UnitX(), 0.08);
+  CueSet cues;
+  Cue c = *alongX(body).find(cues::kAttachment);
+  c.parts = {body, root};  // the fuselage with the far wing's root
+  cues.add(c);
+  const std::vector<Hypothesis> hs = f.run(s.scan, cues);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].primitives == std::vector<int>{near, far});
+  CHECK(hs[0].accepted());
+  CHECK(hs[0].measurements.at("size_ratio") == Approx(1.0).margin(0.02));
+  CHECK(hs[0].measurements.at("reach_2") == Approx(0.27).margin(0.005));
+}
+
+TEST_CASE("off_ground_support: fewer than two wing surfaces say what the other parts lack") {
+  Fixture f;
+  SceneBuilder s;
+  const int body = s.stick({-0.2, 0, 0.1}, {0.2, 0, 0.1}, 0.04);
+  const int wing =
+      s.plate({0, 0.145, 0.1}, Eigen::Vector3d::UnitY(), 0.25, Eigen::Vector3d::UnitX(), 0.08);
+  // a round rod beside the fuselage, and a plate 0.1 m off it in the air
+  const int rod = s.stick({0, -0.05, 0.1}, {0, -0.3, 0.1}, 0.02);
+  const int away =
+      s.plate({0, -0.2, 0.3}, Eigen::Vector3d::UnitY(), 0.2, Eigen::Vector3d::UnitX(), 0.08);
+  std::vector<Hypothesis> hs = f.run(s.scan, alongX(body));
+  REQUIRE(hs.size() == 1);
+  CHECK_FALSE(hs[0].accepted());
+  CHECK(hs[0].primitives == std::vector<int>{wing});
+  CHECK(hs[0].rejection == "1 wing surface (part " + std::to_string(wing) + "), two needed; part " +
+                               std::to_string(rod) + ": not a plate or a flat strip; part " +
+                               std::to_string(away) + ": not connected to the attachment [" +
+                               std::to_string(body) +
+                               "]: closest points 0.205 m apart (at most 0.030 m)");
+  // Everything merged into the fuselage: nothing else to read.
+  SceneBuilder t;
+  const int all = t.stick({-0.2, 0, 0.1}, {0.2, 0, 0.1}, 0.04);
+  hs = f.run(t.scan, alongX(all));
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].rejection == "0 wing surfaces, two needed; every other part is the attachment's [" +
+                               std::to_string(all) + "]");
 }
 
 TEST_CASE("off_ground_support: one wing foreshortened by the view is compared by its span") {
@@ -90,7 +149,12 @@ TEST_CASE("off_ground_support: one wing foreshortened by the view is compared by
   REQUIRE(hs.size() == 1);
   CHECK(hs[0].primitives == std::vector<int>{near, far});
   CHECK(hs[0].accepted());
-  CHECK(hs[0].measurements.at("size_ratio") == Approx(std::sqrt(0.09 / 0.05)));
+  CHECK(hs[0].measurements.at("size_ratio") == Approx(1.0));
+  // Without the fuselage's axis the spans decide, not the areas.
+  const std::vector<Hypothesis> free = f.run(s.scan, CueSet{});
+  REQUIRE(free.size() == 1);
+  CHECK(free[0].accepted());
+  CHECK(free[0].measurements.at("size_ratio") == Approx(std::sqrt(0.09 / 0.05)));
 }
 
 TEST_CASE("off_ground_support: flat strips are wings, strips lying along the axis are not") {
