@@ -122,6 +122,9 @@ bool LowLevelOptions::IsValid(std::string* why) const {
          check(level_face_min_drop > 0, "level_face_min_drop", level_face_min_drop, "must be > 0 m",
                why) &&
          level_face_noise.IsValid(why) &&
+         check(attached_min_sigmas >= 0, "attached_min_sigmas", attached_min_sigmas, "must be >= 0",
+               why) &&
+         attached_noise.IsValid(why) &&
          check(graph_window >= 1 && graph_window <= 10, "graph_window", graph_window,
                "must be in [1, 10] px", why) &&
          check(min_boundary_links >= 1, "min_boundary_links", min_boundary_links, "must be >= 1",

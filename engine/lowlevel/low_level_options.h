@@ -60,6 +60,19 @@ struct LowLevelOptions {
   /// ... and that continue into the object without a depth jump along at least this
   /// fraction of that boundary (the floor seen through a frame is all jumps).
   double enclosed_continuous_fraction = 0.25;
+  /// An object so low that the band removed with the plane takes a third or more of
+  /// its height (a plate's rim and well, a hanger or a closed umbrella lying on the
+  /// floor) gets back the band points that continue it: grid neighbours of its points, or
+  /// of points so recovered, without a depth jump, standing more than attached_min_sigmas
+  /// deviations of the floor's height noise above the plane. That noise is attached_noise
+  /// along the ray, projected on the plane's normal, times the scatter measured on the
+  /// floor round the object (the sensor, the plane's fit and the floor's unevenness
+  /// there). The band is wider than that noise (it also takes the plane's tilt and the
+  /// floor far from the object); next to the object 4 deviations keep the floor out (a
+  /// floor point passes with odds of 3 in 100 000, and it must touch the object). 0 turns
+  /// it off. See Isolation::attached.
+  double attached_min_sigmas = 4.0;
+  DepthNoise attached_noise;
   /// Cluster refinement (cluster_refinement.h), seams between touching objects: regions
   /// meeting in a concave fold of at least seam_min_fold_deg along at least
   /// seam_min_links grid links; the cut stands when every piece is a solid (thinnest

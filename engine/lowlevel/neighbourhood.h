@@ -140,4 +140,15 @@ inline double depthThreshold(double base, double factor, double range) {
   return base + factor * range * range;
 }
 
+/// Calls fn(j) for each side neighbour j (left, right, below, above: up to four) of
+/// index i on a row-major grid `width` × `height`.
+template <class Fn>
+void forEachSideNeighbour(int i, int width, int height, Fn&& fn) {
+  const int u = i % width, v = i / width;
+  if (u + 1 < width) fn(i + 1);
+  if (u > 0) fn(i - 1);
+  if (v + 1 < height) fn(i + width);
+  if (v > 0) fn(i - width);
+}
+
 }  // namespace fclass

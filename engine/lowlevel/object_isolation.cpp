@@ -1,6 +1,7 @@
 #include "engine/lowlevel/object_isolation.h"
 
 #include <algorithm>
+#include <iterator>
 #include <numeric>
 
 #include "engine/core/scatter.h"
@@ -87,25 +88,15 @@ std::vector<int> recoverEnclosed(const Scan& scan, const std::vector<float>& ran
   return recovered;
 }
 
-}  // namespace
-
-Isolation isolateObjects(const Scan& scan, const std::vector<float>& ranges,
-                         const SupportPlane& ground, const Neighbourhood& neighbours,
-                         const LowLevelOptions& options) {
+/// Connected components of the `keep` points: neighbours (grid window of radius
+/// cluster_window, or the k-NN graph) closer than depthThreshold(cluster_tolerance_*) ·
+/// steps in 3D (k-NN graphs: at least 2.5x the median point spacing). Largest first
+/// (ties: the one whose first point comes first), each ascending.
+std::vector<std::vector<int>> components(const Scan& scan, const std::vector<float>& ranges,
+                                         const Neighbourhood& neighbours,
+                                         const LowLevelOptions& options,
+                                         const std::vector<char>& keep) {
   const int n = static_cast<int>(scan.points.size());
-  std::vector<char> keep(n, 0);
-  for (int i = 0; i < n; ++i) {
-    if (Scan::isHole(scan.points[i])) continue;
-    if (!ground.found) {
-      keep[i] = 1;
-      continue;
-    }
-    const double h = ground.height(scan.points[i].cast<double>());
-    keep[i] = h > planeBand(options, ranges[i]) + options.min_height_above_plane;
-  }
-  Isolation out;
-  if (ground.found && neighbours.organized())
-    out.recovered = recoverEnclosed(scan, ranges, neighbours, options, &keep);
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
   const double min_gap = neighbours.organized() ? 0.0 : 2.5 * neighbours.medianSpacing();
@@ -133,16 +124,168 @@ Isolation isolateObjects(const Scan& scan, const std::vector<float>& ranges,
     }
     members[component[r]].push_back(i);
   }
-  std::vector<int> order(members.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return members[a].size() > members[b].size(); });
+  std::stable_sort(
+      members.begin(), members.end(),
+      [](const std::vector<int>& a, const std::vector<int>& b) { return a.size() > b.size(); });
+  return members;
+}
 
+/// An object lower than this many band heights loses a third or more of its height to
+/// the band (lowObject).
+constexpr double kLowObjectBands = 3.0;
+/// Smallest incidence cosine of a ray on the plane (a ray grazing it within 3 deg).
+constexpr double kMinIncidence = 0.05;
+/// Fewest floor samples for a measured noise scale (fewer: the model's, 1).
+constexpr std::size_t kMinFloorSamples = 30;
+/// The floor around the object: its pixel box widened by this fraction of its size on
+/// each side (and at least kFloorMarginPx pixels).
+constexpr double kFloorMargin = 0.25;
+constexpr int kFloorMarginPx = 10;
+
+/// One deviation of a floor point's height at `p` (sensor frame, m) by the depth noise
+/// model: the range error lies along the ray, so it moves the point off the plane by
+/// the incidence cosine of the ray times sigma(range).
+double heightSigma(const Scan& scan, const SupportPlane& ground, const DepthNoise& noise,
+                   const Eigen::Vector3d& p) {
+  const Eigen::Vector3d ray = p - scan.sensor_origin.cast<double>();
+  const double r = ray.norm();
+  if (!(r > 0)) return noise.sigma(0);
+  return noise.sigma(r) * std::max(kMinIncidence, std::abs(ground.normal.dot(ray)) / r);
+}
+
+/// The floor's height scatter next to the points `object` (scan indices) as a multiple
+/// of heightSigma: 1.4826 times the median absolute deviation of h / heightSigma over the
+/// plane-band points (not `keep`) round the object's pixel box, in the frame it makes
+/// widened by kFloorMargin.
+/// This is what the sensor, the plane's fit and the floor's own unevenness leave there;
+/// 1 (the model) with fewer than kMinFloorSamples samples.
+double floorNoiseScale(const Scan& scan, const std::vector<float>& ranges,
+                       const SupportPlane& ground, const Neighbourhood& neighbours,
+                       const LowLevelOptions& options, const std::vector<char>& keep,
+                       const std::vector<int>& object) {
+  const int w = scan.width, h = scan.height;
+  int u0 = w, u1 = -1, v0 = h, v1 = -1;
+  for (int i : object) {
+    u0 = std::min(u0, i % w), u1 = std::max(u1, i % w);
+    v0 = std::min(v0, i / w), v1 = std::max(v1, i / w);
+  }
+  if (u1 < 0) return 1.0;
+  const int mu = std::max(kFloorMarginPx, static_cast<int>(kFloorMargin * (u1 - u0 + 1)));
+  const int mv = std::max(kFloorMarginPx, static_cast<int>(kFloorMargin * (v1 - v0 + 1)));
+  const int a0 = std::max(0, u0 - mu), a1 = std::min(w - 1, u1 + mu);
+  const int b0 = std::max(0, v0 - mv), b1 = std::min(h - 1, v1 + mv);
+  const auto& valid = neighbours.valid();
+  std::vector<double> z;
+  for (int v = b0; v <= b1; ++v)
+    for (int u = a0; u <= a1; ++u) {
+      const int i = v * w + u;
+      // Inside the object's own box lies what the band took of it (a plate's well).
+      if (u >= u0 && u <= u1 && v >= v0 && v <= v1) continue;
+      if (!valid[i] || keep[i]) continue;
+      const Eigen::Vector3d p = scan.points[i].cast<double>();
+      const double height = ground.height(p);
+      if (std::abs(height) > planeBand(options, ranges[i])) continue;
+      z.push_back(height / heightSigma(scan, ground, options.attached_noise, p));
+    }
+  if (z.size() < kMinFloorSamples) return 1.0;
+  auto median = [](std::vector<double>* x) {
+    const auto mid = x->begin() + static_cast<std::ptrdiff_t>(x->size() / 2);
+    std::nth_element(x->begin(), mid, x->end());
+    return *mid;
+  };
+  const double m = median(&z);
+  for (double& x : z) x = std::abs(x - m);
+  return 1.4826 * median(&z);
+}
+
+/// True when the band removed with the plane takes a large share of the object's height:
+/// its top (the highest of `object`) stands less than kLowObjectBands times the band's
+/// height at its range above the plane. A plate, a hanger or a closed umbrella lying on
+/// the floor loses its rim, its hook's bend or its lower half to the band; a chair or a
+/// mug stands clear of it, its band-deep foot a sliver of its height.
+bool lowObject(const Scan& scan, const std::vector<float>& ranges, const SupportPlane& ground,
+               const LowLevelOptions& options, const std::vector<int>& object) {
+  double top = -1e300;
+  int at = object.front();
+  for (int i : object) {
+    const double h = ground.height(scan.points[i].cast<double>());
+    if (h > top) top = h, at = i;
+  }
+  const double band = planeBand(options, ranges[at]) + options.min_height_above_plane;
+  return top < kLowObjectBands * band;
+}
+
+/// Band points that continue the kept points out of the band: breadth first from every
+/// kept point through 4-neighbours without a depth jump, those higher above `ground`
+/// than options.attached_min_sigmas · `scale` · heightSigma. They are added to `keep`
+/// and returned, ascending.
+std::vector<int> recoverAttached(const Scan& scan, const std::vector<float>& ranges,
+                                 const SupportPlane& ground, const Neighbourhood& neighbours,
+                                 const LowLevelOptions& options, double scale,
+                                 std::vector<char>* keep_io) {
+  std::vector<char>& keep = *keep_io;
+  const int w = scan.width, h = scan.height, n = w * h;
+  const auto& valid = neighbours.valid();
+  std::vector<int> queue, attached;
+  for (int i = 0; i < n; ++i)
+    if (keep[i]) queue.push_back(i);
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int i = queue[head];
+    forEachSideNeighbour(i, w, h, [&](int j) {
+      if (keep[j] || !valid[j] || isDepthJump(options, ranges[i], ranges[j])) return;
+      const Eigen::Vector3d p = scan.points[j].cast<double>();
+      const double least = options.attached_min_sigmas * scale *
+                           heightSigma(scan, ground, options.attached_noise, p);
+      if (ground.height(p) <= least) return;
+      keep[j] = 1;
+      attached.push_back(j);
+      queue.push_back(j);
+    });
+  }
+  std::sort(attached.begin(), attached.end());
+  return attached;
+}
+
+}  // namespace
+
+Isolation isolateObjects(const Scan& scan, const std::vector<float>& ranges,
+                         const SupportPlane& ground, const Neighbourhood& neighbours,
+                         const LowLevelOptions& options) {
+  const int n = static_cast<int>(scan.points.size());
+  std::vector<char> keep(n, 0);
+  for (int i = 0; i < n; ++i) {
+    if (Scan::isHole(scan.points[i])) continue;
+    if (!ground.found) {
+      keep[i] = 1;
+      continue;
+    }
+    const double h = ground.height(scan.points[i].cast<double>());
+    keep[i] = h > planeBand(options, ranges[i]) + options.min_height_above_plane;
+  }
+  Isolation out;
+  if (ground.found && neighbours.organized())
+    out.recovered = recoverEnclosed(scan, ranges, neighbours, options, &keep);
+  std::vector<std::vector<int>> members = components(scan, ranges, neighbours, options, keep);
+  if (ground.found && neighbours.organized() && options.attached_min_sigmas > 0 &&
+      !members.empty() && static_cast<int>(members.front().size()) >= options.min_cluster_points &&
+      lowObject(scan, ranges, ground, options, members.front())) {
+    // What continues the object into the band, read against the floor's noise beside it.
+    const double scale =
+        floorNoiseScale(scan, ranges, ground, neighbours, options, keep, members.front());
+    out.attached = recoverAttached(scan, ranges, ground, neighbours, options, scale, &keep);
+    if (!out.attached.empty()) {
+      std::vector<int> all;
+      std::set_union(out.recovered.begin(), out.recovered.end(), out.attached.begin(),
+                     out.attached.end(), std::back_inserter(all));
+      out.recovered = std::move(all);
+      members = components(scan, ranges, neighbours, options, keep);
+    }
+  }
   out.cluster_of.assign(n, -1);
-  for (int c : order) {
-    if (static_cast<int>(members[c].size()) < options.min_cluster_points) break;
+  for (std::vector<int>& m : members) {
+    if (static_cast<int>(m.size()) < options.min_cluster_points) break;
     Cluster cl;
-    cl.point_indices = std::move(members[c]);
+    cl.point_indices = std::move(m);
     Sum3 sum;
     double top = -1e300;
     for (int i : cl.point_indices) {

@@ -21,6 +21,12 @@ struct Isolation {
   /// at least enclosed_continuous_fraction of them without a depth jump — the inside
   /// bottom of a container (not the floor seen through a frame). Ascending.
   std::vector<int> recovered;
+  /// Band points given back to a low object they continue (organized scans; see
+  /// LowLevelOptions::attached_min_sigmas): grown from the kept points through grid
+  /// neighbours without a depth jump, each higher above the plane than
+  /// attached_min_sigmas deviations of the floor's height noise beside the object.
+  /// Ascending; also in `recovered`.
+  std::vector<int> attached;
 };
 
 /// Keeps the valid points higher than planeBand(range) + min_height_above_plane above

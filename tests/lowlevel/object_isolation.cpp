@@ -113,3 +113,39 @@ TEST_CASE("the floor seen through a raised frame stays ground", "[lowlevel]") {
   }
   CHECK(loose_object > 0.9 * inside);
 }
+
+TEST_CASE("a board lying on the floor keeps what the band took, read against the floor's noise",
+          "[lowlevel]") {
+  // A 0.3 m square board with 1 cm rims 2.5 cm high along two opposite edges (open at
+  // the other two: no enclosed patch), 8 mm thick, seen from 0.7 m. The band removed
+  // with the plane is 1.3 cm there: it takes the board and half of the rims.
+  fclass::test::SyntheticScene s;
+  const double a = 0.15, t = 0.01, rim = 0.025;
+  s.boxes.push_back({{-a, -a, 0}, {a, a, 0.008}});  // hit 1: the board
+  s.boxes.push_back({{-a, -a, 0}, {a, -a + t, rim}});
+  s.boxes.push_back({{-a, a - t, 0}, {a, a, rim}});
+  s.eye = {0, -0.3, 0.6};
+  s.target = {0, 0, 0};
+  s.noise_k = 1.5e-3;
+  const fclass::Scan scan = s.render();
+  const auto count = [&](const LowLevelOptions& o, int* floor_in) {
+    const auto r = fclass::runLowLevel(scan, o);
+    REQUIRE(r.ground.found);
+    int bottom = 0, in = 0;
+    *floor_in = 0;
+    for (std::size_t i = 0; i < scan.points.size(); ++i) {
+      if (s.hit[i] == 1) ++bottom, in += r.cluster_of[i] == 0;
+      if (s.hit[i] == 0) *floor_in += r.cluster_of[i] >= 0;
+    }
+    REQUIRE(bottom > 5000);
+    return static_cast<double>(in) / bottom;
+  };
+  int floor_in = 0;
+  // Continuing the rims, 8 mm up: more than 4 sigma of the floor's noise beside it (the
+  // scene's floor scatters 1.4 mm in height there).
+  CHECK(count(LowLevelOptions{}, &floor_in) > 0.9);
+  CHECK(floor_in < 20);  // the floor beside it stays ground but for a few noise outliers
+  LowLevelOptions off;
+  off.attached_min_sigmas = 0;
+  CHECK(count(off, &floor_in) < 0.05);
+}
