@@ -11,6 +11,7 @@
 
 #include "engine/core/disjoint_sets.h"
 #include "engine/lowlevel/jump_edges.h"
+#include "engine/lowlevel/neighbourhood.h"
 #include "engine/lowlevel/pixel_hull.h"
 #include "engine/lowlevel/point_spread.h"
 
@@ -282,16 +283,11 @@ std::pair<int, int> splitAtSeams(const Scan& scan, const std::vector<float>& ran
   while (!todo.empty()) {
     const int i = todo.front();
     todo.pop_front();
-    const int u = i % w, v = i / w;
-    const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
-    for (int k = 0; k < 4; ++k) {
-      const int uu = u + du[k], vv = v + dv[k];
-      if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
-      const int j = vv * w + uu;
-      if (assigned[j] >= 0 || old_cluster[j] != old_cluster[i]) continue;
+    forEachSideNeighbour(i, w, h, [&](int j) {
+      if (assigned[j] >= 0 || old_cluster[j] != old_cluster[i]) return;
       assigned[j] = assigned[i];
       todo.push_back(j);
-    }
+    });
   }
   for (std::size_t i = 0; i < scan.points.size(); ++i)
     if (old_cluster[i] >= 0 && assigned[i] >= 0) res->cluster_of[i] = assigned[i];
