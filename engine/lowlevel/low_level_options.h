@@ -61,7 +61,7 @@ struct LowLevelOptions {
   /// fraction of that boundary (the floor seen through a frame is all jumps).
   double enclosed_continuous_fraction = 0.25;
   /// An object so low that the band removed with the plane takes a third or more of
-  /// its height (a plate's rim and well, a hanger or a closed umbrella lying on the
+  /// its height (a dish's rim and well, a bent wire or a rolled-up canopy lying on the
   /// floor) gets back the band points that continue it: grid neighbours of its points, or
   /// of points so recovered, without a depth jump, standing more than attached_min_sigmas
   /// deviations of the floor's height noise above the plane. That noise is attached_noise

@@ -200,9 +200,9 @@ double floorNoiseScale(const Scan& scan, const std::vector<float>& ranges,
 
 /// True when the band removed with the plane takes a large share of the object's height:
 /// its top (the highest of `object`) stands less than kLowObjectBands times the band's
-/// height at its range above the plane. A plate, a hanger or a closed umbrella lying on
-/// the floor loses its rim, its hook's bend or its lower half to the band; a chair or a
-/// mug stands clear of it, its band-deep foot a sliver of its height.
+/// height at its range above the plane. A dish, a bent wire or a rolled-up canopy lying
+/// on the floor loses its rim, its bends or its lower half to the band; a seat on legs
+/// or a cup stands clear of it, its band-deep foot a sliver of its height.
 bool lowObject(const Scan& scan, const std::vector<float>& ranges, const SupportPlane& ground,
                const LowLevelOptions& options, const std::vector<int>& object) {
   double top = -1e300;
