@@ -73,14 +73,10 @@ bool joinedUnderBand(const SegmentedScan& scan, const PrimitivePart& p,
 }
 
 bool isWingSurface(const PrimitivePart& p) {
-  if (p.kind == PartKind::kPlate || isFlatStrip(p, kWingStripFlatness, kWingStripMinFill))
-    return true;
   // A strip the segmentation calls bent (a nacelle under it, a dihedral, a wingtip
   // curving up) is a wing's surface all the same when it is flat across: its bending
   // is then for wingObstacle's max_deformation to bound.
-  return p.kind == PartKind::kStick && p.deformed &&
-         p.extents(1) >= kWingStripFlatness * p.extents(2) &&
-         p.area >= kWingStripMinFill * p.extents(0) * p.extents(1);
+  return p.kind == PartKind::kPlate || isFlatAcross(p, kWingStripFlatness, kWingStripMinFill);
 }
 
 Eigen::Vector3d wingNormal(const PrimitivePart& p) {

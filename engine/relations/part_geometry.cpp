@@ -338,8 +338,11 @@ bool isFlatStrip(const PrimitivePart& part) {
 }
 
 bool isFlatStrip(const PrimitivePart& part, double min_ratio, double min_fill) {
-  return part.kind == PartKind::kStick && !part.deformed &&
-         part.extents(1) >= min_ratio * part.extents(2) &&
+  return !part.deformed && isFlatAcross(part, min_ratio, min_fill);
+}
+
+bool isFlatAcross(const PrimitivePart& part, double min_ratio, double min_fill) {
+  return part.kind == PartKind::kStick && part.extents(1) >= min_ratio * part.extents(2) &&
          part.area >= min_fill * part.extents(0) * part.extents(1);
 }
 

@@ -107,6 +107,9 @@ bool isFlatStrip(const PrimitivePart& part);
 /// isFlatStrip with other bounds: at least `min_ratio` times as wide as thick, at least
 /// `min_fill` of its rectangle filled (a tapered or swept wing fills less than a board).
 bool isFlatStrip(const PrimitivePart& part, double min_ratio, double min_fill);
+/// isFlatStrip's cross-section and fill, straight or bent: a stick flat across whatever
+/// the segmentation says of its bending.
+bool isFlatAcross(const PrimitivePart& part, double min_ratio, double min_fill);
 inline constexpr double kFlatStripRatio = 3.0;
 inline constexpr double kFlatStripMinFill = 0.5;
 
