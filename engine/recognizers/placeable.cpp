@@ -321,20 +321,17 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
       // The level piece continuing level into a plate beside it (a round seat the
       // segmentation cut across, its front a plate, its rear joined to the back) is one
       // surface with that plate: the two together are graded.
+      std::vector<int> ids = {p.id};
+      PartSetShape shape = sub.shape;
       const int joined = largerContinuation(scan, {p.id}, sub.shape);
       if (joined >= 0) {
         std::vector<int> points = sub.points;
         const PrimitivePart& q = scan.parts[joined];
         points.insert(points.end(), q.point_indices.begin(), q.point_indices.end());
-        const PartSetShape both = describePoints(scan, points, sub.area + q.area);
-        Hypothesis h = gradeSurface(call, {std::min(p.id, q.id), std::max(p.id, q.id)}, pat, rank,
-                                    prior, &both);
-        h.measurements["deformation"] = sub.deformation;
-        h.measurements["sub_surface_share"] = share;
-        out.push_back(std::move(h));
-        continue;
+        shape = describePoints(scan, points, sub.area + q.area);
+        ids = {std::min(p.id, q.id), std::max(p.id, q.id)};
       }
-      Hypothesis h = gradeSurface(call, {p.id}, pat, rank, prior, &sub.shape);
+      Hypothesis h = gradeSurface(call, ids, pat, rank, prior, &shape);
       h.measurements["deformation"] = sub.deformation;
       h.measurements["sub_surface_share"] = share;
       out.push_back(std::move(h));
