@@ -16,6 +16,12 @@
 // of its points along u: the points within max_attachment_gap of the attachment are its
 // contacts; the quarters of H at either end of u are its ends.
 //  - two_sided: both ends have contacts; one_sided: exactly one end has contacts.
+//  - An end of a two-sided candidate without contacts is attached out of sight (a loop
+//    seen across its grip hides its root behind it) when its point nearest the
+//    attachment lies within max_attachment_gap plus the grip's thickness of it, the path
+//    from there to the surface leaves the grip's axis sideways, and no sample of that path
+//    was seen free; the share of the path the sensor did not see lowers the grade by at
+//    most half (hidden_root).
 //  - The middle half of H must not lie on the attachment (fewer than half of its points
 //    are closer than kOnAttachment × max_attachment_gap), and H must be smaller than
 //    the attachment.
@@ -185,6 +191,66 @@ int findAttachment(const RecognizerCall& call, const PrimitivePart& h, double ga
   return best;
 }
 
+/// Samples along the path from a handle's end to the attachment's surface, every this
+/// many metres (a few per centimetre of a hidden root).
+constexpr double kRootPathStep = 0.002;
+
+/// A hidden root leaves the grip sideways: its path runs at least 45 deg off the grip's
+/// axis (cosine at most this); a path along the axis runs back through the handle itself
+/// (an arm standing out from the body), whose inside is never seen either.
+constexpr double kMaxRootAlongAxis = 0.7071;
+
+/// An end of a handle whose root may be hidden from the sensor.
+struct HiddenRoot {
+  bool hidden = false;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< the end's point nearest the surface
+  double unseen_fraction = 0;  ///< of the path's samples, those the sensor could not see
+  std::string why;             ///< when not hidden: what the scan shows instead
+};
+
+/// The end of `pts` (those `in_end` accepts; `d`: their distances to `att`) whose point
+/// nearest the attachment lies within `reach` (m) of it, with no sample of the straight
+/// path from that point to the surface (its ends' kRootPathStep excluded) seen free, and
+/// the path leaves the grip's axis `u` sideways (kMaxRootAlongAxis): the root may run
+/// there out of sight. Without a space oracle nothing is seen free.
+HiddenRoot hiddenRoot(const SegmentedScan& scan, const SpaceOracle* space, const Attachment& att,
+                      const std::vector<Eigen::Vector3d>& pts, const std::vector<double>& d,
+                      const std::function<bool(size_t)>& in_end, double reach,
+                      const Eigen::Vector3d& u) {
+  HiddenRoot out;
+  size_t best = pts.size();
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (in_end(i) && (best == pts.size() || d[i] < d[best])) best = i;
+  if (best == pts.size()) return out;
+  if (d[best] > reach) {
+    out.why = "the other end stands " + formatSi(d[best], Dimension::kLength) +
+              " off it (a hidden root reaches " + formatSi(reach, Dimension::kLength) + ")";
+    return out;
+  }
+  const Eigen::Vector3d q = pts[best];
+  const Eigen::Vector3d outward = att.outward(scan, q);
+  if (std::abs(outward.dot(u)) > kMaxRootAlongAxis) {
+    out.why = "the other end's way to it runs along the handle's axis, through the handle";
+    return out;
+  }
+  const Eigen::Vector3d foot = q - outward * d[best];
+  const int samples = static_cast<int>((q - foot).norm() / kRootPathStep) - 1;
+  int unseen = 0;
+  for (int k = 1; k <= samples; ++k) {
+    const Eigen::Vector3d s = q + (foot - q) * (static_cast<double>(k) / (samples + 1));
+    const SpaceState state = space ? space->query(s) : SpaceState::kUnknown;
+    if (state == SpaceState::kFree) {
+      out.why = "free space is seen between the other end and it";
+      return out;
+    }
+    unseen += state == SpaceState::kUnknown ? 1 : 0;
+  }
+  out.hidden = true;
+  out.point = q;
+  out.unseen_fraction = samples > 0 ? static_cast<double>(unseen) / samples : 0.0;
+  return out;
+}
+
 /// Grades candidate `h` (one part, or pieces fitted as one: `ids`, sorted).
 Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h,
                        const std::vector<int>& ids, const Attachment& att, const DesignPattern& pat,
@@ -226,10 +292,35 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h,
       mid_contacts += d[i] <= kOnAttachment * gap ? 1 : 0;
     }
   }
+  double thickness = h.thickness;
+  if (h.kind == PartKind::kPlate) {
+    const double centre_line =
+        std::max(h.extents(0), std::sqrt(std::max(h.elongation, 1.0) * h.area));
+    thickness = centre_line > 0 ? h.area / centre_line : h.extents(1);
+  }
   b.record("end_contacts", double((n1 > 0) + (n2 > 0)));
   if (!b.require(n1 > 0 || n2 > 0, "no end within max_attachment_gap of the attachment"))
     return b.finish();
-  if (two && !b.require(n1 > 0 && n2 > 0, "attached at one end only")) return b.finish();
+  // A loop seen across its grip, in front of what it is on, hides the root of an end
+  // behind that end: the end's seen face stands off the surface by up to the grip's
+  // thickness more than the gap, and no seen-free space separates it from the surface.
+  std::string one_end = "attached at one end only";
+  if (two && (n1 == 0) != (n2 == 0)) {
+    const bool low_end = n1 == 0;
+    const HiddenRoot root = hiddenRoot(
+        scan, call.space, att, pts, d,
+        [&](size_t i) { return low_end ? t[i] <= tmin + 0.25 * L : t[i] >= tmax - 0.25 * L; },
+        gap + thickness, u);
+    b.record("hidden_root", root.hidden ? 1.0 : 0.0);
+    if (root.hidden) {
+      (low_end ? c1 : c2) = root.point;
+      (low_end ? n1 : n2) = 1;
+      b.factor("hidden_root", 1.0 - 0.5 * root.unseen_fraction, "the root of an end is not seen");
+    } else if (!root.why.empty()) {
+      one_end += ": " + root.why;
+    }
+  }
+  if (two && !b.require(n1 > 0 && n2 > 0, one_end)) return b.finish();
   if (!two && !b.require(!(n1 > 0 && n2 > 0), "attached at both ends")) return b.finish();
   if (!b.require(mid == 0 || mid_contacts * 2 < mid, "its middle lies on the attachment"))
     return b.finish();
@@ -242,12 +333,6 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h,
       return b.finish();
   }
   const double offset = d[far];
-  double thickness = h.thickness;
-  if (h.kind == PartKind::kPlate) {
-    const double centre_line =
-        std::max(h.extents(0), std::sqrt(std::max(h.elongation, 1.0) * h.area));
-    thickness = centre_line > 0 ? h.area / centre_line : h.extents(1);
-  }
   double span = h.length;
   if (two) span = (c1 / n1 - c2 / n2).norm();
   b.measure("offset", offset, P.distribution("offset"));

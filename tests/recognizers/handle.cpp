@@ -5,11 +5,14 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "engine/parts/space_oracle.h"
 #include "engine/recognizers/cue_ids.h"
+#include "tests/recognizers/oracle_scene.h"
 #include "tests/recognizers/scene_builder.h"
 
 using Catch::Detail::Approx;
 using namespace fclass;
+using fclass::test::OracleScene;
 using fclass::test::SceneBuilder;
 
 namespace {
@@ -31,8 +34,9 @@ struct Fixture {
     one = test::pattern("one_sided", "one_sided", 0.3, {});
     patterns = {&two, &one};
   }
-  std::vector<Hypothesis> run(const SegmentedScan& scan, const CueSet& cues = {}) const {
-    RecognizerCall call{scan, params, patterns, cues};
+  std::vector<Hypothesis> run(const SegmentedScan& scan, const CueSet& cues = {},
+                              const SpaceOracle* space = nullptr) const {
+    RecognizerCall call{scan, params, patterns, cues, space};
     return handleImpl().propose(call);
   }
 };
@@ -105,9 +109,42 @@ TEST_CASE("handle: a loop the segmentation cut into three pieces is one handle")
   CHECK(find(hs, grip, "two_sided") == nullptr);
   const Hypothesis* arm = find(hs, top, "two_sided");
   REQUIRE(arm != nullptr);
-  CHECK(arm->rejection == "attached at one end only");
+  CHECK(arm->rejection ==
+        "attached at one end only: the other end's way to it runs along the handle's axis, "
+        "through the handle");
   // a chain must run from the body back to it: the top arm and the grip do not
   for (const Hypothesis& h : hs) CHECK(h.primitives != std::vector<int>{top, grip});
+}
+
+TEST_CASE("handle: an end whose root the view hides is attached, seen apart it is not") {
+  Fixture f;
+  // the finger space of this scene is never seen free: only the roots are tested here
+  test::setNumber(f.params, "min_free_fraction", 0.0);
+  SceneBuilder s;
+  s.cylinder({0, 0, 0}, 0.04, 0.1);
+  // a grip in front of the body (toward the sensor, -y) on an arm at the top; its lower
+  // end stands 2.1 cm off the surface (the 2 cm gap, plus up to the 8 mm thickness: a
+  // root may run behind it), 2.5 cm along +y, across the grip
+  const int h = s.polyline({{0, -0.04, 0.08}, {0, -0.065, 0.08}, {0, -0.065, 0.02}}, 0.008);
+  // a board in front of everything: the space between the end and the body is unseen
+  const OracleScene board(1.0);
+  const SpaceOracle behind(board.scan, board.sensor_to_object);
+  std::vector<Hypothesis> hs = f.run(s.scan, {}, &behind);
+  const Hypothesis* two = find(hs, h, "two_sided");
+  REQUIRE(two != nullptr);
+  INFO(two->rejection);
+  CHECK(two->accepted());
+  CHECK(two->measurements.at("hidden_root") == 1.0);
+  CHECK(two->grades.at("hidden_root") == Approx(0.5));
+  // seen through to a wall far behind: free space between the end and the body
+  const OracleScene wall(3.5);
+  const SpaceOracle through(wall.scan, wall.sensor_to_object);
+  hs = f.run(s.scan, {}, &through);
+  two = find(hs, h, "two_sided");
+  REQUIRE(two != nullptr);
+  CHECK(two->rejection ==
+        "attached at one end only: free space is seen between the other end and it");
+  CHECK(two->measurements.at("hidden_root") == 0.0);
 }
 
 TEST_CASE("handle: a loop whose opening is filled is rejected") {
@@ -168,7 +205,9 @@ TEST_CASE("handle: a bar attached at one end is a one-sided handle") {
   CHECK(one->grade == Approx(std::sqrt(0.3 / 0.7) * std::pow(0.5, 0.25)));
   const Hypothesis* two = find(hs, bar, "two_sided");
   REQUIRE(two != nullptr);
-  CHECK(two->rejection == "attached at one end only");
+  CHECK(two->rejection ==
+        "attached at one end only: the other end stands 0.076 m off it (a hidden root reaches "
+        "0.040 m)");
 }
 
 TEST_CASE("handle: a grip seen from one side keeps its own points out of the finger space") {
