@@ -48,8 +48,10 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 
 #include "engine/parts/part_fitting.h"
+#include "engine/parts/point_grid.h"
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/recognizer_common.h"
 #include "engine/relations/free_space.h"
@@ -108,6 +110,11 @@ constexpr size_t kMaxHandlePoints = 500;
 /// fraction of max_attachment_gap.
 constexpr double kOnAttachment = 0.25;
 
+/// Cells of the attachment's grid (max_attachment_gap wide) within which its nearest
+/// point is found exactly: contacts (one gap), hidden roots (a gap and a grip's
+/// thickness) and the offsets of small handles (a few centimetres).
+constexpr double kExactNearestCells = 4;
+
 struct Attachment {
   std::vector<int> parts;
   double area = 0;
@@ -116,6 +123,25 @@ struct Attachment {
   double radius = 0;
   /// m, the cylinder part's extent along `axis` (from `c`): it ends there.
   double axial_min = 0, axial_max = 0;
+  /// The parts' points, for exact nearest points (a strided sample of a large body
+  /// misses the small piece of it a handle's end stands on: a strap's foot).
+  std::shared_ptr<const PointGrid> grid;
+
+  /// The attachment's point nearest q: exact within kExactNearestCells grid cells of q
+  /// (where contacts and clearances are decided), the nearest of a strided sample beyond.
+  /// q itself when the parts have no points.
+  Eigen::Vector3d nearest(const SegmentedScan& scan, const Eigen::Vector3d& q) const {
+    const Eigen::Vector3d sampled = closestPointOfParts(scan, q, parts, 300);
+    if (!grid) return sampled;
+    double best = (sampled - q).squaredNorm();
+    int best_i = -1;
+    const double radius = std::min(std::sqrt(best), kExactNearestCells * grid->cell());
+    grid->forEachPointWithin(q, radius, [&](int i) {
+      const double d2 = (scan.points[i] - q).squaredNorm();
+      if (d2 < best || (d2 == best && (best_i < 0 || i < best_i))) best = d2, best_i = i;
+    });
+    return best_i >= 0 ? scan.points[best_i] : sampled;
+  }
 
   /// Signed distance of q to the attachment's surface (m; cylinder: positive outside;
   /// beyond the cylinder's ends the distance to its end disc — a handle continuing a
@@ -129,7 +155,7 @@ struct Attachment {
       if (beyond <= 0) return radial;
       return std::hypot(beyond, std::max(0.0, radial));
     }
-    return distanceToParts(scan, q, parts, 300);
+    return (nearest(scan, q) - q).norm();
   }
   /// Whether q lies past one of a cylinder's ends by more than half of `gap` (m), within
   /// its radius of the axis: on the end disc's side, not on the side surface.
@@ -153,9 +179,15 @@ struct Attachment {
   }
 };
 
-Attachment makeAttachment(const SegmentedScan& scan, const std::vector<int>& parts) {
+/// The attachment made of `parts`; its grid's cells are `cell` (m) wide.
+Attachment makeAttachment(const SegmentedScan& scan, const std::vector<int>& parts, double cell) {
   Attachment a;
   a.parts = parts;
+  std::vector<int> idx;
+  for (int id : parts)
+    idx.insert(idx.end(), scan.parts.at(id).point_indices.begin(),
+               scan.parts.at(id).point_indices.end());
+  if (!idx.empty() && cell > 0) a.grid = std::make_shared<PointGrid>(scan.points, idx, cell);
   double best = -1;
   for (int id : parts) {
     const PrimitivePart& p = scan.parts.at(id);
@@ -490,7 +522,7 @@ std::vector<Hypothesis> proposeHandle(const RecognizerCall& call) {
   const double gap = call.params.number("max_attachment_gap");
   const Cue* cue = call.cues.find(cues::kAttachment);
   std::vector<Hypothesis> out;
-  const Attachment cued = cue ? makeAttachment(scan, cue->parts) : Attachment{};
+  const Attachment cued = cue ? makeAttachment(scan, cue->parts, gap) : Attachment{};
   std::vector<std::vector<int>> joined;  // chains graded so far
   // A piece of a handle is no longer than the whole loop: its grip and the two offsets
   // out to it and back (the largest the class allows).
@@ -510,7 +542,7 @@ std::vector<Hypothesis> proposeHandle(const RecognizerCall& call) {
     if (!cue) {
       const int a = findAttachment(call, h, gap);
       if (a < 0) continue;  // nothing to be a handle of
-      att = makeAttachment(scan, {a});
+      att = makeAttachment(scan, {a}, gap);
     }
     grade(h, {h.id}, att);
     for (const std::vector<int>& ids : pieceChains(scan, h.id, att, max_piece, gap)) {

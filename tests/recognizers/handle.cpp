@@ -147,6 +147,40 @@ TEST_CASE("handle: an end whose root the view hides is attached, seen apart it i
   CHECK(two->measurements.at("hidden_root") == 0.0);
 }
 
+TEST_CASE("handle: a strap's ends on small feet of a large body are attached") {
+  Fixture f;
+  test::setDistribution(f.params, "offset",
+                        Distribution::trapezoid(0.03, 0.05, 0.4, 0.6, Dimension::kLength));
+  test::setDistribution(f.params, "grasp_length",
+                        Distribution::trapezoid(0.08, 0.12, 0.5, 0.7, Dimension::kLength));
+  SceneBuilder s;
+  // a bag's top, 0.3 m square, with the strap's two feet rising 3.5 cm from it: the
+  // feet are 18 of the body's 7414 points, listed after the top's (a strided sample of
+  // the body misses them)
+  std::vector<Eigen::Vector3d> body;
+  for (double x = -0.15; x <= 0.15 + 1e-9; x += 0.0035)
+    for (double y = -0.15; y <= 0.15 + 1e-9; y += 0.0035) body.push_back({x, y, 0.3});
+  for (double foot : {-0.08, 0.08})
+    for (double z = 0.303; z <= 0.335 + 1e-9; z += 0.004) body.push_back({foot, -0.006, z});
+  REQUIRE(body.size() == 7414);
+  const int top = s.cloud(body, PartKind::kPlate, 0.09, true);
+  // the strap: an arch from one foot's top to the other's, 9 cm high
+  std::vector<Eigen::Vector3d> arch;
+  for (int k = 0; k <= 12; ++k) {
+    const double a = M_PI * k / 12;
+    arch.push_back({-0.08 * std::cos(a), 0, 0.338 + 0.09 * std::sin(a)});
+  }
+  const int strap = s.polyline(arch, 0.012);
+  s.relate(top, strap, Connection::kConnected);
+  const std::vector<Hypothesis> hs = f.run(s.scan);
+  const Hypothesis* two = find(hs, strap, "two_sided");
+  REQUIRE(two != nullptr);
+  INFO(two->rejection);
+  CHECK(two->accepted());
+  CHECK(two->measurements.at("end_contacts") == 2);
+  CHECK(two->measurements.at("grasp_length") == Approx(0.16).margin(0.01));
+}
+
 TEST_CASE("handle: a loop whose opening is filled is rejected") {
   Fixture f;
   SceneBuilder s;
