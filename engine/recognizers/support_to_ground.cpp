@@ -17,7 +17,9 @@
 //    kMaxLegCandidates legs, the closest tops first; at most kMaxCombinations subsets per
 //    surface) whose lower ends are pairwise apart by at least max(2 cm, 2 × the thicker
 //    leg's thickness). With max_hidden H, also (N − h)-subsets for h = 1..H, the h legs
-//    the sensor could not see standing where the seen ones predict (hiddenLegPositions):
+//    the sensor could not see standing where the seen ones predict (hiddenLegPositions),
+//    only when the candidates stand on fewer than N distinct spots (else a hidden leg
+//    would stand in for a seen one):
 //    each such place must lie under the surface, and the column a leg there would fill
 //    must not have been seen free by the space oracle (at most max_seen_free_fraction of
 //    it, and at most kHiddenFootMaxFree of its foot) — a seat whose missing leg's place
@@ -447,6 +449,27 @@ double footTop(double z0, double z1) {
   return std::min(z1, z0 + std::max(kHiddenFootHeight, (z1 - z0) / 4));
 }
 
+/// Whether two legs whose lower ends stand at `a` and `b` (xy, m) with thicknesses `ta`
+/// and `tb` (m) stand on one spot: closer than max(2 cm, twice the thicker one's
+/// thickness) — two faces or pieces of one leg, not two legs.
+bool onSameSpot(const Eigen::Vector2d& a, double ta, const Eigen::Vector2d& b, double tb) {
+  return (a - b).norm() < std::max(0.02, 2 * std::max(ta, tb));
+}
+
+/// The number of distinct spots the legs `cand` stand on (onSameSpot), counted greedily
+/// in their order.
+int distinctSpots(const std::vector<Candidate>& cand) {
+  std::vector<const LegShape*> kept;
+  for (const Candidate& c : cand) {
+    bool same = false;
+    for (const LegShape* k : kept)
+      same |=
+          onSameSpot(c.leg.bottom.head<2>(), c.leg.thickness, k->bottom.head<2>(), k->thickness);
+    if (!same) kept.push_back(&c.leg);
+  }
+  return static_cast<int>(kept.size());
+}
+
 /// One legs hypothesis: the `chosen` seen legs plus `hidden` legs the sensor could not
 /// see (their places predicted by hiddenLegPositions must be under the surface, apart
 /// from the other legs, and not seen empty by the space oracle).
@@ -596,12 +619,10 @@ Hypothesis gradeLegs(const RecognizerCall& call, const Surface& s,
   // Distinct legs: lower ends apart.
   for (size_t i = 0; i < feet.size() && b.ok(); ++i)
     for (size_t j = i + 1; j < feet.size(); ++j) {
-      const double apart = (feet[i] - feet[j]).norm();
-      const double need = std::max(0.02, 2 * std::max(thick[i], thick[j]));
       const auto name = [&](size_t k) {
         return k < chosen.size() ? std::to_string(chosen[k].part) : std::string("hidden");
       };
-      if (!b.require(apart >= need,
+      if (!b.require(!onSameSpot(feet[i], thick[i], feet[j], thick[j]),
                      "legs " + name(i) + " and " + name(j) + " stand on the same spot"))
         break;
     }
@@ -620,9 +641,14 @@ void proposeLegs(const RecognizerCall& call, const std::vector<Surface>& surfs,
     const int max_hidden = std::min(int(pat.params.number("max_hidden")), count - 2);
     for (const Surface& s : surfs) {
       const std::vector<Candidate> cand = legsReaching(call, s, legs);
+      const int spots = distinctSpots(cand);
       for (int hidden = 0; hidden <= std::max(0, max_hidden); ++hidden) {
         const int seen = count - hidden;
         if (int(cand.size()) < seen) continue;
+        // A leg is inferred hidden only where the seen ones are too few: with legs seen on
+        // as many spots as the pattern has, a hidden leg would stand in for one the scan
+        // shows (pieces and faces of one leg stand on one spot).
+        if (hidden > 0 && spots >= count) continue;
         std::vector<int> pick(seen);
         for (int i = 0; i < seen; ++i) pick[i] = i;
         int combos = 0;
@@ -1167,7 +1193,8 @@ std::vector<Hypothesis> proposeSupportToGround(const RecognizerCall& call) {
 
 /// s = sticks whose lower end is within ground_gap (and, with a supported_surface cue,
 /// whose top is within max_top_gap + 5 cm of the surface's height); n_h = Σ over legs
-/// patterns of C(min(s, kMaxLegCandidates), N) + s (leg_with_base) + blobs (blob) + the
+/// patterns of C(min(s, kMaxLegCandidates), N) (and, when that minimum is below N, of
+/// C(·, N − h) for the h hidden legs allowed) + s (leg_with_base) + blobs (blob) + the
 /// surfaces with a connected part (body: one per surface; the cue's, or every plate).
 double estimateSupportToGround(const RecognizerCall& call) {
   const Cue* surface = call.cues.find(cues::kSupportedSurface);
@@ -1200,7 +1227,8 @@ double estimateSupportToGround(const RecognizerCall& call) {
     if (p->realization == "legs") {
       const int count = int(p->params.number("count"));
       const int max_hidden = std::min(int(p->params.number("max_hidden")), count - 2);
-      for (int hidden = 0; hidden <= std::max(0, max_hidden); ++hidden)
+      // hidden legs only where fewer are seen (the proposal counts distinct spots)
+      for (int hidden = 0; hidden <= (m < count ? std::max(0, max_hidden) : 0); ++hidden)
         n += choose(m, count - hidden);
     }
     if (p->realization == "leg_with_base") n += s;

@@ -409,6 +409,35 @@ TEST_CASE("support_to_ground: legs the sensor could not see, and a leg's place s
         "space (at most 30%)");
 }
 
+TEST_CASE("support_to_ground: a hidden leg stands in for no seen one, faces of a leg are one") {
+  Fixture f;
+  f.allowTwoHiddenOfFour();
+  const OracleScene hidden(1.0);  // everything behind a board: every place unseen
+  const SpaceOracle behind(hidden.scan, hidden.sensor_to_object);
+  int seat = -1;
+  SceneBuilder s = seatSeenFromFront(&seat);
+  const std::vector<int> legs = fourLegsUnder(s, seat, 0.44);
+  // four legs seen on four spots: only the set of all four, no hidden leg beside some
+  std::vector<Hypothesis> hs = f.run(s.scan, surfaceCue(seat, 0.45), &behind);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs.front().accepted());
+  CHECK(hs.front().primitives == legs);
+  CHECK(hs.front().measurements.at("hidden_legs") == 0);
+  CHECK(f.count(s.scan, surfaceCue(seat, 0.45)) == 1);
+  // the two front legs, the left one seen as two faces 1.5 cm apart (one spot: closer
+  // than twice its thickness): two spots, so the rear two may be hidden
+  SceneBuilder t = seatSeenFromFront(&seat);
+  const int face_a = t.stick({-0.18, -0.17, 0}, {-0.18, -0.17, 0.44}, 0.03);
+  const int face_b = t.stick({-0.165, -0.17, 0}, {-0.165, -0.17, 0.44}, 0.03);
+  const int right = t.stick({0.17, -0.17, 0}, {0.17, -0.17, 0.44}, 0.03);
+  hs = f.run(t.scan, surfaceCue(seat, 0.45), &behind);
+  const Hypothesis* two = best(hs, "four_legs");
+  REQUIRE(two != nullptr);
+  CHECK(two->measurements.at("hidden_legs") == 2);
+  CHECK((two->primitives == std::vector<int>{face_a, right} ||
+         two->primitives == std::vector<int>{face_b, right}));
+}
+
 TEST_CASE("support_to_ground: a hidden leg's place seen empty only at the floor has no leg") {
   Fixture f;
   f.allowTwoHiddenOfFour();

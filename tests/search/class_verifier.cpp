@@ -116,11 +116,12 @@ TEST_CASE("clutter sticks on the floor do not change the verdict, and the reposi
   const fclass::RecognizerWork& legs = r.stats.recognizers.at("support_to_ground");
   CHECK(legs.calls == 1);
   // the estimate counts, under every pattern, the sets of the four legs the seat's cue
-  // leaves (the clutter lies far below the seat) and the body below the seat: 26, as
-  // many as proposed, two stable: the four legs, and the body of the front legs and the
-  // rear ones seen behind the seat
-  CHECK(legs.estimated_hypotheses == 26);
-  CHECK(legs.hypotheses == 26);
+  // leaves (the clutter lies far below the seat) and the body below the seat: 10 (four
+  // legs 1, three legs 4, a leg with a base 4, the body 1; with four legs seen no set
+  // takes a hidden one), as many as proposed, two stable: the four legs, and the body of
+  // the front legs and the rear ones seen behind the seat
+  CHECK(legs.estimated_hypotheses == 10);
+  CHECK(legs.hypotheses == 10);
   CHECK(legs.accepted == 2);
   CHECK(legs.estimated_work == 3);
 }
