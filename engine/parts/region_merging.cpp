@@ -49,6 +49,18 @@ bool MergeOptions::IsValid(std::string* why) const {
   if (!(faces_angle_deg > 0 && faces_angle_deg < 90))
     return fail("merge.faces_angle_deg = " + std::to_string(faces_angle_deg) +
                 " must be in (0, 90)");
+  if (!(appendage_width_ratio > 1))
+    return fail("merge.appendage_width_ratio = " + std::to_string(appendage_width_ratio) +
+                " must be > 1");
+  if (!(appendage_max_contact > 0))
+    return fail("merge.appendage_max_contact = " + std::to_string(appendage_max_contact) +
+                " must be > 0");
+  if (!(appendage_min_fill >= 0))
+    return fail("merge.appendage_min_fill = " + std::to_string(appendage_min_fill) +
+                " must be >= 0");
+  if (!(boundary_points_per_pixel > 0))
+    return fail("merge.boundary_points_per_pixel = " + std::to_string(boundary_points_per_pixel) +
+                " must be > 0");
   if (!(stick_corner_deg > 0 && stick_corner_deg < 90))
     return fail("merge.stick_corner_deg = " + std::to_string(stick_corner_deg) +
                 " must be in (0, 90)");
@@ -250,6 +262,18 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     if (!shape[g]) shape[g] = shapeOf(points, pts[g]);
     return *shape[g];
   };
+  // Per group: the area its points cover over its principal rectangle's (cached until it
+  // merges). A strided sample covers the surface its points do: its area is not scaled.
+  std::vector<std::optional<double>> fill(n);
+  auto fillOfGroup = [&](int g) {
+    if (!fill[g]) {
+      const std::vector<int> sub = stridedSample(pts[g], 2000);
+      const PrincipalBox box = principalBox(points, sub);
+      const double rect = box.extents(0) * box.extents(1);
+      fill[g] = rect > 0 ? measureShape(points, sub, Eigen::Vector3d::Zero()).area / rect : 1.0;
+    }
+    return *fill[g];
+  };
   // The union's shape, measured at most once per candidate (both tests below use it).
   auto unionShape = [&](const std::vector<int>& u,
                         std::optional<SurfaceShape>& slot) -> const SurfaceShape& {
@@ -346,6 +370,23 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
       return true;
     return unionShape(u, union_shape).elongation < o.tube_elongation;
   };
+  // A stick standing out of a much wider surface (itself no stick), touching it with its ends
+  // (appendage_width_ratio, appendage_max_contact): pixel lengths from point counts, the
+  // stick's length being sqrt(elongation · points) pixels, the boundary's its
+  // boundary_length over boundary_points_per_pixel.
+  auto standsOut = [&](int ga, int gb, int boundary) {
+    if (pts[ga].size() < 8 || pts[gb].size() < 8) return false;
+    const bool a_thin = shapeOfGroup(ga).thickness <= shapeOfGroup(gb).thickness;
+    const int thin = a_thin ? ga : gb, wide = a_thin ? gb : ga;
+    const SurfaceShape& st = shapeOfGroup(thin);
+    const SurfaceShape& sw = shapeOfGroup(wide);
+    if (st.elongation < o.tube_elongation || sw.elongation >= o.tube_elongation ||
+        sw.thickness < o.appendage_width_ratio * st.thickness ||
+        fillOfGroup(wide) < o.appendage_min_fill)
+      return false;
+    const double length_px = std::sqrt(st.elongation * static_cast<double>(pts[thin].size()));
+    return boundary < o.appendage_max_contact * length_px * o.boundary_points_per_pixel;
+  };
   // Cache of evaluated candidate unions: cost (< 0: rejected) and, when a test measured it, its
   // shape (kept as the merged group's shape). A union that fails the smooth test keeps its
   // bent-stick tests pending: their cost is always above 1, the most a smooth union costs, so they
@@ -391,7 +432,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     const double h = levelHeight(face);
     return std::isfinite(h) && lowestOf(hanging) < h - o.hanging_drop;
   };
-  auto evaluate = [&](int ga, int gb) -> Candidate& {
+  auto evaluate = [&](int ga, int gb, int boundary) -> Candidate& {
     auto it = cache.find({ga, gb});
     if (it != cache.end()) return it->second;
     if (hangsBelow(ga, gb) || hangsBelow(gb, ga)) return cache[{ga, gb}] = Candidate{};
@@ -404,7 +445,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     if (twoSided(s, points, normals, u, o)) {  // a wall's two sides, or a tube bent round
       c.tube_pending = true;
       c.junction_deg = o.tube_two_sided_junction_deg;
-    } else if (s.rms > allowed || twoSticks(ga, gb, u, c.shape)) {
+    } else if (s.rms > allowed || twoSticks(ga, gb, u, c.shape) || standsOut(ga, gb, boundary)) {
       c.tube_pending = true;
       c.junction_deg = o.tube_junction_deg;
     }
@@ -426,8 +467,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
       best_a = best_b = -1;
       best_cost = INFINITY;
       for (const auto& [key, len] : adj) {
-        (void)len;
-        Candidate& c = evaluate(key.first, key.second);
+        Candidate& c = evaluate(key.first, key.second, len);
         if (run_pending) runTubeTests(key.first, key.second, c);
         if (!c.tube_pending && c.cost >= 0 && c.cost < best_cost) {
           best_cost = c.cost;
@@ -449,6 +489,7 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
     own_sq[best_a] += own_sq[best_b];
     shape[best_a] = best_shape;  // measured on the same sorted points, or unknown
     axis[best_a].reset();
+    fill[best_a].reset();
     level_height[best_a].reset();
     lowest_z[best_a].reset();
     for (auto it = cache.begin(); it != cache.end();) {

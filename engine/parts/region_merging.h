@@ -9,7 +9,8 @@
 // stick: elongated, of the thickness of both pieces, which meet at a shallow angle (a
 // handle that region growing cut at its crease-like rim) or two faces of one stick side
 // by side (a square-section leg seen across its edge). Occluded and disconnected
-// edges are never merged across, nor a level face and what hangs below it.
+// edges are never merged across, nor a level face and what hangs below it, nor, as one
+// smooth surface, a stick and a wide surface it stands out of (a strap on a bag).
 #pragma once
 
 #include <Eigen/Core>
@@ -78,6 +79,24 @@ struct MergeOptions {
   /// flush with a seat's rim strip, or two legs whose faces are coplanar within the
   /// noise, are two parts.
   double stick_corner_deg = 40;
+  /// A stick standing out of a surface (a strap or a handle on a bag's or a cup's body,
+  /// a leg or a post under or over a board: 1-5 cm thick on bodies and boards 8-50 cm
+  /// across) merges with it only as one bent stick, never as one smooth surface: the
+  /// stick is `tube_elongation` elongated; the surface is not, fills at least
+  /// `appendage_min_fill` of its principal rectangle (a board or a body 0.7-0.9; a
+  /// star's hub and arms, an H or a frame of sticks 0.2-0.4: sticks among sticks) and is
+  /// at least `appendage_width_ratio` times as thick (area / length); and they share a
+  /// boundary shorter than
+  /// `appendage_max_contact` of the stick's length (it touches with its ends; a strip
+  /// of a face cut off along a crease lies along it). A rounded body's loose fit hides
+  /// the small stick's points among its own, which no union rms shows.
+  double appendage_width_ratio = 3.0;
+  double appendage_max_contact = 0.5;
+  double appendage_min_fill = 0.5;
+  /// Points a RegionLink's boundary_length counts per pixel of the boundary: those of
+  /// both regions within the region graph's window of it (segmentScan sets 2 ×
+  /// LowLevelOptions::graph_window).
+  double boundary_points_per_pixel = 4.0;
   /// A level face never merges with a group hanging below it (a seat moulded into its
   /// legs, a top rounding into its apron, a cushion into the front of its base): a group is
   /// level when at least `level_fraction` of its normals lie within `level_angle_deg`

@@ -190,7 +190,9 @@ SegmentedScan segmentScan(const Scan& scan, const SegmentOptions& options) {
   std::vector<std::vector<int>> kept(nr);
   for (int r = 0; r < nr; ++r)
     if (o.clutter_parts || region_cluster[r] == 0) kept[r] = regions[r];
-  std::vector<std::vector<int>> groups = mergeRegions(s.points, normals, kept, links, o.merge);
+  MergeOptions merge = o.merge;
+  merge.boundary_points_per_pixel = 2.0 * std::max(1, o.lowlevel.graph_window);
+  std::vector<std::vector<int>> groups = mergeRegions(s.points, normals, kept, links, merge);
   groups.erase(std::remove_if(groups.begin(), groups.end(),
                               [&](const std::vector<int>& g) {
                                 size_t n = 0;

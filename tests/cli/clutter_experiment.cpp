@@ -25,13 +25,12 @@ TEST_CASE("the clutter experiment prints a row per step, the fits and the order 
   // "chair" runs its three descriptions: the seats for several sitters (sofa and bench)
   // cost one expansion and one recognizer call each.
   // Clutter sticks that are flat strips or bent are surface candidates too (more
-  // hypotheses); with four legs seen no legs hypothesis takes a hidden one. At 20 both
-  // chairs are accepted without their backs, whose mappings fail, after 4 and 1 more
-  // expansions.
-  CHECK(r.out.find("\n0 | 2/2 / 2/2 | 5.5 | 6 / 6 | 5 / 5 | 23 / 23 | ") != std::string::npos);
-  CHECK(r.out.find("\n3 | 2/2 / 2/2 | 8 | 6 / 6 | 5 / 5 | 29.5 / 29.5 | ") != std::string::npos);
-  CHECK(r.out.find("\n20 | 2/2 / 2/2 | 23 | 8.5 / 8.5 | 5 / 5 | 48.5 / 48.5 | ") !=
-        std::string::npos);
+  // hypotheses); with four legs seen no legs hypothesis takes a hidden one. A rear leg
+  // continuing the back's post is a part of its own. At 20 one chair is accepted without
+  // its back, whose mappings fail, after 4 more expansions.
+  CHECK(r.out.find("\n0 | 2/2 / 2/2 | 6 | 6 / 6 | 5 / 5 | 25 / 25 | ") != std::string::npos);
+  CHECK(r.out.find("\n3 | 2/2 / 2/2 | 9 | 6 / 6 | 5 / 5 | 33.5 / 33.5 | ") != std::string::npos);
+  CHECK(r.out.find("\n20 | 2/2 / 2/2 | 24 | 8 / 8 | 5 / 5 | 50.5 / 50.5 | ") != std::string::npos);
   CHECK(r.out.find("\nexpansions (probabilistic) | ") != std::string::npos);
   CHECK(r.out.find("\nat 20+ sticks, arbitrary / probabilistic: expansions ") != std::string::npos);
   CHECK(fs::exists(d / "20" / "chair_four_legs_001.pcd"));

@@ -221,6 +221,10 @@ TEST_CASE("merge options outside their ranges are named") {
   o.hanging_drop = 0;
   CHECK_FALSE(o.IsValid(&why));
   CHECK(why == "merge.hanging_drop = 0.000000 must be > 0 m");
+  o = MergeOptions{};
+  o.appendage_width_ratio = 1;
+  CHECK_FALSE(o.IsValid(&why));
+  CHECK(why == "merge.appendage_width_ratio = 1.000000 must be > 1");
   CHECK(MergeOptions{}.IsValid(&why));
 }
 
@@ -280,4 +284,46 @@ TEST_CASE("a level face and what bends down from it stay two parts, what rises a
   // A vessel's bottom and its wall rising 0.3 m: one part.
   const Scene vessel = capAndArc(false, 0.3);
   CHECK(mergeRegions(vessel.points, vessel.normals, vessel.regions, links).size() == 1);
+}
+
+TEST_CASE("a stick standing out of a wide surface stays apart, a strip along its edge merges") {
+  // A board 0.3 m square and, in its plane, a strip 16 mm wide and 12 cm long: out from
+  // the middle of one edge (touching with its end: a handle's tab), or along a whole
+  // edge (a strip of the board's face the region growing cut off). One plane fits both
+  // unions; only the contact tells them apart.
+  const auto grid = [](double x0, double x1, double y0, double y1) {
+    std::vector<Eigen::Vector3d> p;
+    for (double x = x0; x <= x1 + 1e-9; x += 0.004)
+      for (double y = y0; y <= y1 + 1e-9; y += 0.004) p.push_back({x, y, 0});
+    return p;
+  };
+  const auto up = [](size_t n) {
+    return std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::UnitZ());
+  };
+  const std::vector<Eigen::Vector3d> board = grid(0, 0.3, 0, 0.3);
+  Scene tab;
+  tab.add(board, up(board.size()));
+  const std::vector<Eigen::Vector3d> out = grid(0.304, 0.424, 0.144, 0.16);
+  tab.add(out, up(out.size()));
+  // boundary_length counts the points of both regions within the graph's window (2 px)
+  // of the boundary: 5 points across the strip's end, 4 rows
+  const std::vector<RegionLink> end_link = {{0, 1, Connection::kConnected, 20, -1}};
+  CHECK(mergeRegions(tab.points, tab.normals, tab.regions, end_link).size() == 2);
+  // with appendage_width_ratio above the board's width over the strip's the rule is off:
+  // one plane joins them
+  MergeOptions o;
+  o.appendage_width_ratio = 1000;
+  CHECK(mergeRegions(tab.points, tab.normals, tab.regions, end_link, o).size() == 1);
+  // nor is it when the surface must fill more of its rectangle than the board's 1.0 (a
+  // star's hub and arms, sticks among sticks, fill far less than half)
+  o = MergeOptions{};
+  o.appendage_min_fill = 1.1;
+  CHECK(mergeRegions(tab.points, tab.normals, tab.regions, end_link, o).size() == 1);
+  Scene edge;
+  edge.add(board, up(board.size()));
+  const std::vector<Eigen::Vector3d> along = grid(0, 0.3, 0.304, 0.32);
+  edge.add(along, up(along.size()));
+  // 76 points along the edge, 4 rows
+  const std::vector<RegionLink> side_link = {{0, 1, Connection::kConnected, 304, -1}};
+  CHECK(mergeRegions(edge.points, edge.normals, edge.regions, side_link).size() == 1);
 }
