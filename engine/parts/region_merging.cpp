@@ -376,16 +376,18 @@ std::vector<std::vector<int>> mergeRegions(const std::vector<Eigen::Vector3d>& p
   // boundary_length over boundary_points_per_pixel.
   auto standsOut = [&](int ga, int gb, int boundary) {
     if (pts[ga].size() < 8 || pts[gb].size() < 8) return false;
-    const bool a_thin = shapeOfGroup(ga).thickness <= shapeOfGroup(gb).thickness;
+    // The stick has the fewer points (it is thinner and no longer than what it stands
+    // out of); its tests are the cheap ones and run first.
+    const bool a_thin = pts[ga].size() <= pts[gb].size();
     const int thin = a_thin ? ga : gb, wide = a_thin ? gb : ga;
     const SurfaceShape& st = shapeOfGroup(thin);
-    const SurfaceShape& sw = shapeOfGroup(wide);
-    if (st.elongation < o.tube_elongation || sw.elongation >= o.tube_elongation ||
-        sw.thickness < o.appendage_width_ratio * st.thickness ||
-        fillOfGroup(wide) < o.appendage_min_fill)
-      return false;
+    if (st.elongation < o.tube_elongation) return false;
     const double length_px = std::sqrt(st.elongation * static_cast<double>(pts[thin].size()));
-    return boundary < o.appendage_max_contact * length_px * o.boundary_points_per_pixel;
+    if (boundary >= o.appendage_max_contact * length_px * o.boundary_points_per_pixel) return false;
+    const SurfaceShape& sw = shapeOfGroup(wide);
+    return sw.elongation < o.tube_elongation &&
+           sw.thickness >= o.appendage_width_ratio * st.thickness &&
+           fillOfGroup(wide) >= o.appendage_min_fill;
   };
   // Cache of evaluated candidate unions: cost (< 0: rejected) and, when a test measured it, its
   // shape (kept as the merged group's shape). A union that fails the smooth test keeps its
