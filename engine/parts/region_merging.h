@@ -86,10 +86,10 @@ struct MergeOptions {
   /// `appendage_min_fill` of its principal rectangle (a board or a body 0.7-0.9; a
   /// star's hub and arms, an H or a frame of sticks 0.2-0.4: sticks among sticks) and is
   /// at least `appendage_width_ratio` times as thick (area / length); and they share a
-  /// boundary shorter than
-  /// `appendage_max_contact` of the stick's length (it touches with its ends; a strip
-  /// of a face cut off along a crease lies along it). A rounded body's loose fit hides
-  /// the small stick's points among its own, which no union rms shows.
+  /// boundary shorter than `appendage_max_contact` of the stick's length (it touches
+  /// with its ends; a strip of a face cut off along a crease lies along it). The stick is
+  /// the group with fewer points. A rounded body's loose fit hides the small stick's
+  /// points among its own, which no union rms shows.
   double appendage_width_ratio = 3.0;
   double appendage_max_contact = 0.5;
   double appendage_min_fill = 0.5;
