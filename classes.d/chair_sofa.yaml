@@ -40,7 +40,7 @@ parts:
   back_support:
     recognizer: placeable
     p_given_not_class: 0.3
-    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks, bent_frame]
+    design_patterns: [single_plate, side_by_side_plates, side_by_side_sticks, bent_frame, cushion_rows]
     params:
       # Along the seat: as long as the seat or longer (arms and corners).
       length: {trapezoid: [0.6, 0.8, 2.8, 3.4], units: m}

@@ -24,8 +24,18 @@ patterns:
     prior: 0.04
   side_by_side_sticks:
     realization: side_by_side
-    prior: 0.05
+    prior: 0.03
     params:
       members: sticks
       min_members: 3
+      max_gap: {value: 2, units: cm}
+  # An upholstered back in rows: a back cushion and the roll above it, each seen as a
+  # wide strip along the seat (sofas, settees). Two rows make a surface where slats need
+  # three: the members are as wide as the surface is tall over two, not slats.
+  cushion_rows:
+    realization: side_by_side
+    prior: 0.02
+    params:
+      members: sticks
+      min_members: 2
       max_gap: {value: 2, units: cm}
