@@ -60,6 +60,11 @@ parts:
       # Sofa feet are 2-8 cm thick; bench legs and end panels up to 12 cm.
       leg_thickness: {uniform: [0.008, 0.12], units: m}
       min_support_fraction: 0.2
+      # A bench or settee on two panel ends stands on their width, inset 0.1-0.3 m from
+      # its ends and narrower than its seat (catalogue benches: 1.2-2 m seats on panels
+      # 0.3-0.4 m deep): the panels' footprint holds a third to a half of the seat, and
+      # the far panel is often unseen. As table.yaml's panel ends.
+      min_panel_footprint_fraction: 0.25
 relations:
   - {relation: perpendicular, parts: [seat, back_support], params: {tolerance: {value: 25, units: deg}},
      p_given_class: 0.95, p_given_not_class: 0.3}
