@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "engine/parts/quadric_fit.h"
 #include "engine/relations/part_geometry.h"
 #include "engine/relations/stability.h"
 
@@ -39,25 +40,34 @@ namespace {
 /// many times its largest extent (a dome seen from the side: about 0.7-1).
 constexpr double kMaxRoundRadiusRatio = 2.0;
 
-/// The centre the support must hold: the supported parts' centroid — or, for one part
-/// fitted by a sphere or by a cone or cylinder whose axis is within 30 deg of up, the
-/// point of its fitted axis (xy, m) when the radius is at most kMaxRoundRadiusRatio of
-/// the part's size and the axis lies over the part's outline (within a quarter of the
-/// fitted radius). One view sees mostly the near side of a dome or a
-/// drum, so its points crowd toward the sensor; its axis stays where the surface's
-/// centre is.
+/// The centre the support must hold: the supported parts' centroid — or, when they are
+/// fitted by a sphere or by a cone or cylinder whose axis is within 30 deg of up (one
+/// part: its own fit; several, such as a canopy's panels: a fit to all their points), the
+/// point of the fitted axis (xy, m) when the radius is at most kMaxRoundRadiusRatio of
+/// the parts' size and the axis lies over their outline (within a quarter of the fitted
+/// radius). One view sees mostly the near side of a dome or a drum, so its points crowd
+/// toward the sensor; its axis stays where the surface's centre is.
 Eigen::Vector2d heldCentre(const SegmentedScan& scan, const std::vector<int>& supported,
                            const PartSetShape& held) {
-  if (supported.size() != 1) return held.centroid.head<2>();
-  const QuadricFit& q = scan.parts.at(supported.front()).quadric;
+  if (supported.empty()) return held.centroid.head<2>();
+  QuadricFit q;
+  double size = 0;
+  if (supported.size() == 1) {
+    q = scan.parts.at(supported.front()).quadric;
+    size = scan.parts.at(supported.front()).extents(0);
+  } else {
+    std::vector<Eigen::Vector3d> pts;
+    for (int id : supported)
+      for (int i : scan.parts.at(id).point_indices) pts.push_back(scan.points[i]);
+    q = fitBestQuadric(pts);
+    size = held.extents(0);
+  }
   const bool round = q.type == QuadricType::kSphere ||
                      ((q.type == QuadricType::kCone || q.type == QuadricType::kCylinder) &&
                       std::abs(q.axis.normalized().z()) >= std::cos(M_PI / 6));
   // A dome or a drum is about as wide as its radius; a nearly flat plate's huge fitted
   // sphere (up to 8 extents, quadric_fit.h) says nothing about where its centre is.
-  const PrimitivePart& part = scan.parts.at(supported.front());
-  if (!round || !(q.radius <= kMaxRoundRadiusRatio * part.extents(0)))
-    return held.centroid.head<2>();
+  if (!round || !(q.radius <= kMaxRoundRadiusRatio * size)) return held.centroid.head<2>();
   const Eigen::Vector2d axis = q.center.head<2>();
   // The seen outline of a dome seen from the side ends about at its apex: a quarter of
   // the radius beyond it is still over the part.

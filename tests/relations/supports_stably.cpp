@@ -111,3 +111,31 @@ TEST_CASE("supports_stably: a dome seen from one side is held at its fitted axis
   CHECK_FALSE(r.holds);
   CHECK(r.reason == "the single connection is 0.200 m from the supported centre (at most 0.100 m)");
 }
+
+TEST_CASE(
+    "supports_stably: a dome the segmentation split is held at the axis fitted to all of it") {
+  test::SceneBuilder s;
+  // the near half of a dome's cap (sphere of radius 0.5 m about (0, 0, 0.4), above
+  // z = 0.8), cut at x = 0 into two parts: their points' centroid lies 0.13 m toward the
+  // sensor from the apex
+  std::vector<Eigen::Vector3d> left, right;
+  for (double x = -0.3; x <= 0.3; x += 0.01)
+    for (double y = -0.3; y <= 0.0; y += 0.01) {
+      const double r2 = x * x + y * y;
+      if (r2 > 0.09) continue;
+      const Eigen::Vector3d p(x, y, 0.4 + std::sqrt(0.25 - r2));
+      (x < 0 ? left : right).push_back(p);
+    }
+  const int a = s.cloud(left, PartKind::kPlate, 0.07, true);
+  const int b = s.cloud(right, PartKind::kPlate, 0.07, true);
+  const int shaft = s.stick({0, 0, 0.1}, {0, 0, 0.9}, 0.02);
+  ParamSet params = ParamSet::defaults(supportsStablySpec().params);
+  test::setNumber(params, "min_support_fraction", 0.0);
+  test::setNumber(params, "max_centre_offset", 0.1);
+  const RelationImpl impl = supportsStablyImpl();
+  CHECK(impl.evaluate({s.scan, params, {{shaft}, {a, b}}}).holds);
+  // one half alone, without a fit of its own: its centroid, 0.17 m off
+  const RelationResult half = impl.evaluate({s.scan, params, {{shaft}, {a}}});
+  CHECK_FALSE(half.holds);
+  CHECK(half.reason.rfind("the single connection is 0.1", 0) == 0);
+}
