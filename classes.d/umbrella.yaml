@@ -20,7 +20,8 @@ parts:
       max_deformation: 0.1
   canopy:
     recognizer: placeable
-    design_patterns: [single_plate]
+    # panels: the gores of a canopy the segmentation split at its ribs.
+    design_patterns: [single_plate, panels]
     params:
       area: {trapezoid: [0.15, 0.25, 8.0, 12.0], units: m2}  # visible: about half the canopy
       height_above_ground: {trapezoid: [0.5, 0.8, 2.5, 3.0], units: m}

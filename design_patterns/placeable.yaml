@@ -14,7 +14,7 @@ patterns:
     prior: 0.05
   side_by_side_plates:
     realization: side_by_side
-    prior: 0.15
+    prior: 0.13
     params:
       members: plates
       max_gap: {value: 3, units: cm}
@@ -39,3 +39,15 @@ patterns:
       members: sticks
       min_members: 2
       max_gap: {value: 2, units: cm}
+  # Panels meeting at creases in one surface that sheds what falls on it: an umbrella's
+  # canopy, whose gores the segmentation splits at the ribs, 30-45 deg apart in slope and
+  # azimuth on a dome or cone. Up to 60 deg between neighbours, no height step between
+  # them, each leaning away from the centre (a shell's seat and back lean together).
+  panels:
+    realization: side_by_side
+    prior: 0.02
+    params:
+      members: plates
+      max_gap: {value: 3, units: cm}
+      max_member_angle: {value: 60, units: deg}
+      sheds_outward: true

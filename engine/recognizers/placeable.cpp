@@ -12,10 +12,11 @@
 //    legs. Measured on the sub-surface's points, and its deformation must be at most
 //    max_deformation; the hypothesis maps the whole part (its other pieces are not
 //    other functional parts).
-//  - side_by_side: groups of parallel plates or sticks (`members`) that are pairwise
-//    chained by gaps ≤ max_gap, with surface height steps ≤ max_height_step (plates:
-//    along the normal), at least min_members of them; each connected group is one
-//    hypothesis.
+//  - side_by_side: groups of plates or sticks (`members`) whose directions (plates:
+//    normals) are within max_member_angle (parallel by default) that are pairwise
+//    chained by gaps ≤ max_gap, with surface height steps ≤ max_height_step between
+//    plates of a parallel group (max_member_angle within kParallelTolerance; along the
+//    normal), at least min_members of them; each connected group is one hypothesis.
 // Hard tests: length / width at most max_length_to_width (when > 0); the surface does
 // not continue level into a larger connected plate (normals within kContinuationAngle,
 // heights within kContinuationStep plus two sigma of noise): a piece of a mattress or a
@@ -109,7 +110,15 @@ ComponentSpec placeableSpec() {
         ParamSpec::quantity("max_gap", Dimension::kLength, 0.03,
                             "largest gap between neighbouring members"),
         ParamSpec::quantity("max_height_step", Dimension::kLength, 0.02,
-                            "largest height difference between members' surfaces")}},
+                            "largest height difference between parallel members' surfaces"),
+        ParamSpec::quantity("max_member_angle", Dimension::kAngle, 15.0 * M_PI / 180.0,
+                            "largest angle between neighbouring members' directions (plates: "
+                            "normals); above 15 deg the group is of panels meeting at creases (a "
+                            "canopy's gores at its ribs), and no height step is asked"),
+        ParamSpec::boolean("sheds_outward", false,
+                           "every member sloping more than 10 deg leans away from the group's "
+                           "centre (a dome's or a cone's panels), not toward it (a shell's "
+                           "seat and back)")}},
   };
   s.cues_read = {cues::kSupportTop, cues::kAttachment};
   s.cues_written = {cues::kSupportedSurface, cues::kAttachment};
@@ -119,8 +128,13 @@ ComponentSpec placeableSpec() {
 
 namespace {
 
-/// Largest angle (rad) between members of a side-by-side group.
+/// Largest angle (rad) between members of a parallel side-by-side group, whose surfaces'
+/// height steps are tested.
 constexpr double kParallelTolerance = 15.0 * M_PI / 180.0;
+
+/// Least slope (rad) of a panel whose lean sheds_outward tests: flatter panels (a dome's
+/// top) lean either way within the noise of their normals.
+constexpr double kMinPanelSlope = 10.0 * M_PI / 180.0;
 
 /// A sub-surface holding more than this share of its plate's points is the plate itself:
 /// single_plate's to read.
@@ -253,6 +267,32 @@ bool isMember(const PrimitivePart& p, const std::string& members) {
   return true;
 }
 
+/// The first member of `group` (plates) whose surface slopes toward the group's centre:
+/// its upward normal tilted at least kMinPanelSlope from up with its horizontal part
+/// pointing from the member's centroid toward the group's (the seat and back of a shell
+/// lean toward each other), or -1 when every sloping member leans outward (a dome's or a
+/// cone's panels shed rain off their edges). Level members pass either way.
+int leaningInward(const SegmentedScan& scan, const std::vector<int>& group) {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double weight = 0;
+  for (int id : group) {
+    const PrimitivePart& p = scan.parts[id];
+    centre += p.area * p.centroid;
+    weight += p.area;
+  }
+  if (!(weight > 0)) return -1;
+  centre /= weight;
+  for (int id : group) {
+    const PrimitivePart& p = scan.parts[id];
+    Eigen::Vector3d n = p.direction.normalized();
+    if (n.z() < 0) n = -n;
+    if (std::acos(std::clamp(n.z(), -1.0, 1.0)) < kMinPanelSlope) continue;
+    const Eigen::Vector2d out = (p.centroid - centre).head<2>();
+    if (n.head<2>().dot(out) < 0) return id;
+  }
+  return -1;
+}
+
 std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
   const SegmentedScan& scan = call.scan;
   const double max_def = call.params.number("max_deformation");
@@ -342,6 +382,8 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
     const int min_members = int(pat.params.number("min_members"));
     const double max_gap = pat.params.number("max_gap");
     const double max_step = pat.params.number("max_height_step");
+    const double max_angle = pat.params.number("max_member_angle");
+    const bool sheds_outward = pat.params.boolean("sheds_outward");
     std::vector<int> cand;
     for (const PrimitivePart& p : scan.parts)
       if (isMember(p, members) && p.deformation <= max_def) cand.push_back(p.id);
@@ -355,8 +397,9 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
         const PrimitivePart& a = scan.parts[cand[i]];
         const PrimitivePart& c = scan.parts[cand[j]];
         if (a.kind != c.kind) continue;
-        if (undirectedAngle(a.direction, c.direction) > kParallelTolerance) continue;
-        if (a.kind == PartKind::kPlate &&
+        const double angle = undirectedAngle(a.direction, c.direction);
+        if (angle > max_angle) continue;
+        if (a.kind == PartKind::kPlate && max_angle <= kParallelTolerance &&
             std::abs((c.centroid - a.centroid).dot(a.direction)) > max_step)
           continue;
         if (boundsGap(bounds[i], bounds[j]) > max_gap || partGap(scan, a.id, c.id) > max_gap)
@@ -367,6 +410,15 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
     for (int id : cand) groups[sets.find(id)].push_back(id);
     for (auto& [r, g] : groups) {
       if (int(g.size()) < min_members) continue;
+      const int inward = sheds_outward ? leaningInward(scan, g) : -1;
+      if (inward >= 0) {
+        HypothesisBuilder b(g, pat, rank, prior);
+        b.require(false, "panel " + std::to_string(inward) +
+                             " leans toward the surface's centre: a bowl or a shell, not a "
+                             "surface sloping off its edges");
+        out.push_back(b.finish());
+        continue;
+      }
       out.push_back(gradeSurface(call, g, pat, rank, prior));
     }
   });

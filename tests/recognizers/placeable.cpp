@@ -482,3 +482,72 @@ TEST_CASE("placeable: a level piece continuing into a plate beside it is one sur
   for (const Hypothesis& h : hs)  // the level piece is not graded on its own
     CHECK_FALSE((h.pattern == "level_sub_surface" && h.primitives == std::vector<int>{shell}));
 }
+
+namespace {
+
+/// A canopy's top and, round it, four gores sloping `slope` (rad) down and away from it
+/// (a cone split at its ribs), 0.3 m square each, centred at height 1.6 m; with
+/// `inward`, the gores rise from the top's edges instead (a bowl, or a shell's seat and
+/// its back and arms leaning together). The top comes first, then the gores.
+std::vector<int> panelsRound(SceneBuilder& s, double slope, bool inward) {
+  const double side = 0.3, z = 1.6;
+  std::vector<int> ids = {
+      s.plate({0, 0, z}, Eigen::Vector3d::UnitX(), side, Eigen::Vector3d::UnitY(), side)};
+  const double drop = inward ? -std::sin(slope) : std::sin(slope);
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector3d out(std::cos(k * M_PI / 2), std::sin(k * M_PI / 2), 0);
+    const Eigen::Vector3d across(-out.y(), out.x(), 0);
+    const Eigen::Vector3d down_slope = (std::cos(slope) * out - drop * Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d centre =
+        Eigen::Vector3d(0, 0, z) + out * side / 2 + down_slope * (side / 2 + 0.005);
+    ids.push_back(s.plate(centre, down_slope, side, across, side));
+  }
+  return ids;
+}
+
+DesignPattern panelsPattern(const ComponentSpec& spec) {
+  DesignPattern p =
+      test::pattern("panels", "side_by_side", 0.02, spec.realization("side_by_side")->params,
+                    {{"max_member_angle", 60 * M_PI / 180}, {"sheds_outward", 1}});
+  ParamValue m = p.params.get("members");
+  m.text = "plates";
+  p.params.set("members", m);
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("placeable: panels meeting at creases are one surface when they slope off its edges") {
+  Fixture f;
+  const DesignPattern panels = panelsPattern(f.spec);
+  f.patterns = {&f.single, &panels};
+  test::setNumber(f.params, "max_deformation", 0.5);
+  SceneBuilder dome;
+  const std::vector<int> gores = panelsRound(dome, 30 * M_PI / 180, false);
+  const std::vector<Hypothesis> hs = f.run(dome.scan);
+  const Hypothesis* canopy = find(hs, gores);
+  REQUIRE(canopy);
+  CHECK(canopy->accepted());
+  CHECK(canopy->pattern == "panels");
+  CHECK(canopy->measurements.at("area") == Approx(5 * 0.09));
+  // the relative prior 0.02 / 0.8 under the square root, a full conformance
+  CHECK(canopy->grade == Approx(std::sqrt(0.02 / 0.8)).epsilon(0.02));
+
+  // parallel groups only (max_member_angle at its default): no group forms
+  const DesignPattern parallel = test::pattern("side_by_side_plates", "side_by_side", 0.02,
+                                               f.spec.realization("side_by_side")->params);
+  f.patterns = {&parallel};
+  CHECK(find(f.run(dome.scan), gores) == nullptr);
+
+  // the same panels rising from the top's edges: they lean toward the centre
+  f.patterns = {&f.single, &panels};
+  SceneBuilder bowl;
+  const std::vector<int> sides = panelsRound(bowl, 30 * M_PI / 180, true);
+  const std::vector<Hypothesis> bowl_hs = f.run(bowl.scan);
+  const Hypothesis* shell = find(bowl_hs, sides);
+  REQUIRE(shell);
+  CHECK_FALSE(shell->accepted());
+  CHECK(shell->rejection ==
+        "panel 1 leans toward the surface's centre: a bowl or a shell, not a surface sloping off "
+        "its edges");
+}
