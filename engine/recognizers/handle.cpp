@@ -240,39 +240,55 @@ struct HiddenRoot {
   std::string why;             ///< when not hidden: what the scan shows instead
 };
 
+/// How the way from a grip's end to the surface may run where its root is hidden.
+enum class RootWay {
+  /// sideways off the grip's axis (kMaxRootAlongAxis): a loop's arm behind its end; a
+  /// way along the axis would run through the grip itself
+  kSideways,
+  /// any way on the end's side of the grip's centre, sideways or onward (a bar on a
+  /// part's end, the joint behind the part's rim as the view has it), not back along the
+  /// grip past its centre
+  kNotBack,
+};
+
 /// The end of `pts` (those `in_end` accepts; `d`: their distances to `att`) whose point
 /// nearest the attachment lies within `reach` (m) of it, with no sample of the straight
 /// path from that point to the surface (its ends' kRootPathStep excluded) seen free, and
-/// the path leaves the grip's axis `u` sideways (kMaxRootAlongAxis): the root may run
-/// there out of sight. Without a space oracle nothing is seen free.
+/// the path running as `way` asks (`u`: the grip's axis, `centre` its centre): the root
+/// may run there out of sight. Without a space oracle nothing is seen free.
 HiddenRoot hiddenRoot(const SegmentedScan& scan, const SpaceOracle* space, const Attachment& att,
                       const std::vector<Eigen::Vector3d>& pts, const std::vector<double>& d,
                       const std::function<bool(size_t)>& in_end, double reach,
-                      const Eigen::Vector3d& u) {
+                      const Eigen::Vector3d& u, const Eigen::Vector3d& centre, RootWay way,
+                      const std::string& end) {
   HiddenRoot out;
   size_t best = pts.size();
   for (size_t i = 0; i < pts.size(); ++i)
     if (in_end(i) && (best == pts.size() || d[i] < d[best])) best = i;
   if (best == pts.size()) return out;
   if (d[best] > reach) {
-    out.why = "the other end stands " + formatSi(d[best], Dimension::kLength) +
+    out.why = end + " stands " + formatSi(d[best], Dimension::kLength) +
               " off it (a hidden root reaches " + formatSi(reach, Dimension::kLength) + ")";
     return out;
   }
   const Eigen::Vector3d q = pts[best];
   const Eigen::Vector3d outward = att.outward(scan, q);
-  if (std::abs(outward.dot(u)) > kMaxRootAlongAxis) {
-    out.why = "the other end's way to it runs along the handle's axis, through the handle";
+  const Eigen::Vector3d foot = q - outward * d[best];
+  if (way == RootWay::kSideways && std::abs(outward.dot(u)) > kMaxRootAlongAxis) {
+    out.why = end + "'s way to it runs along the handle's axis, through the handle";
     return out;
   }
-  const Eigen::Vector3d foot = q - outward * d[best];
+  if (way == RootWay::kNotBack && (q - centre).dot(u) * (foot - centre).dot(u) <= 0) {
+    out.why = end + "'s way to it runs back along the grip past its centre";
+    return out;
+  }
   const int samples = static_cast<int>((q - foot).norm() / kRootPathStep) - 1;
   int unseen = 0;
   for (int k = 1; k <= samples; ++k) {
     const Eigen::Vector3d s = q + (foot - q) * (static_cast<double>(k) / (samples + 1));
     const SpaceState state = space ? space->query(s) : SpaceState::kUnknown;
     if (state == SpaceState::kFree) {
-      out.why = "free space is seen between the other end and it";
+      out.why = "free space is seen between " + end + " and it";
       return out;
     }
     unseen += state == SpaceState::kUnknown ? 1 : 0;
@@ -331,8 +347,29 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h,
     thickness = centre_line > 0 ? h.area / centre_line : h.extents(1);
   }
   b.record("end_contacts", double((n1 > 0) + (n2 > 0)));
-  if (!b.require(n1 > 0 || n2 > 0, "no end within max_attachment_gap of the attachment"))
-    return b.finish();
+  // A bar on a part's far end, the part in front of the joint, shows its end standing
+  // off the part by the hidden length of its root; as for a loop's end below, up to the
+  // grip's thickness more than the gap, and no seen-free space between.
+  std::string no_end = "no end within max_attachment_gap of the attachment";
+  if (!two && n1 == 0 && n2 == 0) {
+    size_t near = 0;
+    for (size_t i = 0; i < pts.size(); ++i)
+      if (d[i] < d[near]) near = i;
+    const bool low_end = t[near] <= tmin + 0.5 * L;
+    const HiddenRoot root = hiddenRoot(
+        scan, call.space, att, pts, d,
+        [&](size_t i) { return low_end ? t[i] <= tmin + 0.25 * L : t[i] >= tmax - 0.25 * L; },
+        gap + thickness, u, h.centroid, RootWay::kNotBack, "its nearer end");
+    b.record("hidden_root", root.hidden ? 1.0 : 0.0);
+    if (root.hidden) {
+      (low_end ? c1 : c2) = root.point;
+      (low_end ? n1 : n2) = 1;
+      b.factor("hidden_root", 1.0 - 0.5 * root.unseen_fraction, "the root of its end is not seen");
+    } else if (!root.why.empty()) {
+      no_end += ": " + root.why;
+    }
+  }
+  if (!b.require(n1 > 0 || n2 > 0, no_end)) return b.finish();
   // A loop seen across its grip, in front of what it is on, hides the root of an end
   // behind that end: the end's seen face stands off the surface by up to the grip's
   // thickness more than the gap, and no seen-free space separates it from the surface.
@@ -342,7 +379,7 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h,
     const HiddenRoot root = hiddenRoot(
         scan, call.space, att, pts, d,
         [&](size_t i) { return low_end ? t[i] <= tmin + 0.25 * L : t[i] >= tmax - 0.25 * L; },
-        gap + thickness, u);
+        gap + thickness, u, h.centroid, RootWay::kSideways, "the other end");
     b.record("hidden_root", root.hidden ? 1.0 : 0.0);
     if (root.hidden) {
       (low_end ? c1 : c2) = root.point;

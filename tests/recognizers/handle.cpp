@@ -318,6 +318,51 @@ TEST_CASE("handle: a bar continuing the body's axis past its end needs attach_at
   CHECK(one->measurements.at("offset") == Approx(0.07).margin(0.003));
 }
 
+TEST_CASE("handle: a bar whose root behind the part's end is unseen is attached, seen apart not") {
+  Fixture f;
+  test::setDistribution(f.params, "offset", Distribution::uniform(0.0, 0.2, Dimension::kLength));
+  test::setDistribution(f.params, "grasp_thickness",
+                        Distribution::uniform(0.0, 0.1, Dimension::kLength));
+  test::setNumber(f.params, "attach_at_ends", 1);
+  test::setNumber(f.params, "min_free_fraction", 0.0);
+  SceneBuilder s;
+  const int body = s.cylinder({0, 0, 0}, 0.04, 0.1);
+  // a roller's far handle on its axis, its seen end 2.3 cm past the end disc: the 2 cm
+  // gap plus up to the bar's 2.5 cm thickness, the joint hidden behind the roller's rim
+  // (the segmentation records the depth jump between them)
+  const int bar = s.stick({0, 0, 0.123}, {0, 0, 0.19}, 0.025);
+  s.relate(body, bar, Connection::kOccluded, 0.023);
+  const OracleScene board(1.0);
+  const SpaceOracle behind(board.scan, board.sensor_to_object);
+  std::vector<Hypothesis> hs = f.run(s.scan, {}, &behind);
+  const Hypothesis* one = find(hs, bar, "one_sided");
+  REQUIRE(one != nullptr);
+  INFO(one->rejection);
+  CHECK(one->accepted());
+  CHECK(one->measurements.at("hidden_root") == 1.0);
+  CHECK(one->grades.at("hidden_root") == Approx(0.5));
+  // seen through to a wall far behind: free space between the bar's end and the disc
+  const OracleScene wall(3.5);
+  const SpaceOracle through(wall.scan, wall.sensor_to_object);
+  hs = f.run(s.scan, {}, &through);
+  one = find(hs, bar, "one_sided");
+  REQUIRE(one != nullptr);
+  CHECK(one->rejection ==
+        "no end within max_attachment_gap of the attachment: free space is seen between its "
+        "nearer end and it");
+  // beyond the thickness a hidden root does not reach
+  SceneBuilder far;
+  const int far_body = far.cylinder({0, 0, 0}, 0.04, 0.1);
+  const int lifted = far.stick({0, 0, 0.15}, {0, 0, 0.21}, 0.025);
+  far.relate(far_body, lifted, Connection::kOccluded, 0.05);
+  hs = f.run(far.scan, {}, &behind);
+  one = find(hs, lifted, "one_sided");
+  REQUIRE(one != nullptr);
+  CHECK(one->rejection ==
+        "no end within max_attachment_gap of the attachment: its nearer end stands 0.050 m off "
+        "it (a hidden root reaches 0.045 m)");
+}
+
 TEST_CASE("handle: a grip split along its length, a cm off the body's end, is one handle") {
   Fixture f;
   test::setDistribution(f.params, "offset", Distribution::uniform(0.0, 0.2, Dimension::kLength));
