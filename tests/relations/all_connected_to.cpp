@@ -1,4 +1,5 @@
-// all_connected_to, similar_size, above and clear_above on constructed parts.
+// all_connected_to, similar_size (also of a part the view cuts off), above and clear_above
+// on constructed parts.
 #include "engine/relations/all_connected_to.h"
 
 #include <catch2/catch.hpp>
@@ -49,6 +50,41 @@ TEST_CASE("similar_size and above") {
   r = aboveImpl().evaluate({s.scan, ap, {{a}, {b}}});
   CHECK_FALSE(r.holds);
   CHECK(r.value == Approx(-0.2));
+}
+
+TEST_CASE("similar_size: a part the view cuts off behind another is compared by its width") {
+  // a roller along x with a handle at each end; the right one is seen only 3 cm past the
+  // roller's end, 5 cm farther from the sensor (at y = -1.5 m) than the roller's axis:
+  // the roller hides the rest of it
+  test::SceneBuilder s;
+  const int roller = s.stick({-0.15, 0, 0.05}, {0.15, 0, 0.05}, 0.06);
+  const int left = s.stick({-0.25, 0, 0.05}, {-0.16, 0, 0.05}, 0.025);
+  const int right = s.stick({0.17, 0.05, 0.05}, {0.20, 0.05, 0.05}, 0.025);
+  const ParamSet sp = ParamSet::defaults(similarSizeSpec().params);
+  RelationResult r = similarSizeImpl().evaluate({s.scan, sp, {{left}, {right}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason == "size ratio 3.00 (at most 1.60)");
+  s.relate(roller, right, Connection::kOccluded, 0.02);
+  for (PartRelation& rel : s.scan.relations)
+    if (rel.b == right) rel.contact = Eigen::Vector3d(0.16, 0.025, 0.05);
+  r = similarSizeImpl().evaluate({s.scan, sp, {{left}, {right}}});
+  CHECK(r.holds);
+  // (the octagonal rings' principal widths differ by 1 %)
+  CHECK(r.value == Approx(1.0).margin(0.02));
+  CHECK(r.reason ==
+        "width ratio 1.01 (at most 1.60; the smaller, seen 3.00 times smaller, is cut off by "
+        "the view)");
+  // the same handle in front of the roller's end (nearer the sensor) is seen whole
+  test::SceneBuilder front;
+  front.stick({-0.15, 0, 0.05}, {0.15, 0, 0.05}, 0.06);
+  const int l2 = front.stick({-0.25, 0, 0.05}, {-0.16, 0, 0.05}, 0.025);
+  const int r2 = front.stick({0.17, -0.05, 0.05}, {0.20, -0.05, 0.05}, 0.025);
+  front.relate(0, r2, Connection::kOccluded, 0.02);
+  for (PartRelation& rel : front.scan.relations)
+    if (rel.b == r2) rel.contact = Eigen::Vector3d(0.16, -0.025, 0.05);
+  r = similarSizeImpl().evaluate({front.scan, sp, {{l2}, {r2}}});
+  CHECK_FALSE(r.holds);
+  CHECK(r.reason == "size ratio 3.00 (at most 1.60)");
 }
 
 TEST_CASE("clear_above: a plate with something standing on it is not clear") {
