@@ -347,6 +347,24 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h,
     thickness = centre_line > 0 ? h.area / centre_line : h.extents(1);
   }
   b.record("end_contacts", double((n1 > 0) + (n2 > 0)));
+  // The end at `low_end` (else the high end) taken as attached where its root may run
+  // hidden (hiddenRoot, the way running as `way` asks); when it may not, the reason is
+  // appended to `*failure`.
+  auto attachHiddenRoot = [&](bool low_end, RootWay way, const std::string& end,
+                              const std::string& unseen, std::string* failure) {
+    const HiddenRoot root = hiddenRoot(
+        scan, call.space, att, pts, d,
+        [&](size_t i) { return low_end ? t[i] <= tmin + 0.25 * L : t[i] >= tmax - 0.25 * L; },
+        gap + thickness, u, h.centroid, way, end);
+    b.record("hidden_root", root.hidden ? 1.0 : 0.0);
+    if (root.hidden) {
+      (low_end ? c1 : c2) = root.point;
+      (low_end ? n1 : n2) = 1;
+      b.factor("hidden_root", 1.0 - 0.5 * root.unseen_fraction, unseen);
+    } else if (!root.why.empty()) {
+      *failure += ": " + root.why;
+    }
+  };
   // A bar on a part's far end, the part in front of the joint, shows its end standing
   // off the part by the hidden length of its root; as for a loop's end below, up to the
   // grip's thickness more than the gap, and no seen-free space between.
@@ -355,40 +373,17 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h,
     size_t near = 0;
     for (size_t i = 0; i < pts.size(); ++i)
       if (d[i] < d[near]) near = i;
-    const bool low_end = t[near] <= tmin + 0.5 * L;
-    const HiddenRoot root = hiddenRoot(
-        scan, call.space, att, pts, d,
-        [&](size_t i) { return low_end ? t[i] <= tmin + 0.25 * L : t[i] >= tmax - 0.25 * L; },
-        gap + thickness, u, h.centroid, RootWay::kNotBack, "its nearer end");
-    b.record("hidden_root", root.hidden ? 1.0 : 0.0);
-    if (root.hidden) {
-      (low_end ? c1 : c2) = root.point;
-      (low_end ? n1 : n2) = 1;
-      b.factor("hidden_root", 1.0 - 0.5 * root.unseen_fraction, "the root of its end is not seen");
-    } else if (!root.why.empty()) {
-      no_end += ": " + root.why;
-    }
+    attachHiddenRoot(t[near] <= tmin + 0.5 * L, RootWay::kNotBack, "its nearer end",
+                     "the root of its end is not seen", &no_end);
   }
   if (!b.require(n1 > 0 || n2 > 0, no_end)) return b.finish();
   // A loop seen across its grip, in front of what it is on, hides the root of an end
   // behind that end: the end's seen face stands off the surface by up to the grip's
   // thickness more than the gap, and no seen-free space separates it from the surface.
   std::string one_end = "attached at one end only";
-  if (two && (n1 == 0) != (n2 == 0)) {
-    const bool low_end = n1 == 0;
-    const HiddenRoot root = hiddenRoot(
-        scan, call.space, att, pts, d,
-        [&](size_t i) { return low_end ? t[i] <= tmin + 0.25 * L : t[i] >= tmax - 0.25 * L; },
-        gap + thickness, u, h.centroid, RootWay::kSideways, "the other end");
-    b.record("hidden_root", root.hidden ? 1.0 : 0.0);
-    if (root.hidden) {
-      (low_end ? c1 : c2) = root.point;
-      (low_end ? n1 : n2) = 1;
-      b.factor("hidden_root", 1.0 - 0.5 * root.unseen_fraction, "the root of an end is not seen");
-    } else if (!root.why.empty()) {
-      one_end += ": " + root.why;
-    }
-  }
+  if (two && (n1 == 0) != (n2 == 0))
+    attachHiddenRoot(n1 == 0, RootWay::kSideways, "the other end", "the root of an end is not seen",
+                     &one_end);
   if (two && !b.require(n1 > 0 && n2 > 0, one_end)) return b.finish();
   if (!two && !b.require(!(n1 > 0 && n2 > 0), "attached at both ends")) return b.finish();
   if (!b.require(mid == 0 || mid_contacts * 2 < mid, "its middle lies on the attachment"))
