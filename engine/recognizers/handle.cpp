@@ -370,9 +370,7 @@ Hypothesis gradeHandle(const RecognizerCall& call, const PrimitivePart& h,
   // grip's thickness more than the gap, and no seen-free space between.
   std::string no_end = "no end within max_attachment_gap of the attachment";
   if (!two && n1 == 0 && n2 == 0) {
-    size_t near = 0;
-    for (size_t i = 0; i < pts.size(); ++i)
-      if (d[i] < d[near]) near = i;
+    const size_t near = std::min_element(d.begin(), d.end()) - d.begin();
     attachHiddenRoot(t[near] <= tmin + 0.5 * L, RootWay::kNotBack, "its nearer end",
                      "the root of its end is not seen", &no_end);
   }

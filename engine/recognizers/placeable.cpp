@@ -284,9 +284,9 @@ int leaningInward(const SegmentedScan& scan, const std::vector<int>& group) {
   centre /= weight;
   for (int id : group) {
     const PrimitivePart& p = scan.parts[id];
+    if (tiltFromUp(p.direction) < kMinPanelSlope) continue;
     Eigen::Vector3d n = p.direction.normalized();
     if (n.z() < 0) n = -n;
-    if (std::acos(std::clamp(n.z(), -1.0, 1.0)) < kMinPanelSlope) continue;
     const Eigen::Vector2d out = (p.centroid - centre).head<2>();
     if (n.head<2>().dot(out) < 0) return id;
   }
