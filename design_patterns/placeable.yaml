@@ -6,7 +6,7 @@ generic_part: placeable
 patterns:
   single_plate:
     realization: single_plate
-    prior: 0.71
+    prior: 0.69
   # A seat moulded in one shell with its back and arms, or one the segmentation joined to
   # its back or legs: the level piece of a part that is also other surfaces.
   level_sub_surface:
@@ -51,3 +51,8 @@ patterns:
       max_gap: {value: 3, units: cm}
       max_member_angle: {value: 60, units: deg}
       sheds_outward: true
+  # A dish lying on the support: its well rests on it within the depth noise, so that the
+  # support plane takes it and the rim alone is seen as a part, a ring round the well.
+  rim_ring:
+    realization: rim_ring
+    prior: 0.02

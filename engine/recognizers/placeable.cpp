@@ -17,6 +17,10 @@
 //    chained by gaps ≤ max_gap, with surface height steps ≤ max_height_step between
 //    plates of a parallel group (max_member_angle within kParallelTolerance; along the
 //    normal), at least min_members of them; each connected group is one hypothesis.
+//  - rim_ring: every bent stick running round a centre (rimDisc): the rim of a dish
+//    whose well lies on the support within the depth noise, so that the well was taken
+//    with the support plane and the rim alone is a part. The surface is the disc the
+//    rim's circle bounds (area pi r^2, length and width 2 r, at the rim's mean height).
 // Hard tests: length / width at most max_length_to_width (when > 0); the surface does
 // not continue level into a larger connected plate (normals within kContinuationAngle,
 // heights within kContinuationStep plus two sigma of noise): a piece of a mattress or a
@@ -41,6 +45,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "engine/core/disjoint_sets.h"
 #include "engine/recognizers/cue_ids.h"
@@ -101,6 +106,9 @@ ComponentSpec placeableSpec() {
       {"level_sub_surface",
        "the level, upward-facing piece of one part that is also other surfaces (a moulded "
        "shell's seat, a seat merged with its back)",
+       {}},
+      {"rim_ring",
+       "the level rim of a dish whose well the support plane took: the disc inside it",
        {}},
       {"side_by_side",
        "several parallel plates or sticks side by side forming one surface",
@@ -293,6 +301,85 @@ int leaningInward(const SegmentedScan& scan, const std::vector<int>& group) {
   return -1;
 }
 
+/// A circular rim needs its points round at least this much of its centre (rad): a
+/// circle fitted to less than half of one has an unbounded radius, and an arc that short
+/// is a bent strip, no ring. A rim seen from 15 deg or more above shows its near half
+/// and the inside of its far half.
+constexpr double kMinRimCover = M_PI;
+/// A rim is a band at most this fraction of its radius wide (10th to 90th percentile of
+/// the points' distances from the centre): a dinner plate's rim is about a third of its
+/// radius (27 cm plate, 18 cm well); a bent strip's points scatter across the circle.
+constexpr double kMaxRimWidth = 0.5;
+/// Azimuth bins of the cover test (rad): 10 deg.
+constexpr double kRimBin = 10.0 * M_PI / 180.0;
+
+/// The disc bounded by the bent sticks `ids` when they are a level rim (see
+/// kMinRimCover, kMaxRimWidth): a circle fitted to the ground projection of their points
+/// (object frame, algebraic least squares), the disc's area pi r^2, its sides 2 r, its
+/// centre at the rim's mean height and the normal of the rim's plane (its points'
+/// smallest principal axis: a tilted rim grades by its tilt). Empty with `why` set when
+/// they are no rim.
+std::optional<PartSetShape> rimDisc(const SegmentedScan& scan, const std::vector<int>& ids,
+                                    std::string* why) {
+  std::vector<int> idx;
+  for (int id : ids)
+    idx.insert(idx.end(), scan.parts[id].point_indices.begin(), scan.parts[id].point_indices.end());
+  if (idx.size() < 10) {
+    *why = "too few points for a rim";
+    return std::nullopt;
+  }
+  // x^2 + y^2 + D x + E y + F = 0, least squares in (D, E, F).
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  double mean_z = 0;
+  for (int i : idx) {
+    const Eigen::Vector3d& q = scan.points[i];
+    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
+    A += row * row.transpose();
+    rhs -= row * (q.x() * q.x() + q.y() * q.y());
+    mean_z += q.z();
+  }
+  mean_z /= double(idx.size());
+  const Eigen::Vector3d def = A.ldlt().solve(rhs);
+  const Eigen::Vector2d centre(-def(0) / 2, -def(1) / 2);
+  const double r2 = centre.squaredNorm() - def(2);
+  if (!(r2 > 0) || !def.allFinite()) {
+    *why = "its points fit no circle";
+    return std::nullopt;
+  }
+  const double radius = std::sqrt(r2);
+  std::vector<double> dist;
+  std::vector<char> bins(int(std::ceil(2 * M_PI / kRimBin)), 0);
+  for (int i : idx) {
+    const Eigen::Vector2d d = scan.points[i].head<2>() - centre;
+    dist.push_back(d.norm());
+    const int bin = int((std::atan2(d.y(), d.x()) + M_PI) / kRimBin);
+    bins[std::clamp(bin, 0, int(bins.size()) - 1)] = 1;
+  }
+  const double cover = kRimBin * std::count(bins.begin(), bins.end(), 1);
+  std::sort(dist.begin(), dist.end());
+  const double width = dist[dist.size() * 9 / 10] - dist[dist.size() / 10];
+  if (cover < kMinRimCover) {
+    *why = "it runs round only " + formatSi(cover, Dimension::kAngle) +
+           " of its circle's centre (a rim at least " + formatSi(kMinRimCover, Dimension::kAngle) +
+           ")";
+    return std::nullopt;
+  }
+  if (width > kMaxRimWidth * radius) {
+    *why = "a band " + formatSi(width, Dimension::kLength) + " wide round a circle of radius " +
+           formatSi(radius, Dimension::kLength) + " (a rim at most " +
+           formatSi(kMaxRimWidth, Dimension::kNone) + " of it)";
+    return std::nullopt;
+  }
+  PartSetShape s = describePoints(scan, idx, M_PI * r2);
+  s.centroid = Eigen::Vector3d(centre.x(), centre.y(), mean_z);
+  s.box_center = s.centroid;
+  s.axes = Eigen::Matrix3d::Identity();
+  s.direction = s.normal;
+  s.extents = Eigen::Vector3d(2 * radius, 2 * radius, s.max_z - s.min_z);
+  return s;
+}
+
 std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
   const SegmentedScan& scan = call.scan;
   const double max_def = call.params.number("max_deformation");
@@ -324,6 +411,34 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
       h.measurements["deformation"] = p.deformation;
       out.push_back(std::move(h));
     }
+  });
+  forPatterns(call, "rim_ring", [&](const DesignPattern& pat, int rank, double prior) {
+    std::vector<int> pieces;
+    for (const PrimitivePart& p : scan.parts)
+      if (p.kind == PartKind::kStick && p.deformed) pieces.push_back(p.id);
+    std::vector<char> whole(scan.parts.size(), 0);  // a rim by itself
+    const auto propose = [&](const std::vector<int>& ids, bool report) {
+      std::string why;
+      const std::optional<PartSetShape> disc = rimDisc(scan, ids, &why);
+      if (disc) {
+        out.push_back(gradeSurface(call, ids, pat, rank, prior, &*disc));
+        return true;
+      }
+      if (report) {
+        HypothesisBuilder b(ids, pat, rank, prior);
+        b.require(false, "no rim: " + why);
+        out.push_back(b.finish());
+      }
+      return false;
+    };
+    for (int id : pieces) whole[id] = propose({id}, true);
+    // A rim the segmentation cut in two (where the view grazes it, or at a noisy seam):
+    // two bent sticks that touch (max_attachment_gap), neither a rim by itself.
+    const double gap = call.params.number("max_attachment_gap");
+    for (size_t i = 0; i < pieces.size(); ++i)
+      for (size_t j = i + 1; j < pieces.size(); ++j)
+        if (!whole[pieces[i]] && !whole[pieces[j]] && partGap(scan, pieces[i], pieces[j]) <= gap)
+          propose({pieces[i], pieces[j]}, false);
   });
   forPatterns(call, "level_sub_surface", [&](const DesignPattern& pat, int rank, double prior) {
     const Distribution& area = call.params.distribution("area");
@@ -425,7 +540,8 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
   return finishHypotheses(std::move(out));
 }
 
-/// Plates (single_plate), deformed parts (level_sub_surface) plus members / 2 (side_by_side); with
+/// Plates (single_plate), deformed parts (level_sub_surface, rim_ring) plus members / 2
+/// (side_by_side); with
 /// an attachment cue only parts recorded as adjacent to the attachment count.
 double estimatePlaceable(const RecognizerCall& call) {
   const Cue* att = call.cues.find(cues::kAttachment);
@@ -445,6 +561,7 @@ double estimatePlaceable(const RecognizerCall& call) {
   double n = 0;
   if (usesRealization(call, "single_plate")) n += plates;
   if (usesRealization(call, "level_sub_surface")) n += deformed;
+  if (usesRealization(call, "rim_ring")) n += deformed;
   if (usesRealization(call, "side_by_side")) n += all / 2;
   return n;
 }

@@ -45,7 +45,8 @@ TEST_CASE("fclass batch prints accuracy and a confusion matrix, writes JSON line
   while (std::getline(lines, line)) {
     const auto j = nlohmann::json::parse(line);
     CHECK(j.contains("expected"));
-    CHECK(j["classes"].size() == 14);  // 11 classes, chair with three descriptions, table two
+    // 11 classes; chair has three descriptions, table and plate two
+    CHECK(j["classes"].size() == 15);
     CHECK(j["correct"] == (j["classification"] == j["expected"]));
     ++n;
   }

@@ -39,7 +39,7 @@ TEST_CASE("classify --json follows the contract and is reproducible byte for byt
   const auto j = nlohmann::json::parse(a.out);
   CHECK(j["scan"] == scan);
   CHECK(j.contains("classification"));
-  REQUIRE(j["classes"].size() == 14);
+  REQUIRE(j["classes"].size() == 15);
   for (const auto& c : j["classes"]) {
     CHECK(
         (c["verdict"] == "accepted" || c["verdict"] == "rejected" || c["verdict"] == "undecided"));
@@ -119,7 +119,7 @@ TEST_CASE("classify --interleave --index: same classification, less work, byte f
   const auto js = nlohmann::json::parse(seq.out), ji = nlohmann::json::parse(a.out);
   CHECK(ji["classification"] == "mug");
   CHECK(js["classification"] == "mug");
-  CHECK(js["search"]["expansions"] == 17);
+  CHECK(js["search"]["expansions"] == 18);
   CHECK(ji["search"]["expansions"] == 14);
   // the glass is a container without a handle: it cannot outrank an accepted mug
   CHECK(ji["classes"][6]["class"] == "glass");
@@ -150,7 +150,7 @@ TEST_CASE("classify reports bad input on one line with exit 2") {
   // One expansion decides nothing that needs a search: the classes with candidates for
   // their first part run out of budget, the others are rejected without one.
   const auto verdicts = nlohmann::json::parse(budget.out);
-  REQUIRE(verdicts["classes"].size() == 14);
+  REQUIRE(verdicts["classes"].size() == 15);
   int undecided = 0;
   for (const auto& c : verdicts["classes"]) {
     INFO(c["class"].get<std::string>());

@@ -56,7 +56,7 @@ TEST_CASE("fclass hypotheses: an unknown class or a missing scan exits 2 with on
       "fclass: unknown class 'nosuch' (known: airplane, bag, bed, chair, chair/bench, chair/sofa, "
       "glass, "
       "hanger, mug, "
-      "plate, rolling_pin, table, table/low, umbrella)\n");
+      "plate, plate/rim, rolling_pin, table, table/low, umbrella)\n");
   r = fclass::test::runFclass("hypotheses /nonexistent.pcd --class mug");
   CHECK(r.exit_code == 2);
   CHECK(r.err == "fclass: /nonexistent.pcd: no such file\n");
@@ -141,4 +141,28 @@ TEST_CASE("fclass hypotheses --given: a part or parts that cannot be given exit 
                               " --class mug --given container=0,1 --given container=0,1");
   CHECK(r.exit_code == 2);
   CHECK(r.err == "fclass: --given container=0,1: part 'container' is given twice\n");
+}
+
+TEST_CASE("a plate whose well the floor plane took is a plate by its rim (plate/rim)") {
+  const std::string data = std::string(FCLASS_SOURCE_DIR) + "/../shared/data/";
+  // A 0.2 m plate seen from 0.2 m: its well lies within the floor's noise, the scan keeps
+  // its rim, one bent stick.
+  fclass::test::RunResult r =
+      fclass::test::runFclass("classify " + data + "cad/plate_round.pcd --json --no-timing");
+  REQUIRE(r.exit_code == 0);
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  CHECK(j["classification"] == "plate");
+  CHECK(j["variant"] == "rim");
+  for (const auto& c : j["classes"])
+    if (c["class"] == "plate" && !c.contains("variant"))
+      CHECK(c["reason"] == "surface: no hypothesis");
+  // The rim of an oval plate the segmentation cut in two: one rim of both pieces.
+  r = fclass::test::runFclass("hypotheses " + data +
+                              "cad2/plate_kl_dinner_plate_v3.pcd --class plate/rim --json");
+  REQUIRE(r.exit_code == 0);
+  j = nlohmann::json::parse(r.out);
+  REQUIRE(j["parts"]["surface"].size() == 1);
+  CHECK(j["parts"]["surface"][0]["primitives"] == nlohmann::json::array({0, 1}));
+  CHECK(j["parts"]["surface"][0]["pattern"] == "rim_ring");
+  CHECK(j["parts"]["surface"][0]["grade"].get<double>() > 0.9);
 }

@@ -52,7 +52,8 @@ TEST_CASE("every bundled class and design-pattern file loads") {
   for (const auto& c : lib.classes) names.push_back(c.id());
   CHECK(names == std::vector<std::string>{"airplane", "bag", "bed", "chair", "chair/bench",
                                           "chair/sofa", "glass", "hanger", "mug", "plate",
-                                          "rolling_pin", "table", "table/low", "umbrella"});
+                                          "plate/rim", "rolling_pin", "table", "table/low",
+                                          "umbrella"});
   CHECK(lib.patterns.size() == 9);
 }
 

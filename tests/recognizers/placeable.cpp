@@ -551,3 +551,90 @@ TEST_CASE("placeable: panels meeting at creases are one surface when they slope 
         "panel 1 leans toward the surface's centre: a bowl or a shell, not a surface sloping off "
         "its edges");
 }
+
+namespace {
+
+/// A plate's rim as a bent stick: an arc of radius `r` (m) round (cx, 0) at height z,
+/// from angle `from` to `to` (rad), 2 cm thick.
+std::vector<Eigen::Vector3d> rimArc(double r, double from, double to, double z, double cx = 0) {
+  std::vector<Eigen::Vector3d> path;
+  const int n = std::max(2, int((to - from) / 0.15));
+  for (int i = 0; i <= n; ++i) {
+    const double a = from + (to - from) * i / n;
+    path.push_back({cx + r * std::cos(a), r * std::sin(a), z});
+  }
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("placeable: rim_ring reads a dish's rim as the disc inside it, an arc or a strip not") {
+  Fixture f;
+  const DesignPattern rim = test::pattern("rim_ring", "rim_ring", 0.02, {});
+  f.patterns = {&rim};
+  // A 0.24 m plate whose well the support plane took: 270 deg of its rim are seen.
+  SceneBuilder s;
+  const int ring = s.polyline(rimArc(0.12, -0.75 * M_PI, 0.75 * M_PI, 0.015), 0.02);
+  std::vector<Hypothesis> hs = f.run(s.scan);
+  REQUIRE(hs.size() == 1);
+  CHECK(hs[0].primitives == std::vector<int>{ring});
+  CHECK(hs[0].pattern == "rim_ring");
+  CHECK(hs[0].accepted());
+  CHECK(hs[0].measurements.at("area") == Approx(M_PI * 0.12 * 0.12).epsilon(0.05));
+  CHECK(hs[0].measurements.at("length") == Approx(0.24).epsilon(0.03));
+  CHECK(hs[0].measurements.at("width") == Approx(0.24).epsilon(0.03));
+  CHECK(hs[0].measurements.at("height_above_ground") == Approx(0.015).margin(0.002));
+  CHECK(hs[0].measurements.at("tilt") == Approx(0).margin(1e-9));
+  REQUIRE_FALSE(hs[0].cues_out.empty());
+  CHECK(hs[0].cues_out[0].point.head<2>().norm() < 0.005);  // the disc's centre
+
+  // The same rim tilted 40 deg (a plate leaning on something) is graded by that tilt.
+  SceneBuilder t;
+  std::vector<Eigen::Vector3d> tilted = rimArc(0.12, -0.75 * M_PI, 0.75 * M_PI, 0);
+  for (Eigen::Vector3d& q : tilted)
+    q = Eigen::AngleAxisd(40 * M_PI / 180, Eigen::Vector3d::UnitX()) * q +
+        Eigen::Vector3d(0, 0, 0.1);
+  t.polyline(tilted, 0.02);
+  hs = f.run(t.scan);
+  REQUIRE(hs.size() == 1);
+  REQUIRE(hs[0].measurements.count("tilt") == 1);
+  CHECK(hs[0].measurements.at("tilt") == Approx(40 * M_PI / 180).margin(0.03));
+
+  // A third of a circle: no rim, its circle unbounded.
+  SceneBuilder a;
+  a.polyline(rimArc(0.12, 0, 2 * M_PI / 3, 0.015), 0.02);
+  hs = f.run(a.scan);
+  REQUIRE(hs.size() == 1);
+  CHECK_FALSE(hs[0].accepted());
+  CHECK(std::regex_search(hs[0].rejection,
+                          std::regex("^no rim: it runs round only 1[2-4]0\\.0 deg of its circle's "
+                                     "centre \\(a rim at least 180\\.0 deg\\)$")));
+
+  // A rim the segmentation cut in two touching pieces of 144 deg each: one rim of both.
+  SceneBuilder h;
+  const int front = h.polyline(rimArc(0.12, 0, 0.8 * M_PI, 0.015), 0.02);
+  const int back = h.polyline(rimArc(0.12, 0.82 * M_PI, 1.6 * M_PI, 0.015), 0.02);
+  hs = f.run(h.scan);
+  const Hypothesis* both = find(hs, {front, back});
+  REQUIRE(both != nullptr);
+  CHECK(both->accepted());
+  CHECK(both->measurements.at("area") == Approx(M_PI * 0.12 * 0.12).epsilon(0.05));
+  REQUIRE(find(hs, {front}) != nullptr);
+  CHECK_FALSE(find(hs, {front})->accepted());
+
+  // Two halves far apart (two arcs of two dishes) are no rim together.
+  SceneBuilder apart;
+  const int left = apart.polyline(rimArc(0.12, 0, 0.8 * M_PI, 0.015), 0.02);
+  const int right = apart.polyline(rimArc(0.12, 0.82 * M_PI, 1.6 * M_PI, 0.015, 0.5), 0.02);
+  hs = f.run(apart.scan);
+  CHECK(find(hs, {left, right}) == nullptr);
+
+  // A bent strip lying on the floor, an L of two 0.3 m legs, 8 cm wide: a band as wide as
+  // its circle's radius, no rim.
+  SceneBuilder l;
+  l.polyline({{0, 0, 0.015}, {0.3, 0, 0.015}, {0.3, 0.3, 0.015}}, 0.08);
+  hs = f.run(l.scan);
+  REQUIRE(hs.size() == 1);
+  CHECK_FALSE(hs[0].accepted());
+  CHECK(std::regex_search(hs[0].rejection, std::regex("^no rim: ")));
+}

@@ -32,7 +32,7 @@ TEST_CASE("the class index tries the classes that can explain more parts first")
   CHECK(summary(index) ==
         "airplane:4/2! chair:3/1 chair/bench:3/1 chair/sofa:3/1 rolling_pin:3/1 bed:3/0 "
         "umbrella:2/1 bag:2/0! "
-        "hanger:2/0 mug:2/0! table:2/0 table/low:2/0 plate:1/2 glass:1/1!");
+        "hanger:2/0 mug:2/0! table:2/0 table/low:2/0 plate:1/2 plate/rim:1/2! glass:1/1!");
   // the wings are a pair of plates or flat strips; there is one plate, the sticks are round
   CHECK(index[0].impossible ==
         "skipped by the class index: wings has no candidate (the off_ground_support recognizer "
@@ -44,7 +44,7 @@ TEST_CASE("the class index tries the classes that can explain more parts first")
   CHECK(summary(no_tests) ==
         "airplane:4/0! bed:3/0 chair:3/0 chair/bench:3/0 chair/sofa:3/0 rolling_pin:3/0 bag:2/0! "
         "hanger:2/0 "
-        "mug:2/0! table:2/0 table/low:2/0 umbrella:2/0 glass:1/0! plate:1/0");
+        "mug:2/0! table:2/0 table/low:2/0 umbrella:2/0 glass:1/0! plate:1/0 plate/rim:1/0!");
 }
 
 TEST_CASE("the class index finds the classes a scan without sticks cannot hold") {

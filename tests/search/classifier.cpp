@@ -92,7 +92,7 @@ TEST_CASE("interleaved, the stool is still a chair and the classes that cannot o
         "3] m2)");
   // the low table's and the bench's descriptions run to the end sequentially, and the
   // bench's (as able as the chair to explain the stool) interleaved too
-  CHECK(seq.stats.expansions == 23);
+  CHECK(seq.stats.expansions == 24);
   CHECK(il.stats.expansions == 14);
 }
 
