@@ -11,6 +11,7 @@ fclass_add_module(parts
     containers.cpp
     space_oracle.cpp
     cross_splitting.cpp
+    pixel_footprint.cpp
     segment_scan.cpp
     segmentation_score.cpp
   PUBLIC_DEPS fclass::lowlevel fclass::io fclass::core Eigen3::Eigen)

@@ -421,7 +421,12 @@ PrimitivePart fitPart(const std::vector<Eigen::Vector3d>& points, const std::vec
     axes.col(1) = axes.col(2).cross(axes.col(0));
     part.direction = axes.col(2);
     const double rms = std::sqrt(f.variance[2]);
-    const double excess = std::sqrt(std::max(0.0, rms * rms - part.roughness * part.roughness));
+    // Net of the noise: the larger of the roughness measured round each voxel and the
+    // sensor's depth noise along the normal (voxels a few noise deviations deep truncate
+    // the scatter they hold, so at range the roughness reads less than the noise).
+    const double along_normal = sigma * std::abs(ray.normalized().dot(axes.col(2)));
+    const double noise = std::max(part.roughness, along_normal);
+    const double excess = std::sqrt(std::max(0.0, rms * rms - noise * noise));
     part.deformation = excess / e0;
     part.deformed = part.deformation > o.plate_deformation;
     part.length = part.extents[0];

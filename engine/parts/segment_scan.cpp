@@ -9,6 +9,7 @@
 #include "engine/core/error.h"
 #include "engine/lowlevel/low_level.h"
 #include "engine/lowlevel/low_level_result.h"
+#include "engine/parts/pixel_footprint.h"
 
 namespace fclass {
 namespace {
@@ -153,19 +154,12 @@ SegmentedScan segmentScan(const Scan& scan, const SegmentOptions& options) {
     const Eigen::Vector3f& n = ll.normals[s.scan_index[k]];
     if (n.allFinite()) normals[k] = T.linear() * n.cast<double>();
   }
-  // Pixel footprints (m²) on pinhole grids: (z/fx)(z/fy) / cos(incidence).
+  // Pixel footprints (m²) on pinhole grids, the holes inside surfaces included.
   std::vector<double> point_area;
   const SpaceOracle oracle(scan, T, o.oracle);
-  if (oracle.mode() == SpaceOracleMode::kPinhole && have_normals) {
-    const PinholeIntrinsics& k = oracle.intrinsics();
-    point_area.resize(np);
-    for (size_t i = 0; i < np; ++i) {
-      const Eigen::Vector3d p = scan.points[s.scan_index[i]].cast<double>();
-      const Eigen::Vector3f& n = ll.normals[s.scan_index[i]];
-      const double cosi = n.allFinite() ? std::abs(n.cast<double>().dot(p.normalized())) : 1.0;
-      point_area[i] = p.z() * p.z() / (k.fx * k.fy) / std::max(cosi, 0.25);
-    }
-  }
+  if (oracle.mode() == SpaceOracleMode::kPinhole && have_normals)
+    point_area = pixelFootprints(scan, ll.normals, oracle.intrinsics(), s.scan_index, local_of,
+                                 o.lowlevel.jump_threshold_base, o.lowlevel.jump_threshold_factor);
 
   // Regions and region graph in local indices.
   const int nr = static_cast<int>(ll.regions.size());

@@ -74,7 +74,7 @@ TEST_CASE("fclass hypotheses --stride: the handle of a Kinect mug at stride 2, n
   const nlohmann::json j2 = nlohmann::json::parse(two.out), j3 = nlohmann::json::parse(three.out);
   REQUIRE(j2["parts"]["handle"].size() == 1);
   CHECK(j2["parts"]["handle"][0]["pattern"] == "two_sided");
-  CHECK(j2["parts"]["handle"][0]["grade"] == 0.942);
+  CHECK(j2["parts"]["handle"][0]["grade"] == 0.947);
   CHECK(j3["parts"]["handle"].empty());
   CHECK(j3["parts"]["container"].size() == 1);
 }
@@ -115,7 +115,7 @@ TEST_CASE(
   CHECK(given.out.find("container (container): 1 hypotheses, 0 rejected, n_h estimate 1, given "
                        "[0,1]\n") != std::string::npos);
   CHECK(given.out.find("handle (handle): 1 hypotheses, 1 rejected, n_h estimate 2; cues: "
-                       "attachment from container\n  [2]          two_sided              0.964\n  "
+                       "attachment from container\n  [2]          two_sided              0.966\n  "
                        "[2]          one_sided              0.000  rejected: attached at both "
                        "ends\n") != std::string::npos);
   const fclass::test::RunResult json =
