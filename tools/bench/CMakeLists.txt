@@ -14,3 +14,6 @@ target_include_directories(fclass-lowlevel-bench SYSTEM PRIVATE ${PCL_INCLUDE_DI
 target_compile_definitions(fclass-lowlevel-bench PRIVATE ${PCL_DEFINITIONS})
 add_executable(fclass-segbench segmentation_bench.cpp)
 target_link_libraries(fclass-segbench PRIVATE fclass::parts fclass::report fclass::io fclass_warnings)
+# The part kinds and containers against what each scan's category says they must be.
+add_executable(fclass-kindbench kind_bench.cpp)
+target_link_libraries(fclass-kindbench PRIVATE fclass::parts fclass::io fclass_warnings)
