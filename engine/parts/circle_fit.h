@@ -19,6 +19,12 @@ struct Circle3d {
 Circle3d fitCircleWithNormal(const std::vector<Eigen::Vector3d>& pts,
                              const Eigen::Vector3d& normal);
 
+/// The algebraic (Kasa) circle alone, in that plane: it minimizes the squared differences
+/// of squared distances, which keeps the centre inside an oval's outline where the
+/// geometric refinement above may settle on a large circle through its flatter side.
+/// `rms` is the points' rms distance to it. ≥ 3 points.
+Circle3d fitCircleAlgebraic(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& normal);
+
 /// As above, with the plane's normal from the points' least-squares plane.
 Circle3d fitCircle(const std::vector<Eigen::Vector3d>& pts);
 

@@ -48,6 +48,7 @@
 #include <optional>
 
 #include "engine/core/disjoint_sets.h"
+#include "engine/parts/circle_fit.h"
 #include "engine/recognizers/cue_ids.h"
 #include "engine/recognizers/recognizer_common.h"
 #include "engine/relations/connected.h"
@@ -313,47 +314,36 @@ constexpr double kMaxRimWidth = 0.5;
 /// Azimuth bins of the cover test (rad): 10 deg.
 constexpr double kRimBin = 10.0 * M_PI / 180.0;
 
-/// The disc bounded by the bent sticks `ids` when they are a level rim (see
-/// kMinRimCover, kMaxRimWidth): a circle fitted to the ground projection of their points
-/// (object frame, algebraic least squares), the disc's area pi r^2, its sides 2 r, its
-/// centre at the rim's mean height and the normal of the rim's plane (its points'
-/// smallest principal axis: a tilted rim grades by its tilt). Empty with `why` set when
-/// they are no rim.
+/// The disc bounded by the bent sticks `ids` when they are a rim (see kMinRimCover,
+/// kMaxRimWidth): a circle fitted to their points' ground projection (circle_fit.h,
+/// object frame), the disc's area pi r^2, its sides 2 r, its centre the circle's (at the
+/// points' mean height) and its normal that of their least-squares plane, upward (a
+/// tilted rim grades by its tilt). Empty with `why` set when they are no rim.
 std::optional<PartSetShape> rimDisc(const SegmentedScan& scan, const std::vector<int>& ids,
                                     std::string* why) {
   std::vector<int> idx;
   for (int id : ids)
     idx.insert(idx.end(), scan.parts[id].point_indices.begin(), scan.parts[id].point_indices.end());
-  if (idx.size() < 10) {
-    *why = "too few points for a rim";
-    return std::nullopt;
-  }
-  // x^2 + y^2 + D x + E y + F = 0, least squares in (D, E, F).
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-  double mean_z = 0;
-  for (int i : idx) {
-    const Eigen::Vector3d& q = scan.points[i];
-    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
-    A += row * row.transpose();
-    rhs -= row * (q.x() * q.x() + q.y() * q.y());
-    mean_z += q.z();
-  }
-  mean_z /= double(idx.size());
-  const Eigen::Vector3d def = A.ldlt().solve(rhs);
-  const Eigen::Vector2d centre(-def(0) / 2, -def(1) / 2);
-  const double r2 = centre.squaredNorm() - def(2);
-  if (!(r2 > 0) || !def.allFinite()) {
+  std::vector<Eigen::Vector3d> pts;
+  for (int i : idx) pts.push_back(scan.points[i]);
+  // In the ground plane: a rim resting on the support is level, and its least-squares
+  // plane tilts toward its seen near side, whose outer slope rises. Algebraic: an oval
+  // dish's centre stays inside its rim (circle_fit.h).
+  const Circle3d circle = fitCircleAlgebraic(pts, Eigen::Vector3d::UnitZ());
+  if (!circle.valid || !(circle.radius > 0)) {
     *why = "its points fit no circle";
     return std::nullopt;
   }
-  const double radius = std::sqrt(r2);
+  // Distances from the centre and azimuths round it, in the circle's plane.
+  const Eigen::Vector3d n = circle.normal.normalized();
+  const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
   std::vector<double> dist;
   std::vector<char> bins(int(std::ceil(2 * M_PI / kRimBin)), 0);
-  for (int i : idx) {
-    const Eigen::Vector2d d = scan.points[i].head<2>() - centre;
-    dist.push_back(d.norm());
-    const int bin = int((std::atan2(d.y(), d.x()) + M_PI) / kRimBin);
+  for (const Eigen::Vector3d& q : pts) {
+    const Eigen::Vector3d d = q - circle.center;
+    const Eigen::Vector2d in_plane(d.dot(e1), d.dot(e2));
+    dist.push_back(in_plane.norm());
+    const int bin = int((std::atan2(in_plane.y(), in_plane.x()) + M_PI) / kRimBin);
     bins[std::clamp(bin, 0, int(bins.size()) - 1)] = 1;
   }
   const double cover = kRimBin * std::count(bins.begin(), bins.end(), 1);
@@ -365,18 +355,19 @@ std::optional<PartSetShape> rimDisc(const SegmentedScan& scan, const std::vector
            ")";
     return std::nullopt;
   }
-  if (width > kMaxRimWidth * radius) {
+  if (width > kMaxRimWidth * circle.radius) {
     *why = "a band " + formatSi(width, Dimension::kLength) + " wide round a circle of radius " +
-           formatSi(radius, Dimension::kLength) + " (a rim at most " +
+           formatSi(circle.radius, Dimension::kLength) + " (a rim at most " +
            formatSi(kMaxRimWidth, Dimension::kNone) + " of it)";
     return std::nullopt;
   }
-  PartSetShape s = describePoints(scan, idx, M_PI * r2);
-  s.centroid = Eigen::Vector3d(centre.x(), centre.y(), mean_z);
-  s.box_center = s.centroid;
-  s.axes = Eigen::Matrix3d::Identity();
-  s.direction = s.normal;
-  s.extents = Eigen::Vector3d(2 * radius, 2 * radius, s.max_z - s.min_z);
+  PartSetShape s = describePoints(scan, idx, M_PI * circle.radius * circle.radius);
+  s.centroid = s.box_center = circle.center;
+  s.direction = s.normal;  // the points' plane (upward): a rim not lying level is graded so
+  s.axes.col(0) = e1;
+  s.axes.col(1) = e2;
+  s.axes.col(2) = n;
+  s.extents = Eigen::Vector3d(2 * circle.radius, 2 * circle.radius, s.max_z - s.min_z);
   return s;
 }
 
