@@ -424,11 +424,15 @@ std::vector<Hypothesis> proposePlaceable(const RecognizerCall& call) {
     };
     for (int id : pieces) whole[id] = propose({id}, true);
     // A rim the segmentation cut in two (where the view grazes it, or at a noisy seam):
-    // two bent sticks that touch (max_attachment_gap), neither a rim by itself.
+    // two bent sticks that touch (max_attachment_gap), neither a rim by itself. A box
+    // test per pair before the point-to-point gap, as side_by_side's.
     const double gap = call.params.number("max_attachment_gap");
+    std::vector<Eigen::AlignedBox3d> bounds;
+    for (int id : pieces) bounds.push_back(partsBounds(scan, {id}));
     for (size_t i = 0; i < pieces.size(); ++i)
       for (size_t j = i + 1; j < pieces.size(); ++j)
-        if (!whole[pieces[i]] && !whole[pieces[j]] && partGap(scan, pieces[i], pieces[j]) <= gap)
+        if (!whole[pieces[i]] && !whole[pieces[j]] && boundsGap(bounds[i], bounds[j]) <= gap &&
+            partGap(scan, pieces[i], pieces[j]) <= gap)
           propose({pieces[i], pieces[j]}, false);
   });
   forPatterns(call, "level_sub_surface", [&](const DesignPattern& pat, int rank, double prior) {
